@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(solverlab VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every dependency comes from Debian's packages (scripts/setup.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(GSL 2.7 REQUIRED)
+find_package(GTest REQUIRED)
+find_program(GNUPLOT_EXECUTABLE gnuplot)
+if(NOT GNUPLOT_EXECUTABLE)
+  message(WARNING "gnuplot not found: the suite will write data and scripts but no figures")
+endif()
+
+add_library(solverlab_warnings INTERFACE)
+target_compile_options(solverlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# The core: problems, solvers (hand-written and references) and experiments.
+# Globbing keeps 'add a solver' to one new file plus one registration line.
+file(GLOB SOLVERLAB_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/problems/*.cpp
+  ${CMAKE_SOURCE_DIR}/solvers/*.cpp
+  ${CMAKE_SOURCE_DIR}/solvers/references/*.cpp
+  ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
+list(FILTER SOLVERLAB_CORE_SOURCES EXCLUDE REGEX ".*/experiments/main\\.cpp$")
+add_library(solverlab_core STATIC ${SOLVERLAB_CORE_SOURCES})
+target_include_directories(solverlab_core PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(solverlab_core
+  PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
+  PRIVATE solverlab_warnings)
+target_compile_definitions(solverlab_core PUBLIC
+  SOLVERLAB_VERSION="${PROJECT_VERSION}"
+  SOLVERLAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+
+add_executable(solverlab experiments/main.cpp)
+target_link_libraries(solverlab PRIVATE solverlab_core solverlab_warnings)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,84 @@
+// `solverlab run`: one solver on one problem, the trajectory as CSV with header
+// t,<state component names>[,energy], a row every N steps plus t=0 and the last step.
+#include <iostream>
+
+#include "experiments/arguments.h"
+#include "experiments/commands.h"
+#include "experiments/output_file.h"
+#include "experiments/simulation.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+int command_run(const Args& args) {
+  Arguments a(args, "run",
+              {"solver", "dt", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
+              {});
+  a.expect_positionals(1);
+  auto problem = make_problem(a.positional(0, "PROBLEM (see `solverlab list`)"), a.all("set"));
+  auto solver = make_solver(a.required("solver"));
+  check_fits(*solver, *problem);
+
+  RunOptions options;
+  options.dt = a.number("dt");
+  options.t_end = a.number("t-end");
+  options.max_steps = a.integer("max-steps", options.max_steps, 1);
+  if (auto last = a.value("last-step")) {
+    if (*last != "shorten" && *last != "exact")
+      throw UsageError("run: --last-step='" + *last + "' is not valid; valid: exact, shorten");
+    options.shorten_last_step = *last == "shorten";
+  }
+  const long n = step_count(options);
+  const long every = a.integer("every", 1, 1);
+  const auto contacts_path = a.value("contacts");
+  if (contacts_path && !problem->has_constraints())
+    throw UsageError("run: --contacts needs a problem with constraints; " + problem->name() +
+                     " has none");
+
+  OutputFile out(a.value("out").value_or("-"));
+  std::optional<OutputFile> contacts;
+  if (contacts_path) contacts.emplace(*contacts_path);
+
+  std::ostream& csv = out.stream();
+  csv.precision(17);
+  csv << "t";
+  for (const auto& c : problem->component_names()) csv << "," << c;
+  if (problem->has_energy()) csv << ",energy";
+  csv << "\n";
+  auto write_row = [&](double t, const State& s) {
+    csv << format_number(t);
+    for (double x : s) csv << "," << format_number(x);
+    if (problem->has_energy()) csv << "," << format_number(problem->energy(s));
+    csv << "\n";
+  };
+  long last_written = -1;
+  RunResult result = simulate(*problem, *solver, options, [&](long i, double t, const State& s) {
+    if (i % every == 0 || i == n) {
+      write_row(t, s);
+      last_written = i;
+    }
+  });
+  if (result.failed && last_written != result.steps) write_row(result.t_final, result.final_state);
+  out.commit();
+
+  if (contacts) {
+    std::ostream& c = contacts->stream();
+    c << "t,kind,x,y,vx,vy\n";
+    for (const auto& e : result.contacts) {
+      c << format_number(e.t) << "," << e.kind;
+      for (int k = 0; k < 4; ++k) c << "," << format_number(e.after[k]);
+      c << "\n";
+    }
+    contacts->commit();
+  }
+  if (result.failed) {
+    std::cerr << "solverlab: run stopped at t=" << format_number(result.failure_time) << ": "
+              << result.failure << " (the CSV ends at the last finite state, t="
+              << format_number(result.t_final) << ")\n";
+    return exit_numerical_failure;
+  }
+  return 0;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,57 @@
+// solverlab: compare time integrators on the particle-systems course's scenes.
+// Exit codes: 0 success; 2 bad input (one line on stderr, before any work starts);
+// 3 a run stopped early on a numerical failure (its result is still written).
+#include <gsl/gsl_errno.h>
+
+#include <iostream>
+#include <string>
+
+#include "experiments/commands.h"
+#include "problems/parameters.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const solverlab::Args&);
+  const char* usage;
+};
+
+const Command commands[] = {
+    {"list", solverlab::command_list, "list                      problems and solvers, one per line"},
+    {"describe", solverlab::command_describe,
+     "describe PROBLEM [--set k=v]...  parameters, defaults, ranges, state layout, invariants"},
+    {"run", solverlab::command_run,
+     "run PROBLEM --solver SPEC --dt H --t-end T [--set k=v]... [--every N] [--out FILE]\n"
+     "    [--last-step=shorten] [--max-steps N] [--contacts FILE]   trajectory as CSV"},
+};
+
+void usage(std::ostream& out) {
+  out << "usage: solverlab COMMAND [ARGS]\n";
+  for (const auto& c : commands) out << "  " << c.usage << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gsl_set_error_handler_off();  // GSL's default handler aborts; every code is checked instead
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
+    usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string name = argv[1];
+  solverlab::Args args(argv + 2, argv + argc);
+  try {
+    for (const auto& c : commands)
+      if (name == c.name) return c.run(args);
+    std::string valid;
+    for (const auto& c : commands) valid += (valid.empty() ? "" : ", ") + std::string(c.name);
+    throw solverlab::UsageError("unknown command '" + name + "'; valid: " + valid);
+  } catch (const solverlab::UsageError& e) {
+    std::cerr << "solverlab: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "solverlab: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

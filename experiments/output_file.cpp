@@ -1,0 +1,45 @@
+#include "experiments/output_file.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "problems/parameters.h"
+
+namespace solverlab {
+
+OutputFile::OutputFile(const std::string& path) : path_(path) {
+  if (path.empty() || path == "-") {
+    to_stdout_ = true;
+    return;
+  }
+  temporary_ = path + ".tmp." + std::to_string(::getpid());
+  file_.open(temporary_, std::ios::binary | std::ios::trunc);
+  if (!file_) throw UsageError("cannot write '" + path + "' (its folder must exist and be writable)");
+  file_.precision(17);
+}
+
+OutputFile::~OutputFile() {
+  if (!to_stdout_ && !committed_) {
+    file_.close();
+    std::remove(temporary_.c_str());
+  }
+}
+
+std::ostream& OutputFile::stream() { return to_stdout_ ? std::cout : file_; }
+
+void OutputFile::commit() {
+  if (to_stdout_) {
+    std::cout.flush();
+    return;
+  }
+  file_.close();
+  if (!file_ || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    std::remove(temporary_.c_str());
+    throw std::runtime_error("could not finish writing '" + path_ + "'");
+  }
+  committed_ = true;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,113 @@
+#include "experiments/simulation.h"
+
+#include <cmath>
+
+#include "problems/parameters.h"
+
+namespace solverlab {
+
+long step_count(const RunOptions& o) {
+  if (!(o.dt > 0) || !std::isfinite(o.dt))
+    throw UsageError("--dt must be a positive finite number, got " + format_number(o.dt));
+  if (!(o.t_end >= 0) || !std::isfinite(o.t_end))
+    throw UsageError("--t-end must be a finite number >= 0, got " + format_number(o.t_end));
+  const double ratio = o.t_end / o.dt;
+  if (ratio > double(o.max_steps))
+    throw UsageError("t_end/dt = " + format_number(ratio) + " steps exceeds the step budget of " +
+                     std::to_string(o.max_steps) + "; raise it with --max-steps");
+  const double whole = std::round(ratio);
+  if (std::abs(ratio - whole) <= 1e-9 * std::max(1.0, ratio)) return long(whole);
+  if (!o.shorten_last_step)
+    throw UsageError("t_end=" + format_number(o.t_end) + " is not a whole number of steps of dt=" +
+                     format_number(o.dt) + " (" + format_number(ratio) +
+                     "); choose another dt or pass --last-step=shorten");
+  return long(std::ceil(ratio));
+}
+
+namespace {
+
+// Where inside [t, t+h] the step from s1 first crosses a boundary, by bisection on the
+// fraction of the step (the solver is restarted for each trial step, so multistep
+// history is not mixed across step sizes). Returns the fraction just past the crossing
+// and leaves the state there in `s2`.
+double locate_crossing(System& sys, Solver& solver, double t, const State& s1, double h,
+                       State& s2) {
+  const Problem& problem = sys.problem();
+  double inside = 0, outside = 1;
+  for (int i = 0; i < 60 && (outside - inside) * h > 1e-14 * std::max(1.0, std::abs(t)); ++i) {
+    const double mid = (inside + outside) / 2;
+    solver.reset(sys, t, s1, mid * h);
+    solver.step(sys, t, s1, mid * h, s2);
+    (problem.boundary_distance(s2) < 0 ? outside : inside) = mid;
+  }
+  solver.reset(sys, t, s1, outside * h);
+  solver.step(sys, t, s1, outside * h, s2);
+  return outside;
+}
+
+}  // namespace
+
+RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& options,
+                   const Observer& observe) {
+  const long n = step_count(options);
+  System sys(problem);
+  RunResult result;
+  State s1 = problem.initial_state(), s2 = s1, segment_start = s1;
+  const double bound = options.blow_up_factor * (1 + s1.lpNorm<Eigen::Infinity>());
+  const bool event_contacts = problem.has_constraints() && problem.event_contacts();
+  double t = 0;
+  solver.reset(sys, t, s1, options.dt);
+  if (observe) observe(0, t, s1);
+  bool restart = false;  // the previous step was split: history is of the wrong h
+
+  for (long i = 1; i <= n; ++i) {
+    const double t_next = (i == n) ? options.t_end : double(i) * options.dt;
+    const double h = t_next - t;
+    if (restart || (i == n && std::abs(h - options.dt) > 1e-12 * options.dt)) {
+      solver.reset(sys, t, s1, h);
+      restart = false;
+    }
+    StepResult step = solver.step(sys, t, s1, h, s2);
+    if (step.ok && event_contacts && problem.boundary_distance(s2) < 0) {
+      // Bounce inside the step, then finish what is left of it; repeat for each contact.
+      double t_at = t, left = h;
+      segment_start = s1;
+      for (int contact = 0; contact < 64 && problem.boundary_distance(s2) < 0; ++contact) {
+        const double fraction = locate_crossing(sys, solver, t_at, segment_start, left, s2);
+        t_at += fraction * left;
+        left = t_next - t_at;
+        problem.do_constraints(t_at, s2, &result.contacts);
+        segment_start = s2;
+        if (left <= 1e-14 * std::max(1.0, t_next)) break;
+        solver.after_constraint(sys, t_at, segment_start, left);
+        step = solver.step(sys, t_at, segment_start, left, s2);
+        if (!step.ok) break;
+      }
+      restart = true;
+    } else if (step.ok && problem.has_constraints()) {
+      if (problem.do_constraints(t_next, s2, &result.contacts))
+        solver.after_constraint(sys, t_next, s2, options.dt);
+    }
+    if (!step.ok || !s2.allFinite() || s2.lpNorm<Eigen::Infinity>() > bound) {
+      result.failed = true;
+      result.failure = !step.ok ? step.failure
+                       : !s2.allFinite()
+                           ? "blow-up: non-finite state"
+                           : "blow-up: |s|_inf exceeded " + format_number(options.blow_up_factor) +
+                                 " x (1 + |s0|_inf)";
+      result.failure_time = t_next;
+      break;
+    }
+    s1.swap(s2);
+    t = t_next;
+    ++result.steps;
+    if (observe) observe(i, t, s1);
+  }
+  result.t_final = t;
+  result.final_state = s1;
+  result.f_evals = sys.f_evals();
+  result.jac_evals = sys.jac_evals();
+  return result;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,48 @@
+// The simulation loop, in the course's words (notes, "PREVIEW – Just 5 Big Parts"):
+//   s1 = initial state;  for each step:  s2 = solver(s1);  doConstraints(s2);
+//   observe(s2);  swap s1 <- s2.
+// A failed run is a result: the loop stops, records why and when, and keeps the last
+// finite state; it never throws for numerical trouble.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "problems/problem.h"
+#include "solvers/solver.h"
+
+namespace solverlab {
+
+struct RunOptions {
+  double dt = 0;
+  double t_end = 0;
+  long max_steps = 1000000000;  // documented step budget; --max-steps raises it
+  bool shorten_last_step = false;  // allow a T that is not a whole number of steps
+  // A state whose max norm exceeds this multiple of (1 + |s0|_inf) has blown up.
+  double blow_up_factor = 1e12;
+};
+
+struct RunResult {
+  long steps = 0;
+  long f_evals = 0;
+  long jac_evals = 0;
+  bool failed = false;
+  std::string failure;  // empty when the run reached t_end
+  double failure_time = 0;
+  double t_final = 0;
+  State final_state;  // at t_end, or the last finite state before the failure
+  std::vector<ContactEvent> contacts;
+};
+
+// Called with the step index (0 for the initial state), its time and state.
+using Observer = std::function<void(long step, double t, const State& s)>;
+
+// Number of steps of size dt in [0, t_end]; throws UsageError when t_end is not a whole
+// number of steps (unless shortening is allowed) or the budget is exceeded.
+long step_count(const RunOptions& options);
+
+RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& options,
+                   const Observer& observe = {});
+
+}  // namespace solverlab

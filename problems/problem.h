@@ -1,0 +1,96 @@
+// A problem (a scene): the course's state vector s, its dotFinder f(t, s) -> sdot, and,
+// for mechanical scenes, the applyAllForces split into positions q, velocities v and
+// accelerations a(t, q, v), with s = [q; v]. A problem knows physics and nothing about
+// solvers (DESIGN.md, "The course's vocabulary, kept in the code").
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "problems/parameters.h"
+
+namespace solverlab {
+
+using State = Eigen::VectorXd;
+using ConstVector = Eigen::Ref<const Eigen::VectorXd>;
+using Vector = Eigen::Ref<Eigen::VectorXd>;
+
+// A boundary the state may cross inside a step (a wall, the floor). `distance` is
+// positive inside the allowed region; the simulation loop locates a sign change by
+// bisection of the step when the problem asks for event contacts.
+struct ContactEvent {
+  std::string kind;  // "floor", "wall"
+  double t;
+  State after;  // the state just after the bounce
+};
+
+class Problem {
+ public:
+  explicit Problem(Parameters parameters) : parameters_(std::move(parameters)) {}
+  virtual ~Problem() = default;
+
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> component_names() const = 0;
+  virtual int dim() const = 0;
+  virtual State initial_state() const = 0;
+
+  // dotFinder: sdot = f(t, s). Must not allocate.
+  virtual void f(double t, const State& s, State& sdot) const = 0;
+
+  // Mechanical scenes: s = [q; v] with q and v of length position_count().
+  // 0 means the problem is not mechanical (Verlet-type solvers refuse it).
+  virtual int position_count() const { return 0; }
+  virtual void acceleration(double t, ConstVector q, ConstVector v, Vector a) const;
+  virtual bool forces_depend_on_velocity() const { return false; }
+
+  // Energy (the CSV column) and further invariants, by name.
+  virtual bool has_energy() const { return false; }
+  virtual double energy(const State& s) const;
+  // The scale that relative energy errors are divided by; |E0| unless E0 can be 0.
+  virtual double energy_scale(const State& s0) const;
+  virtual std::vector<std::string> invariant_names() const { return {}; }
+  virtual double invariant(int index, const State& s) const;
+
+  // Exact solution, where one exists.
+  virtual bool has_exact() const { return false; }
+  virtual void exact(double t, State& s) const;
+
+  // Analytic Jacobian df/ds. Problems without one get a finite-difference Jacobian
+  // from the System wrapper. Sparse problems say so and fill the sparse form.
+  virtual bool has_jacobian() const { return false; }
+  virtual void jacobian(double t, const State& s, Eigen::MatrixXd& J) const;
+  virtual bool jacobian_is_sparse() const { return false; }
+  virtual void sparse_jacobian(double t, const State& s, Eigen::SparseMatrix<double>& J) const;
+
+  // doConstraints: repair s2 after a step (bounces). Returns true when it changed the
+  // state, so that solvers with history restart. Appends what it did to `events`.
+  virtual bool has_constraints() const { return false; }
+  virtual bool do_constraints(double t, State& s, std::vector<ContactEvent>* events) const;
+  // With event contacts the loop locates the crossing inside the step; the smallest
+  // signed distance to a boundary the state is moving into (> 0: inside).
+  virtual bool event_contacts() const { return false; }
+  virtual double boundary_distance(const State& s) const;
+
+  // Highest natural frequency (rad per time unit), NaN when unknown.
+  virtual double highest_frequency() const;
+  // Free text for `describe`: units, layout, what makes the scene interesting.
+  virtual std::string notes() const { return ""; }
+
+  const Parameters& parameters() const { return parameters_; }
+
+ protected:
+  Parameters parameters_;
+};
+
+struct ProblemEntry {
+  std::string name;
+  std::string summary;
+  std::function<Parameters()> parameters;  // defaults and ranges
+  std::function<std::unique_ptr<Problem>(const Parameters&)> make;
+};
+
+}  // namespace solverlab

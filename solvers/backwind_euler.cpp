@@ -1,0 +1,61 @@
+// backwind-euler — the course's 'iterative backwind' implicit method.
+//   s2 = s1 + h f(t, s1)                            (forward Euler guess)
+//   k times:  s3 = s2 - h f(t + h, s2)              (go back in time from s2)
+//             s2 = s2 + (s1 - s3)/2                 (correct half the residue)
+// The fixed point is backward Euler, s2 = s1 + h f(s2), reached only while the
+// iteration contracts: for y' = lambda y the iteration map multiplies the distance to
+// the fixed point by (1 + z)/2, z = h lambda, so it converges iff |1 + z| < 2. With
+// R0 = 1 + z and R_{k+1} = 1/2 + (1 + z) R_k / 2:
+//   k = 1: R = 1 + z + z^2/2 -- this is Heun's method, order 2;
+//   k >= 2: R = 1 + z + c z^2 + ... with c != 1/2, order 1 (tending to backward Euler).
+// f-evaluations per step: 1 + k. iterations=0 is forward Euler.
+// Source: course notes, "Iterative Backwind Method" slides: "sErr(0) = s1 - s3(0)" and
+// "Correct HALF the error: s2(1) = s2(0) + 0.5 * sErr(0)". (The later summary slide,
+// "Higher-Order Implicit Methods", writes s2(1) = s2(0) - sErr/2 with the same sErr:
+// a sign slip that the claims check measures; this file follows the detailed slides.)
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class BackwindEuler final : public Solver {
+ public:
+  explicit BackwindEuler(int iterations) : iterations_(iterations) {}
+  int order() const override { return iterations_ == 1 ? 2 : 1; }
+  int f_evals_per_step() const override { return 1 + iterations_; }
+  void reset(System& sys, double, const State&, double) override {
+    k_.resize(sys.dim());
+    s3_.resize(sys.dim());
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    sys.f(t, s1, k_);
+    s2 = s1 + h * k_;
+    for (int i = 0; i < iterations_; ++i) {
+      sys.f(t + h, s2, k_);
+      s3_ = s2 - h * k_;
+      s2 += (s1 - s3_) / 2;
+    }
+    return {};
+  }
+
+ private:
+  int iterations_;
+  State k_, s3_;
+};
+
+}  // namespace
+
+SolverEntry backwind_euler_solver() {
+  return {"backwind-euler", "course's iterative backwind Euler (k=1: Heun; k->inf: implicit Euler)",
+          "hand-written",
+          [] {
+            Parameters p;
+            p.integer("iterations", 1, 0, 1000, "backwind corrections per step");
+            return p;
+          },
+          [](const Parameters& p) {
+            return std::make_unique<BackwindEuler>(int(p.get_integer("iterations")));
+          }};
+}
+
+}  // namespace solverlab

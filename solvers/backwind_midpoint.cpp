@@ -1,0 +1,61 @@
+// backwind-midpoint — the course's iterative backwind method built on midpoint steps.
+//   s2 = midpoint step s1 -> s2 over +h                     (forward guess)
+//   k times:  s3 = midpoint step from s2 over -h           (go back in time)
+//             s2 = s2 - (s3 - s1)/2                        (correct half the residue)
+// Midpoint step over -h from s2: sM = s2 - (h/2) f(t + h, s2); s3 = s2 - h f(t + h/2, sM).
+// The fixed point is the implicit method whose backward midpoint step lands on s1: for
+// y' = lambda y, R* = 1/(1 - z + z^2/2) = e^z + O(z^3). The guess is also e^z + O(z^3),
+// and each iteration multiplies the distance to R* by (1 - P(z)/2), P = 1 - z + z^2/2
+// (contracts iff |1 - P/2| < 1), so every k gives order 2.
+// f-evaluations per step: 2 + 2k. iterations=0 is explicit midpoint.
+// Source: course notes, "Midpoint (Quadratic) Inverse Method": "Find residue: sErr =
+// s3(0) - s1; Remove half-residue: s2(1) = s2(0) - sErr/2. Done!" 
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class BackwindMidpoint final : public Solver {
+ public:
+  explicit BackwindMidpoint(int iterations) : iterations_(iterations) {}
+  int order() const override { return 2; }
+  int f_evals_per_step() const override { return 2 + 2 * iterations_; }
+  void reset(System& sys, double, const State&, double) override {
+    for (State* v : {&k1_, &k2_, &sM_, &s3_}) v->resize(sys.dim());
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    midpoint(sys, t, s1, h, s2);
+    for (int i = 0; i < iterations_; ++i) {
+      midpoint(sys, t + h, s2, -h, s3_);
+      s2 -= (s3_ - s1) / 2;
+    }
+    return {};
+  }
+
+ private:
+  void midpoint(System& sys, double t, const State& from, double h, State& to) {
+    sys.f(t, from, k1_);
+    sM_ = from + (h / 2) * k1_;
+    sys.f(t + h / 2, sM_, k2_);
+    to = from + h * k2_;
+  }
+  int iterations_;
+  State k1_, k2_, sM_, s3_;
+};
+
+}  // namespace
+
+SolverEntry backwind_midpoint_solver() {
+  return {"backwind-midpoint", "course's iterative backwind midpoint (order 2 for every k)",
+          "hand-written",
+          [] {
+            Parameters p;
+            p.integer("iterations", 1, 0, 1000, "backwind corrections per step");
+            return p;
+          },
+          [](const Parameters& p) {
+            return std::make_unique<BackwindMidpoint>(int(p.get_integer("iterations")));
+          }};
+}
+
+}  // namespace solverlab

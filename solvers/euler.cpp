@@ -1,0 +1,33 @@
+// euler — forward (explicit) Euler.
+//   s2 = s1 + h f(t, s1)
+// Order 1. 1 f-evaluation per step. Stability function R(z) = 1 + z.
+// Source: course notes, "LIST of Better-&-Better Solvers(1)", Method 1: "'Euler' or
+// 'Explicit' Solver: easy, but prone to energetic errors"; RK-1 (Euler-Cauchy).
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class Euler final : public Solver {
+ public:
+  int order() const override { return 1; }
+  int f_evals_per_step() const override { return 1; }
+  void reset(System& sys, double, const State&, double) override { k1_.resize(sys.dim()); }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    sys.f(t, s1, k1_);
+    s2 = s1 + h * k1_;
+    return {};
+  }
+
+ private:
+  State k1_;
+};
+
+}  // namespace
+
+SolverEntry euler_solver() {
+  return {"euler", "forward Euler, s2 = s1 + h f(s1)", "hand-written", [] { return Parameters{}; },
+          [](const Parameters&) { return std::make_unique<Euler>(); }};
+}
+
+}  // namespace solverlab

@@ -1,0 +1,75 @@
+// position-verlet — the course's state-space (Stormer) Verlet (mechanical problems only).
+//   q2 = 2 q1 - q0 + h^2 a1,   a1 = a(t, q1, v1)
+// Order 2 (the third-order Taylor term cancels by time symmetry). 1 acceleration per step.
+// The update never reads the state's velocities: they are reported, not used.
+//   Reported velocity: v2 = (q2 - q1)/h + (h/2) a2 with a2 = a(t + h, q2, (q2 - q1)/h),
+//   the velocity-Verlet velocity (second order); a2 is kept as the next step's a1, so
+//   reporting it costs nothing extra. For position-only forces this solver then gives
+//   exactly velocity-verlet's trajectory.
+// Start (the previous positions q0, which s1 does not contain), option `start`:
+//   extrapolate (default): q0 = q1 - h v1 + (h^2/2) a1  ("quadratic extrapolation, backwards")
+//   motionless:            q0 = q1                     ("Easy, first, 'Motionless' answer")
+// After a constraint changed the state (a bounce) the solver does what the course's
+// state-space Verlet does: it keeps its previous positions q0 and takes the repaired
+// positions as q1, ignoring the reversed velocity (the course: "Verlet solver ignores
+// all velocity values ... simple 'bouncy balls' walls still won't work").
+// Source: course notes, "Verlet Integration: How (2)", "State-Space Verlet? (1)-(6)".
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class PositionVerlet final : public Solver {
+ public:
+  explicit PositionVerlet(bool motionless) : motionless_(motionless) {}
+  int order() const override { return 2; }
+  int f_evals_per_step() const override { return 1; }
+  bool needs_mechanical() const override { return true; }
+  bool is_one_step() const override { return false; }
+
+  void reset(System& sys, double t, const State& s1, double h) override {
+    const int n = sys.position_count();
+    for (State* v : {&q0_, &a1_, &v_difference_}) v->resize(n);
+    sys.acceleration(t, s1.head(n), s1.tail(n), a1_);
+    if (motionless_)
+      q0_ = s1.head(n);
+    else
+      q0_ = s1.head(n) - h * s1.tail(n) + (h * h / 2) * a1_;
+  }
+  void after_constraint(System& sys, double t, const State& s1, double h) override {
+    // Keep q0; only the acceleration at the repaired positions is new.
+    const int n = sys.position_count();
+    v_difference_ = (s1.head(n) - q0_) / h;
+    sys.acceleration(t, s1.head(n), v_difference_, a1_);
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    const int n = sys.position_count();
+    const auto q1 = s1.head(n);
+    s2.head(n) = 2 * q1 - q0_ + (h * h) * a1_;
+    q0_ = q1;
+    v_difference_ = (s2.head(n) - q1) / h;
+    sys.acceleration(t + h, s2.head(n), v_difference_, a1_);  // the next step's a1
+    s2.tail(n) = v_difference_ + (h / 2) * a1_;
+    return {};
+  }
+
+ private:
+  bool motionless_;
+  State q0_, a1_, v_difference_;
+};
+
+}  // namespace
+
+SolverEntry position_verlet_solver() {
+  return {"position-verlet", "course's state-space Verlet, q2 = 2 q1 - q0 + h^2 a1", "hand-written",
+          [] {
+            Parameters p;
+            p.choice("start", {"extrapolate", "motionless"}, "how the missing q0 is made");
+            return p;
+          },
+          [](const Parameters& p) {
+            return std::make_unique<PositionVerlet>(p.get_choice("start") == "motionless");
+          }};
+}
+
+}  // namespace solverlab

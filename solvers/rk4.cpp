@@ -1,0 +1,43 @@
+// rk4 — the classical ('standard') fourth-order Runge-Kutta method.
+//   k1 = f(t, s1);              k2 = f(t + h/2, s1 + (h/2) k1)
+//   k3 = f(t + h/2, s1 + (h/2) k2);  k4 = f(t + h, s1 + h k3)
+//   s2 = s1 + (h/6)(k1 + 2 k2 + 2 k3 + k4)
+// Order 4. 4 f-evaluations per step. R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
+// Source: course notes, "New: Runge-Kutta RK-3, RK-4" (RK-4 (Quartic) or 'Standard',
+// the course's k33 is k3 here); Hairer, Norsett & Wanner, Solving ODEs I, II.1.
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class Rk4 final : public Solver {
+ public:
+  int order() const override { return 4; }
+  int f_evals_per_step() const override { return 4; }
+  void reset(System& sys, double, const State&, double) override {
+    for (State* v : {&k1_, &k2_, &k3_, &k4_, &stage_}) v->resize(sys.dim());
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    sys.f(t, s1, k1_);
+    stage_ = s1 + (h / 2) * k1_;
+    sys.f(t + h / 2, stage_, k2_);
+    stage_ = s1 + (h / 2) * k2_;
+    sys.f(t + h / 2, stage_, k3_);
+    stage_ = s1 + h * k3_;
+    sys.f(t + h, stage_, k4_);
+    s2 = s1 + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_);
+    return {};
+  }
+
+ private:
+  State k1_, k2_, k3_, k4_, stage_;
+};
+
+}  // namespace
+
+SolverEntry rk4_solver() {
+  return {"rk4", "classical fourth-order Runge-Kutta", "hand-written", [] { return Parameters{}; },
+          [](const Parameters&) { return std::make_unique<Rk4>(); }};
+}
+
+}  // namespace solverlab

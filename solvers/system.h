@@ -1,0 +1,46 @@
+// The harness's view of a problem while it is being solved: every f, acceleration and
+// Jacobian evaluation goes through here and is counted, for hand-written solvers and
+// library references alike (DESIGN.md: "count work in the harness, not in the libraries").
+#pragma once
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include "problems/problem.h"
+
+namespace solverlab {
+
+class System {
+ public:
+  explicit System(const Problem& problem) : problem_(problem) {}
+
+  const Problem& problem() const { return problem_; }
+  int dim() const { return problem_.dim(); }
+  int position_count() const { return problem_.position_count(); }
+
+  // dotFinder, counted as one f evaluation.
+  void f(double t, const State& s, State& sdot) {
+    ++f_evals_;
+    problem_.f(t, s, sdot);
+  }
+  // applyAllForces, counted as one f evaluation (it is the expensive half of f).
+  void acceleration(double t, ConstVector q, ConstVector v, Vector a) {
+    ++f_evals_;
+    problem_.acceleration(t, q, v, a);
+  }
+  // df/ds: analytic when the problem has it, else central differences (2 dim f
+  // evaluations, counted as such). Counted as one Jacobian evaluation either way.
+  void jacobian(double t, const State& s, Eigen::MatrixXd& J);
+  void sparse_jacobian(double t, const State& s, Eigen::SparseMatrix<double>& J);
+
+  long f_evals() const { return f_evals_; }
+  long jac_evals() const { return jac_evals_; }
+
+ private:
+  const Problem& problem_;
+  long f_evals_ = 0;
+  long jac_evals_ = 0;
+  State probe_, f_plus_, f_minus_;  // finite-difference workspace, sized on first use
+};
+
+}  // namespace solverlab

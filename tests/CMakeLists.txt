@@ -1,0 +1,7 @@
+file(GLOB SOLVERLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES})
+target_link_libraries(solverlab_tests PRIVATE solverlab_core solverlab_warnings GTest::gtest GTest::gtest_main)
+target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>")
+add_dependencies(solverlab_tests solverlab)
+include(GoogleTest)
+gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60)
