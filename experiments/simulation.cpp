@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "problems/parameters.h"
+#include "solvers/adaptive_solver.h"
 
 namespace solverlab {
 
@@ -47,8 +48,44 @@ double locate_crossing(System& sys, Solver& solver, double t, const State& s1, d
 
 }  // namespace
 
+// Adaptive references: output at each multiple of dt (dt > 0) or after every accepted
+// step (dt = 0), always ending with the state at t_end.
+static RunResult simulate_adaptive(const Problem& problem, AdaptiveSolver& solver,
+                                   const RunOptions& options, const Observer& observe) {
+  if (!(options.t_end >= 0) || !std::isfinite(options.t_end))
+    throw UsageError("--t-end must be a finite number >= 0, got " + format_number(options.t_end));
+  std::vector<double> output_times;
+  if (options.dt > 0) {
+    const long n = step_count(RunOptions{options.dt, options.t_end, options.max_steps, true});
+    for (long i = 1; i < n; ++i) output_times.push_back(double(i) * options.dt);
+    output_times.push_back(options.t_end);
+  }
+  System sys(problem);
+  RunResult result;
+  State s = problem.initial_state();
+  if (observe) observe(0, 0.0, s);
+  long index = 0;
+  const AdaptiveOutcome outcome = solver.integrate(
+      sys, 0.0, s, options.t_end, output_times, [&](double t, const State& state) {
+        ++index;
+        if (observe) observe(index, t, state);
+      });
+  result.steps = outcome.accepted_steps;
+  result.failed = !outcome.ok;
+  result.failure = outcome.failure;
+  result.failure_time = outcome.t_reached;
+  result.t_final = outcome.t_reached;
+  result.final_state = s;
+  result.contacts = outcome.contacts;
+  result.f_evals = sys.f_evals();
+  result.jac_evals = sys.jac_evals();
+  return result;
+}
+
 RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& options,
                    const Observer& observe) {
+  if (solver.is_adaptive())
+    return simulate_adaptive(problem, static_cast<AdaptiveSolver&>(solver), options, observe);
   const long n = step_count(options);
   System sys(problem);
   RunResult result;

@@ -15,7 +15,7 @@
 namespace solverlab {
 
 struct RunOptions {
-  double dt = 0;
+  double dt = 0;  // adaptive references: the output interval (0: every accepted step)
   double t_end = 0;
   long max_steps = 1000000000;  // documented step budget; --max-steps raises it
   bool shorten_last_step = false;  // allow a T that is not a whole number of steps
@@ -42,6 +42,8 @@ using Observer = std::function<void(long step, double t, const State& s)>;
 // number of steps (unless shortening is allowed) or the budget is exceeded.
 long step_count(const RunOptions& options);
 
+// Runs a fixed-step solver, or an adaptive reference (solvers/adaptive_solver.h).
+// The observer's step index counts output rows for adaptive references.
 RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& options,
                    const Observer& observe = {});
 
