@@ -1,6 +1,10 @@
 // position-verlet — the course's state-space (Stormer) Verlet (mechanical problems only).
 //   q2 = 2 q1 - q0 + h^2 a1,   a1 = a(t, q1, v1)
-// Order 2 (the third-order Taylor term cancels by time symmetry). 1 acceleration per step.
+// Order 2 with start=extrapolate (the third-order Taylor term cancels by time symmetry);
+// with start=motionless, q0 = q1 is off by h v1 - (h^2/2) a1: an initial velocity error
+// (q1 - q0)/h of v1 - (h/2) a1 that the method carries forever, so it is order 1 when the
+// scene starts at rest (v1 = 0, as harmonic does; the declared order) and does not
+// converge at all otherwise (an O(1) error). 1 acceleration per step.
 // The update never reads the state's velocities: they are reported, not used.
 //   Reported velocity: v2 = (q2 - q1)/h + (h/2) a2 with a2 = a(t + h, q2, (q2 - q1)/h),
 //   the velocity-Verlet velocity (second order); a2 is kept as the next step's a1, so
@@ -22,7 +26,7 @@ namespace {
 class PositionVerlet final : public Solver {
  public:
   explicit PositionVerlet(bool motionless) : motionless_(motionless) {}
-  int order() const override { return 2; }
+  int order() const override { return motionless_ ? 1 : 2; }
   int f_evals_per_step() const override { return 1; }
   bool needs_mechanical() const override { return true; }
   bool is_one_step() const override { return false; }

@@ -1,0 +1,69 @@
+// Every registered fixed-step solver is the method it claims to be: the order observed
+// from a log-log fit of the global error at t = 1 over four step sizes equals its
+// declared order within 0.15 -- two-sided, unlike odeint's own order tests (DESIGN.md).
+// Parameterised over the registry: a new solver is tested by registering it.
+#include <gtest/gtest.h>
+
+#include "tests/test_problems.h"
+
+namespace solverlab {
+namespace {
+
+using testing::fitted_order;
+using testing::global_error;
+
+// Solver specs: every registered solver with its default options, plus the option
+// settings that change the declared order or the start.
+std::vector<std::string> specs() {
+  std::vector<std::string> all = testing::fixed_step_solvers();
+  for (const char* extra :
+       {"ab2:start=euler", "backwind-euler:iterations=0", "backwind-euler:iterations=2",
+        "backwind-euler:iterations=5", "backwind-midpoint:iterations=0",
+        "backwind-midpoint:iterations=3", "position-verlet:start=motionless"})
+    all.push_back(extra);
+  return all;
+}
+
+struct Case {
+  std::string problem;
+  std::vector<std::string> settings;
+};
+
+class SolverOrder : public ::testing::TestWithParam<std::string> {
+ protected:
+  void check(const Case& c) {
+    auto solver = make_solver(GetParam());
+    auto problem = make_problem(c.problem, c.settings);
+    if (solver->needs_mechanical() && problem->position_count() == 0)
+      GTEST_SKIP() << GetParam() << " needs a mechanical problem";
+    const std::vector<double> dts = {1.0 / 20, 1.0 / 40, 1.0 / 80, 1.0 / 160};
+    std::vector<double> errors;
+    for (double dt : dts) errors.push_back(global_error(c.problem, c.settings, GetParam(), dt, 1.0));
+    const double order = fitted_order(dts, errors);
+    EXPECT_NEAR(order, solver->order(), 0.15)
+        << GetParam() << " on " << c.problem << ": errors " << errors[0] << " .. " << errors[3];
+  }
+};
+
+TEST_P(SolverOrder, OnHarmonic) { check({"harmonic", {}}); }
+// A complex lambda with both a decaying and an oscillating part.
+TEST_P(SolverOrder, OnDahlquist) { check({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}}); }
+
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string n;
+  for (char c : info.param) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return n;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, SolverOrder, ::testing::ValuesIn(specs()), test_name);
+
+// The course's iterative backwind Euler with one iteration is Heun's method -- order 2,
+// although it is built from Euler steps -- and more iterations fall back to order 1,
+// tending to backward Euler (solvers/backwind_euler.cpp derives R_k(z)).
+TEST(BackwindEuler, OneIterationIsSecondOrderLikeHeun) {
+  EXPECT_EQ(make_solver("backwind-euler:iterations=1")->order(), 2);
+  EXPECT_EQ(make_solver("backwind-euler:iterations=2")->order(), 1);
+}
+
+}  // namespace
+}  // namespace solverlab

@@ -1,0 +1,53 @@
+// Helpers shared by the solver tests: running a solver spec on a registered problem.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "experiments/simulation.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab::testing {
+
+// Max-norm error against the exact solution at t_end.
+inline double global_error(const std::string& problem_name, const std::vector<std::string>& settings,
+                           const std::string& spec, double dt, double t_end) {
+  auto problem = make_problem(problem_name, settings);
+  auto solver = make_solver(spec);
+  RunOptions options;
+  options.dt = dt;
+  options.t_end = t_end;
+  const RunResult r = simulate(*problem, *solver, options);
+  if (r.failed) return std::nan("");
+  State exact;
+  problem->exact(t_end, exact);
+  return (r.final_state - exact).lpNorm<Eigen::Infinity>();
+}
+
+// Least-squares slope of log(error) against log(dt).
+inline double fitted_order(const std::vector<double>& dts, const std::vector<double>& errors) {
+  double mx = 0, my = 0;
+  const double n = double(dts.size());
+  for (size_t i = 0; i < dts.size(); ++i) {
+    mx += std::log(dts[i]) / n;
+    my += std::log(errors[i]) / n;
+  }
+  double sxy = 0, sxx = 0;
+  for (size_t i = 0; i < dts.size(); ++i) {
+    sxy += (std::log(dts[i]) - mx) * (std::log(errors[i]) - my);
+    sxx += (std::log(dts[i]) - mx) * (std::log(dts[i]) - mx);
+  }
+  return sxy / sxx;
+}
+
+// Every fixed-step solver in the registry, with its default options.
+inline std::vector<std::string> fixed_step_solvers() {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry())
+    if (!make_solver(e.name)->is_adaptive()) names.push_back(e.name);
+  return names;
+}
+
+}  // namespace solverlab::testing
