@@ -13,14 +13,17 @@ using testing::fitted_order;
 using testing::global_error;
 
 // Solver specs: every registered solver with its default options, plus the option
-// settings that change the declared order or the start.
-std::vector<std::string> specs() {
+// settings that change the declared order or the start. Mechanical-only solvers
+// (Verlet-type) are left out for the first-order scene.
+std::vector<std::string> specs(bool mechanical_problem) {
   std::vector<std::string> all = testing::fixed_step_solvers();
   for (const char* extra :
        {"ab2:start=euler", "backwind-euler:iterations=0", "backwind-euler:iterations=2",
         "backwind-euler:iterations=5", "backwind-midpoint:iterations=0",
         "backwind-midpoint:iterations=3", "position-verlet:start=motionless"})
     all.push_back(extra);
+  if (!mechanical_problem)
+    std::erase_if(all, [](const std::string& s) { return make_solver(s)->needs_mechanical(); });
   return all;
 }
 
@@ -33,9 +36,6 @@ class SolverOrder : public ::testing::TestWithParam<std::string> {
  protected:
   void check(const Case& c) {
     auto solver = make_solver(GetParam());
-    auto problem = make_problem(c.problem, c.settings);
-    if (solver->needs_mechanical() && problem->position_count() == 0)
-      GTEST_SKIP() << GetParam() << " needs a mechanical problem";
     const std::vector<double> dts = {1.0 / 20, 1.0 / 40, 1.0 / 80, 1.0 / 160};
     std::vector<double> errors;
     for (double dt : dts) errors.push_back(global_error(c.problem, c.settings, GetParam(), dt, 1.0));
@@ -45,9 +45,13 @@ class SolverOrder : public ::testing::TestWithParam<std::string> {
   }
 };
 
-TEST_P(SolverOrder, OnHarmonic) { check({"harmonic", {}}); }
+class OnHarmonic : public SolverOrder {};
+class OnDahlquist : public SolverOrder {};
+TEST_P(OnHarmonic, MeasuredOrderIsDeclaredOrder) { check({"harmonic", {}}); }
 // A complex lambda with both a decaying and an oscillating part.
-TEST_P(SolverOrder, OnDahlquist) { check({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}}); }
+TEST_P(OnDahlquist, MeasuredOrderIsDeclaredOrder) {
+  check({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}});
+}
 
 std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   std::string n;
@@ -55,7 +59,8 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
   return n;
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, SolverOrder, ::testing::ValuesIn(specs()), test_name);
+INSTANTIATE_TEST_SUITE_P(Registry, OnHarmonic, ::testing::ValuesIn(specs(true)), test_name);
+INSTANTIATE_TEST_SUITE_P(Registry, OnDahlquist, ::testing::ValuesIn(specs(false)), test_name);
 
 // The course's iterative backwind Euler with one iteration is Heun's method -- order 2,
 // although it is built from Euler steps -- and more iterations fall back to order 1,
