@@ -92,6 +92,9 @@ RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& opt
   State s1 = problem.initial_state(), s2 = s1, segment_start = s1;
   const double bound = options.blow_up_factor * (1 + s1.lpNorm<Eigen::Infinity>());
   const bool event_contacts = problem.has_constraints() && problem.event_contacts();
+  const bool check_energy = problem.has_energy() && std::isfinite(options.max_rel_energy_error);
+  const double e0 = check_energy ? problem.energy(s1) : 0;
+  const double e_scale = check_energy ? problem.energy_scale(s1) : 1;
   double t = 0;
   solver.reset(sys, t, s1, options.dt);
   if (observe) observe(0, t, s1);
@@ -125,11 +128,16 @@ RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& opt
       if (problem.do_constraints(t_next, s2, &result.contacts))
         solver.after_constraint(sys, t_next, s2, options.dt);
     }
-    if (!step.ok || !s2.allFinite() || s2.lpNorm<Eigen::Infinity>() > bound) {
+    const bool energy_blew_up =
+        step.ok && check_energy && s2.allFinite() &&
+        !(std::abs(problem.energy(s2) - e0) <= options.max_rel_energy_error * e_scale);
+    if (!step.ok || !s2.allFinite() || s2.lpNorm<Eigen::Infinity>() > bound || energy_blew_up) {
       result.failed = true;
       result.failure = !step.ok ? step.failure
-                       : !s2.allFinite()
-                           ? "blow-up: non-finite state"
+                       : !s2.allFinite() ? "blow-up: non-finite state"
+                       : energy_blew_up
+                           ? "blow-up: relative energy error exceeded " +
+                                 format_number(options.max_rel_energy_error)
                            : "blow-up: |s|_inf exceeded " + format_number(options.blow_up_factor) +
                                  " x (1 + |s0|_inf)";
       result.failure_time = t_next;

@@ -5,6 +5,7 @@
 // finite state; it never throws for numerical trouble.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct RunOptions {
   bool shorten_last_step = false;  // allow a T that is not a whole number of steps
   // A state whose max norm exceeds this multiple of (1 + |s0|_inf) has blown up.
   double blow_up_factor = 1e12;
+  // For problems with an energy: a relative energy error |E - E0| / E_scale above this
+  // is a blow-up too (infinite: not checked, and no energy is evaluated in the loop).
+  double max_rel_energy_error = INFINITY;
 };
 
 struct RunResult {
