@@ -27,7 +27,10 @@ std::string json_string(const std::string& s) {
 std::string json_number(double x) { return std::isfinite(x) ? format_number(x) : "null"; }
 
 JsonObject& JsonObject::add(const std::string& key, const std::string& json) {
-  body_ += (body_.empty() ? "" : ",") + json_string(key) + ":" + json;
+  if (!body_.empty()) body_ += ',';
+  body_ += json_string(key);
+  body_ += ':';
+  body_ += json;
   return *this;
 }
 JsonObject& JsonObject::number(const std::string& key, double value) {
@@ -50,8 +53,12 @@ JsonObject& JsonObject::boolean(const std::string& key, bool value) {
 }
 JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double>& values) {
   std::string r = "[";
-  for (size_t i = 0; i < values.size(); ++i) r += (i ? "," : "") + json_number(values[i]);
-  return add(key, r + "]");
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) r += ',';
+    r += json_number(values[i]);
+  }
+  r += ']';
+  return add(key, r);
 }
 JsonObject& JsonObject::raw(const std::string& key, const std::string& json) {
   return add(key, json);
