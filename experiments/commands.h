@@ -13,6 +13,9 @@ using Args = std::vector<std::string>;
 int command_list(const Args& args);
 int command_describe(const Args& args);
 int command_run(const Args& args);
+int command_score(const Args& args);
+int command_converge(const Args& args);
+int command_stability(const Args& args);
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).
 inline constexpr int exit_numerical_failure = 3;

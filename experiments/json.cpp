@@ -60,6 +60,17 @@ JsonObject& JsonObject::numbers(const std::string& key, const std::vector<double
   r += ']';
   return add(key, r);
 }
+JsonObject& JsonObject::texts_or_null(const std::string& key,
+                                      const std::vector<std::string>& values) {
+  std::string r = "[";
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (i) r += ',';
+    r += values[i].empty() ? std::string("null") : json_string(values[i]);
+  }
+  r += ']';
+  return add(key, r);
+}
+
 JsonObject& JsonObject::raw(const std::string& key, const std::string& json) {
   return add(key, json);
 }

@@ -18,6 +18,8 @@ class JsonObject {
   JsonObject& text(const std::string& key, std::optional<std::string> value);
   JsonObject& boolean(const std::string& key, bool value);
   JsonObject& numbers(const std::string& key, const std::vector<double>& values);
+  // An array of strings, an empty string written as null.
+  JsonObject& texts_or_null(const std::string& key, const std::vector<std::string>& values);
   JsonObject& raw(const std::string& key, const std::string& json);  // a nested value
   std::string str() const { return "{" + body_ + "}"; }
 

@@ -24,6 +24,14 @@ const Command commands[] = {
     {"run", solverlab::command_run,
      "run PROBLEM --solver SPEC --dt H --t-end T [--set k=v]... [--every N] [--out FILE]\n"
      "    [--last-step=shorten] [--max-steps N] [--contacts FILE]   trajectory as CSV"},
+    {"score", solverlab::command_score,
+     "score PROBLEM --solver SPEC (--dt H | --tol TOL) --t-end T [--set k=v]... [--repeat N]\n"
+     "    [--format json|csv]     error, energy, cost and stability of one run, as JSON"},
+    {"converge", solverlab::command_converge,
+     "converge PROBLEM --solver SPEC (--dts LIST | --dt-range LO:HI:N) --t-end T\n"
+     "    [--format text|json]    global error against dt and the fitted order"},
+    {"stability", solverlab::command_stability,
+     "stability PROBLEM --solver SPEC --t-end T [--format text|json]   largest stable dt"},
 };
 
 void usage(std::ostream& out) {

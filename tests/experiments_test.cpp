@@ -1,0 +1,128 @@
+// score, converge and stability against what theory says they must find.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "experiments/convergence.h"
+#include "experiments/score.h"
+#include "experiments/stability.h"
+#include "problems/parameters.h"
+
+namespace solverlab {
+namespace {
+
+Stability harmonic_stability(const std::string& solver, double t_end) {
+  return stability(StabilityRequest{"harmonic", {}, solver, t_end});
+}
+
+// Linear stability on x'' = -w^2 x: velocity Verlet's step matrix has |eigenvalues| = 1
+// up to w h = 2; RK4's |R(iy)| <= 1 up to y = 2 sqrt 2 (Hairer & Wanner II, IV.2).
+TEST(Stability, VelocityVerletLimitIsTwo) {
+  const Stability s = harmonic_stability("velocity-verlet", 100);
+  ASSERT_TRUE(s.omega_max_dt);
+  EXPECT_NEAR(*s.omega_max_dt, 2.0, 0.02);
+  EXPECT_FALSE(s.horizon_dependent);
+}
+
+TEST(Stability, Rk4LimitIsTwoRootTwo) {
+  const Stability s = harmonic_stability("rk4", 100);
+  ASSERT_TRUE(s.omega_max_dt);
+  EXPECT_NEAR(*s.omega_max_dt, 2 * std::sqrt(2.0), 0.01 * 2 * std::sqrt(2.0));
+  EXPECT_FALSE(s.horizon_dependent);
+}
+
+// Euler multiplies the energy by 1 + h^2 per step (w = 1), so the relative energy error
+// reaches 1 when (T/h) ln(1 + h^2) = ln 2, i.e. h ~ ln 2 / T: the 'limit' scales as 1/T.
+// Midpoint: |R(ih)|^2 = 1 + h^4/4, so h ~ (4 ln 2 / T)^(1/3), scaling as T^(-1/3).
+TEST(Stability, EulerAndMidpointLimitsShrinkWithTheHorizon) {
+  const Stability euler = harmonic_stability("euler", 100);
+  ASSERT_TRUE(euler.max_stable_dt && euler.max_stable_dt_4t);
+  EXPECT_TRUE(euler.horizon_dependent);
+  EXPECT_NEAR(*euler.max_stable_dt, std::log(2.0) / 100, 0.02 * std::log(2.0) / 100);
+  EXPECT_NEAR(*euler.max_stable_dt_4t / *euler.max_stable_dt, 0.25, 0.25 * 0.03);
+
+  const Stability midpoint = harmonic_stability("midpoint", 100);
+  ASSERT_TRUE(midpoint.max_stable_dt && midpoint.max_stable_dt_4t);
+  EXPECT_TRUE(midpoint.horizon_dependent);
+  EXPECT_NEAR(*midpoint.max_stable_dt, std::cbrt(4 * std::log(2.0) / 100), 0.03);
+  EXPECT_NEAR(*midpoint.max_stable_dt_4t / *midpoint.max_stable_dt, std::pow(4.0, -1.0 / 3), 0.03);
+}
+
+TEST(Stability, ImplicitEulerIsStableEverywhereSearched) {
+  const Stability s = harmonic_stability("implicit-euler", 10);
+  EXPECT_TRUE(s.limit_above_search);
+}
+
+TEST(Converge, FitsTheOrderAndFlagsRoundOff) {
+  ConvergenceRequest rq{"harmonic", {}, "rk4", parse_dt_range("2e-4:0.2:10"), 1.0};
+  const Convergence c = converge(rq);
+  ASSERT_TRUE(c.order);
+  EXPECT_NEAR(*c.order, 4.0, 0.15);
+  // rk4's truncation error at dt = 2e-4 would be ~1e-17, far below double round-off
+  ASSERT_TRUE(c.roundoff_dt);
+  EXPECT_LT(*c.roundoff_floor, 1e-12);
+  EXPECT_LT(*c.window_dt_min, 0.01);
+  EXPECT_GT(*c.window_dt_min, 2e-4);
+}
+
+TEST(Converge, RejectsBadRanges) {
+  EXPECT_THROW(parse_dt_range("0.1:0.01:5"), UsageError);
+  EXPECT_THROW(parse_dt_range("1e-3:1e-1"), UsageError);
+  EXPECT_THROW(parse_dt_range("1e-3:1e-1:2.5"), UsageError);
+}
+
+// The token that follows "key": in a JSON object: the field's type.
+char json_type(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return '?';
+  const char c = json[at + key.size() + 3];
+  if (c == '"') return 's';
+  if (c == 't' || c == 'f') return 'b';
+  if (c == 'n') return '0';
+  if (c == '{') return 'o';
+  return (c == '-' || std::isdigit(static_cast<unsigned char>(c))) ? 'n' : '?';
+}
+
+TEST(Score, EveryFieldIsPresentWithItsType) {
+  const Score s = score(ScoreRequest{"harmonic", {}, "rk4", 0.01, std::nullopt, 10});
+  const std::string json = score_json(s);
+  const std::map<std::string, char> types = {
+      {"problem", 's'}, {"params", 'o'}, {"solver", 's'}, {"dt", 'n'}, {"tol", '0'},
+      {"t_end", 'n'}, {"steps", 'n'}, {"rhs_evals", 'n'}, {"jac_evals", 'n'}, {"truth", 's'},
+      {"reference_error_bar", 'n'}, {"final_error", 'n'}, {"position_error", 'n'},
+      {"scd", 'n'}, {"max_rel_energy_error", 'n'}, {"final_rel_energy_error", 'n'},
+      {"energy_drift_rate", 'n'}, {"angular_momentum_error", '0'}, {"stable", 'b'},
+      {"failure", '0'}, {"blow_up_time", '0'}, {"wall_seconds_median", 'n'},
+      {"wall_seconds_min", 'n'}};
+  for (const auto& [key, type] : types) EXPECT_EQ(json_type(json, key), type) << key << " in " << json;
+  EXPECT_EQ(s.steps, 1000);
+  EXPECT_EQ(s.rhs_evals, 4000);
+  EXPECT_EQ(s.truth, "exact");
+}
+
+// Euler on x'' = -w^2 x multiplies the energy by exactly 1 + (w h)^2 per step.
+TEST(Score, EnergyErrorOfEulerIsTheTheoreticalFactor) {
+  const double h = 0.01, t_end = 1;
+  const Score s = score(ScoreRequest{"harmonic", {}, "euler", h, std::nullopt, t_end});
+  const double expected = std::pow(1 + h * h, t_end / h) - 1;
+  EXPECT_NEAR(*s.final_rel_energy_error, expected, 1e-12);
+}
+
+TEST(Score, BlowUpIsUnstableWithItsTimeAndDoesNotCrash) {
+  // Euler at w h = 5: the energy grows 26-fold per step; past 1e6 relative at step 5.
+  const Score s = score(ScoreRequest{"harmonic", {"omega=10"}, "euler", 0.5, std::nullopt, 100});
+  EXPECT_FALSE(s.stable);
+  ASSERT_TRUE(s.failure && s.blow_up_time);
+  EXPECT_NE(s.failure->find("blow-up"), std::string::npos);
+  EXPECT_DOUBLE_EQ(*s.blow_up_time, 0.5 * std::ceil(std::log(1e6 + 1) / std::log(26.0)));
+  EXPECT_EQ(json_type(score_json(s), "final_error"), '0');
+}
+
+TEST(Score, ToleranceIsForAdaptiveReferencesOnly) {
+  EXPECT_THROW(score(ScoreRequest{"harmonic", {}, "rk4", 0, 1e-6, 1}), UsageError);
+  EXPECT_THROW(score(ScoreRequest{"harmonic", {}, "rk4", 0, std::nullopt, 1}), UsageError);
+}
+
+}  // namespace
+}  // namespace solverlab
