@@ -27,16 +27,26 @@ file(GLOB SOLVERLAB_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/problems/*.cpp
   ${CMAKE_SOURCE_DIR}/solvers/*.cpp
   ${CMAKE_SOURCE_DIR}/solvers/references/*.cpp
-  ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
+  ${CMAKE_SOURCE_DIR}/experiments/*.cpp
+  ${CMAKE_SOURCE_DIR}/reports/*.cpp)
 list(FILTER SOLVERLAB_CORE_SOURCES EXCLUDE REGEX ".*/experiments/main\\.cpp$")
 add_library(solverlab_core STATIC ${SOLVERLAB_CORE_SOURCES})
 target_include_directories(solverlab_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(solverlab_core
   PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
   PRIVATE solverlab_warnings)
+# What produced a report: the commit (at configure time) and the flags.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SOLVERLAB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SOLVERLAB_GIT_COMMIT)
+  set(SOLVERLAB_GIT_COMMIT "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SOLVERLAB_BUILD_TYPE_UPPER)
 target_compile_definitions(solverlab_core PUBLIC
   SOLVERLAB_VERSION="${PROJECT_VERSION}"
-  SOLVERLAB_GNUPLOT="${GNUPLOT_EXECUTABLE}")
+  SOLVERLAB_GIT_COMMIT="${SOLVERLAB_GIT_COMMIT}"
+  SOLVERLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  SOLVERLAB_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SOLVERLAB_BUILD_TYPE_UPPER}}")
 
 add_executable(solverlab experiments/main.cpp)
 target_link_libraries(solverlab PRIVATE solverlab_core solverlab_warnings)

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "experiments/csv.h"
 #include "experiments/json.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -198,13 +199,6 @@ std::vector<Field> fields(const Score& s) {
           {"blow_up_time", num(s.blow_up_time)},
           {"wall_seconds_median", num(s.wall_seconds_median)},
           {"wall_seconds_min", num(s.wall_seconds_min)}};
-}
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string r = "\"";
-  for (char c : text) r += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return r + "\"";
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+#include "experiments/experiment.h"
+
+#include <algorithm>
+
+#include "problems/parameters.h"
+
+namespace solverlab {
+
+#define SOLVERLAB_EXPERIMENT(function) Experiment function();
+#include "experiments/experiment_list.inc"
+#undef SOLVERLAB_EXPERIMENT
+
+const std::vector<Experiment>& experiment_registry() {
+  static const std::vector<Experiment> entries = {
+#define SOLVERLAB_EXPERIMENT(function) function(),
+#include "experiments/experiment_list.inc"
+#undef SOLVERLAB_EXPERIMENT
+  };
+  return entries;
+}
+
+const Experiment& find_experiment(const std::string& name) {
+  std::string valid;
+  for (const auto& e : experiment_registry()) {
+    if (e.name == name) return e;
+    valid += (valid.empty() ? "" : ", ") + e.name;
+  }
+  throw UsageError("unknown experiment '" + name + "'; valid: " + valid);
+}
+
+std::string gnuplot_quote(const std::string& s) {
+  std::string r = "'";
+  for (char c : s) r += c == '\'' ? std::string("''") : std::string(1, c);
+  return r + "'";
+}
+
+std::vector<std::string> distinct(const CsvTable& table, const std::string& column) {
+  std::vector<std::string> values;
+  const int c = table.column(column);
+  if (c < 0) return values;
+  for (const auto& row : table.rows)
+    if (std::find(values.begin(), values.end(), row[size_t(c)]) == values.end())
+      values.push_back(row[size_t(c)]);
+  return values;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,193 @@
+#include "experiments/suite.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "experiments/output_file.h"
+#include "problems/parameters.h"
+
+namespace solverlab {
+
+namespace fs = std::filesystem;
+
+std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only) {
+  for (const auto& name : only) find_experiment(name);  // unknown names fail here
+  std::vector<ListedCase> all;
+  for (const auto& e : experiment_registry()) {
+    if (!only.empty() && std::find(only.begin(), only.end(), e.name) == only.end()) continue;
+    for (auto& c : e.cases(config)) all.push_back({&e, std::move(c)});
+  }
+  return all;
+}
+
+std::string case_path(const std::string& id) {
+  std::string safe;
+  for (char c : id) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '/' || c == '-' ||
+                             c == '.' || c == '=' || c == '_')
+                                ? c
+                                : '_';
+  return "cases/" + safe + ".csv";
+}
+
+void write_manifest(const std::string& dir, const Manifest& m) {
+  OutputFile out(dir + "/suite.manifest");
+  std::ostream& o = out.stream();
+  o << "solverlab-suite 1\nversion=" << m.version << "\nquick=" << (m.quick ? 1 : 0) << "\nonly=";
+  for (size_t i = 0; i < m.only.size(); ++i) o << (i ? "," : "") << m.only[i];
+  o << "\nshard=" << m.shard_index << "/" << m.shard_count << "\ncases=" << m.case_ids.size() << "\n";
+  for (const auto& id : m.case_ids) o << "case " << id << "\n";
+  out.commit();
+}
+
+Manifest read_manifest(const std::string& dir) {
+  const std::string path = dir + "/suite.manifest";
+  std::ifstream in(path);
+  if (!in) throw UsageError("'" + dir + "' is not a suite output folder (no suite.manifest)");
+  Manifest m;
+  std::string line;
+  long declared = -1;
+  int number = 0;
+  auto bad = [&](const std::string& what) {
+    throw UsageError(path + ":" + std::to_string(number) + ": " + what);
+  };
+  while (std::getline(in, line)) {
+    ++number;
+    if (number == 1) {
+      if (line != "solverlab-suite 1") bad("not a solverlab suite manifest");
+      continue;
+    }
+    if (line.rfind("case ", 0) == 0) {
+      m.case_ids.push_back(line.substr(5));
+      continue;
+    }
+    const auto eq = line.find('=');
+    if (eq == std::string::npos) bad("expected key=value");
+    const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+    if (key == "version") {
+      m.version = value;
+    } else if (key == "quick") {
+      m.quick = value == "1";
+    } else if (key == "only") {
+      for (size_t start = 0; !value.empty() && start <= value.size();) {
+        const auto comma = value.find(',', start);
+        m.only.push_back(value.substr(start, comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else if (key == "shard") {
+      if (std::sscanf(value.c_str(), "%d/%d", &m.shard_index, &m.shard_count) != 2) bad("bad shard");
+    } else if (key == "cases") {
+      declared = std::stol(value);
+    } else {
+      bad("unknown key '" + key + "'");
+    }
+  }
+  if (declared < 0 || declared != long(m.case_ids.size()))
+    throw UsageError(path + ": truncated (case list incomplete)");
+  return m;
+}
+
+namespace {
+
+void write_case(const std::string& dir, const Case& c, const std::vector<CsvRow>& rows) {
+  const std::string path = dir + "/" + case_path(c.id);
+  fs::create_directories(fs::path(path).parent_path());
+  OutputFile out(path);
+  out.stream() << csv_line(c.header) << "\n";
+  for (const auto& row : rows) {
+    if (row.size() != c.header.size())
+      throw std::logic_error("case " + c.id + " gave a row of " + std::to_string(row.size()) +
+                             " fields for a header of " + std::to_string(c.header.size()));
+    out.stream() << csv_line(row) << "\n";
+  }
+  out.commit();
+}
+
+// Progress: on a terminal a live line; otherwise one line per finished experiment.
+class Progress {
+ public:
+  explicit Progress(const std::vector<ListedCase>& cases) : tty_(::isatty(2)) {
+    for (const auto& c : cases) {
+      if (totals_.empty() || totals_.back().first != c.experiment->name)
+        totals_.push_back({c.experiment->name, 0});
+      totals_.back().second++;
+    }
+    done_.assign(totals_.size(), 0);
+  }
+  void finished(const std::string& experiment) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (size_t i = 0; i < totals_.size(); ++i) {
+      if (totals_[i].first != experiment) continue;
+      ++done_[i];
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      char elapsed[32];
+      std::snprintf(elapsed, sizeof elapsed, "%.1f s", s);
+      if (tty_) {
+        std::cerr << "\r\033[K" << experiment << ": " << done_[i] << "/" << totals_[i].second
+                  << " cases, " << elapsed << std::flush;
+        if (done_[i] == totals_[i].second) std::cerr << "\n";
+      } else if (done_[i] == totals_[i].second) {
+        std::cerr << experiment << ": " << totals_[i].second << " cases done, " << elapsed << "\n";
+      }
+    }
+  }
+
+ private:
+  bool tty_;
+  std::vector<std::pair<std::string, int>> totals_;
+  std::vector<int> done_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+int run_suite(const SuiteOptions& o) {
+  const auto all = list_cases(o.config, o.only);
+  Manifest manifest;
+  manifest.version = SOLVERLAB_VERSION;
+  manifest.quick = o.config.quick;
+  manifest.only = o.only;
+  manifest.shard_index = o.shard_index;
+  manifest.shard_count = o.shard_count;
+  for (const auto& c : all) manifest.case_ids.push_back(c.item.id);
+
+  std::vector<const ListedCase*> mine;
+  for (size_t k = 0; k < all.size(); ++k)
+    if (int(k % size_t(o.shard_count)) == o.shard_index - 1) mine.push_back(&all[k]);
+
+  std::vector<ListedCase> selected;
+  for (const auto* c : mine) selected.push_back(*c);
+  Progress progress(selected);
+  std::atomic<size_t> next{0};
+  std::atomic<int> errors{0};
+  std::mutex error_mutex;
+  auto worker = [&] {
+    for (size_t k; (k = next++) < mine.size();) {
+      const ListedCase& c = *mine[k];
+      try {
+        write_case(o.out, c.item, c.item.run());
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        std::cerr << "solverlab: internal error in case " << c.item.id << ": " << e.what() << "\n";
+        ++errors;
+      }
+      progress.finished(c.experiment->name);
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  write_manifest(o.out, manifest);  // last: a folder without one is not a finished shard
+  return errors;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,49 @@
+// The suite runner (`solverlab suite`): lists the cases of the selected experiments in a
+// fixed order, keeps the I-th of N deterministic slices (--shard I/N: case k belongs to
+// slice k mod N), runs them on --jobs threads, and writes each case's rows to
+// DIR/cases/<case id>.csv as soon as it finishes (atomically: a killed suite leaves only
+// complete files). DIR/suite.manifest records the configuration and the full case list,
+// so `solverlab report --from` can check that shards belong together and cover every case.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+
+namespace solverlab {
+
+struct SuiteOptions {
+  SuiteConfig config;
+  std::vector<std::string> only;  // experiment names; empty: all
+  int jobs = 1;
+  int shard_index = 1, shard_count = 1;  // 1-based
+  std::string out;
+  bool force = false;
+};
+
+struct ListedCase {
+  const Experiment* experiment;
+  Case item;
+};
+
+std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only);
+
+// Relative path of a case's file under DIR: cases/<id>.csv with '/' kept as folders.
+std::string case_path(const std::string& id);
+
+// The manifest of a suite output folder.
+struct Manifest {
+  std::string version;
+  bool quick = false;
+  std::vector<std::string> only;
+  int shard_index = 1, shard_count = 1;
+  std::vector<std::string> case_ids;
+};
+void write_manifest(const std::string& dir, const Manifest& m);
+Manifest read_manifest(const std::string& dir);  // throws UsageError naming what is wrong
+
+// Runs the selected cases; returns the number of cases that raised an internal error.
+int run_suite(const SuiteOptions& options);
+
+}  // namespace solverlab

@@ -1,0 +1,245 @@
+#include "reports/report.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "experiments/output_file.h"
+#include "experiments/suite.h"
+#include "problems/parameters.h"
+#include "reports/build_info.h"
+#include "reports/gnuplot.h"
+#include "reports/summary.h"
+
+namespace solverlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string html_escape(const std::string& s) {
+  std::string r;
+  for (char c : s) {
+    switch (c) {
+      case '&': r += "&amp;"; break;
+      case '<': r += "&lt;"; break;
+      case '>': r += "&gt;"; break;
+      case '"': r += "&quot;"; break;
+      default: r += c;
+    }
+  }
+  return r;
+}
+
+std::string md_cell(const std::string& s) {
+  std::string r;
+  for (char c : s) r += c == '|' ? std::string("\\|") : std::string(1, c);
+  return r;
+}
+
+// Checks that the folders are one suite run or the complete shards of one, and returns
+// which folder holds each case (manifest order).
+std::vector<std::string> locate_cases(const std::vector<std::string>& dirs, Manifest& first) {
+  std::vector<Manifest> manifests;
+  for (const auto& d : dirs) manifests.push_back(read_manifest(d));
+  first = manifests[0];
+  std::map<int, std::string> shard_dir;
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    const Manifest& m = manifests[i];
+    if (m.case_ids != first.case_ids || m.quick != first.quick || m.only != first.only ||
+        m.shard_count != first.shard_count)
+      throw UsageError("'" + dirs[i] + "' is not a shard of the same suite as '" + dirs[0] +
+                       "' (different configuration or case list)");
+    if (!shard_dir.emplace(m.shard_index, dirs[i]).second)
+      throw UsageError("shard " + std::to_string(m.shard_index) + "/" + std::to_string(m.shard_count) +
+                       " is given twice ('" + shard_dir[m.shard_index] + "' and '" + dirs[i] + "')");
+  }
+  std::string missing;
+  for (int s = 1; s <= first.shard_count; ++s)
+    if (!shard_dir.count(s)) missing += (missing.empty() ? "" : ", ") + std::to_string(s);
+  if (!missing.empty())
+    throw UsageError("missing shard(s) " + missing + " of " + std::to_string(first.shard_count) +
+                     "; give every shard's folder to --from");
+  std::vector<std::string> where;
+  for (size_t k = 0; k < first.case_ids.size(); ++k)
+    where.push_back(shard_dir[int(k % size_t(first.shard_count)) + 1]);
+  return where;
+}
+
+struct Drawn {
+  const Experiment* experiment;
+  std::vector<std::pair<Figure, DrawResult>> figures;
+  std::vector<ReportTable> tables;
+};
+
+void write_report_table(std::ostream& html, std::ostream& md, const ReportTable& t) {
+  html << "<h3>" << html_escape(t.title) << "</h3>\n";
+  if (!t.caption.empty()) html << "<p>" << html_escape(t.caption) << "</p>\n";
+  html << "<table><thead><tr>";
+  for (const auto& h : t.header) html << "<th>" << html_escape(h) << "</th>";
+  html << "</tr></thead><tbody>\n";
+  for (const auto& row : t.rows) {
+    html << "<tr>";
+    for (const auto& c : row) html << "<td>" << html_escape(c) << "</td>";
+    html << "</tr>\n";
+  }
+  html << "</tbody></table>\n";
+  md << "### " << t.title << "\n\n";
+  if (!t.caption.empty()) md << t.caption << "\n\n";
+  md << "|";
+  for (const auto& h : t.header) md << " " << md_cell(h) << " |";
+  md << "\n|";
+  for (size_t i = 0; i < t.header.size(); ++i) md << " --- |";
+  md << "\n";
+  for (const auto& row : t.rows) {
+    md << "|";
+    for (const auto& c : row) md << " " << md_cell(c) << " |";
+    md << "\n";
+  }
+  md << "\n";
+}
+
+const char* style = R"(body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
+h1{margin-bottom:.2em}h2{border-bottom:2px solid #ccd;padding-bottom:.2em;margin-top:2em}
+table{border-collapse:collapse;margin:.6em 0 1.2em}td,th{border:1px solid #ccd;padding:.25em .6em;text-align:left;font-size:.92em}
+th{background:#eef}figure{margin:1.2em 0;border:1px solid #dde;padding:.6em;background:#fcfcff}
+figure img{max-width:100%;height:auto;display:block}figcaption{margin-top:.4em;font-size:.95em}
+.missing{color:#a00;font-weight:bold}nav a{margin-right:1em}.info td:first-child{font-weight:bold}
+)";
+
+}  // namespace
+
+int build_report(const ReportOptions& o) {
+  if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
+  Manifest manifest;
+  const std::vector<std::string> where = locate_cases(o.from, manifest);
+  const std::string out = o.out.empty() ? o.from[0] : o.out;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || ::access(out.c_str(), W_OK) != 0)
+    throw UsageError("report: cannot write to '" + out + "'");
+
+  // The case list of this binary must be the manifest's: same experiments, same cases.
+  SuiteConfig config;
+  config.quick = manifest.quick;
+  const auto listed = list_cases(config, manifest.only);
+  if (listed.size() != manifest.case_ids.size())
+    throw UsageError("report: '" + o.from[0] + "' was written by a different case list (" +
+                     std::to_string(manifest.case_ids.size()) + " cases, this solverlab lists " +
+                     std::to_string(listed.size()) + ")");
+
+  // Read every case file first: a truncated or malformed one stops the report here.
+  Tables tables;
+  for (size_t k = 0; k < listed.size(); ++k) {
+    const Case& c = listed[k].item;
+    if (c.id != manifest.case_ids[k])
+      throw UsageError("report: case " + std::to_string(k) + " is '" + manifest.case_ids[k] +
+                       "' in the manifest but '" + c.id + "' here (different case list)");
+    const std::string path = where[k] + "/" + case_path(c.id);
+    if (!fs::exists(path))
+      throw UsageError("report: missing case file '" + path + "' (the suite did not finish)");
+    CsvTable part = read_csv(path);
+    if (part.header != c.header)
+      throw UsageError(path + ":1: header differs from the one case '" + c.id + "' writes");
+    CsvTable& table = tables[c.table];
+    table.name = c.table;
+    table.header = c.header;
+    for (auto& row : part.rows) table.rows.push_back(std::move(row));
+  }
+
+  // Tables, figures, report tables: per experiment, in registry order.
+  std::vector<Drawn> drawn;
+  std::set<std::string> seen;
+  bool missing_figures = false, warned_gnuplot = false;
+  for (const auto& lc : listed) {
+    const Experiment* e = lc.experiment;
+    if (!seen.insert(e->name).second) continue;
+    const std::string dir = out + "/" + e->name;
+    fs::create_directories(dir);
+    Tables mine;
+    for (const auto& other : listed)
+      if (other.experiment == e) mine[other.item.table] = tables[other.item.table];
+    for (const auto& [name, table] : mine) {
+      OutputFile f(dir + "/" + name + ".csv");
+      f.stream() << csv_line(table.header) << "\n";
+      for (const auto& row : table.rows) f.stream() << csv_line(row) << "\n";
+      f.commit();
+    }
+    Drawn d{e, {}, e->report_tables ? e->report_tables(mine) : std::vector<ReportTable>{}};
+    for (const auto& figure : e->figures(mine)) {
+      DrawResult r = draw_figure(dir, figure);
+      if (!r.ok) {
+        missing_figures = true;
+        if (!gnuplot_available()) {
+          if (!warned_gnuplot)
+            std::cerr << "solverlab: warning: gnuplot not found on PATH: data and gnuplot "
+                         "scripts are written, figures are not (install gnuplot-nox)\n";
+          warned_gnuplot = true;
+        } else {
+          std::cerr << "solverlab: warning: figure " << e->name << "/" << figure.name
+                    << " not drawn: " << r.error << "\n";
+        }
+      }
+      d.figures.push_back({figure, r});
+    }
+    drawn.push_back(std::move(d));
+  }
+
+  // index.html and report.md, the same content.
+  OutputFile html_file(out + "/index.html"), md_file(out + "/report.md");
+  std::ostream& html = html_file.stream();
+  std::ostream& md = md_file.stream();
+  const BuildInfo info = build_info(manifest.quick);
+  html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       << "<title>solverlab report</title><style>" << style << "</style></head><body>\n"
+       << "<h1>solverlab report</h1>\n<p>The particle-systems course's integrators, written by hand, "
+          "against Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.</p>\n"
+       << "<table class=\"info\">\n";
+  md << "# solverlab report\n\nThe particle-systems course's integrators, written by hand, against "
+        "Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.\n\n"
+        "| | |\n| --- | --- |\n";
+  for (const auto& [label, value] : info.items) {
+    html << "<tr><td>" << html_escape(label) << "</td><td>" << html_escape(value) << "</td></tr>\n";
+    md << "| " << label << " | " << md_cell(value) << " |\n";
+  }
+  html << "</table>\n<nav><a href=\"#summary\">Summary</a>";
+  for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
+  html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
+  md << "\n## Summary\n\n";
+  for (const auto& t : summary_tables(tables)) write_report_table(html, md, t);
+  for (const auto& d : drawn) {
+    const std::string& name = d.experiment->name;
+    html << "<h2 id=\"" << name << "\">" << html_escape(d.experiment->title) << "</h2>\n<p>"
+         << html_escape(d.experiment->summary) << "</p>\n";
+    md << "## " << d.experiment->title << "\n\n" << d.experiment->summary << "\n\n";
+    for (const auto& [f, r] : d.figures) {
+      const std::string base = name + "/" + f.name;
+      html << "<figure id=\"" << html_escape(f.name) << "\">";
+      if (r.ok)
+        html << "<a href=\"" << base << ".svg\"><img src=\"" << base << ".png\" alt=\""
+             << html_escape(f.title) << "\"></a>";
+      else
+        html << "<p class=\"missing\">Figure not drawn: " << html_escape(r.error) << "</p>";
+      html << "<figcaption><b>" << html_escape(f.title) << ".</b> " << html_escape(f.caption)
+           << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
+           << ".gp\">gnuplot script</a>)</figcaption></figure>\n";
+      if (r.ok)
+        md << "![" << f.title << "](" << base << ".png)\n\n";
+      else
+        md << "**Figure not drawn:** " << r.error << "\n\n";
+      md << "*" << f.title << ".* " << f.caption << " ([data](" << name << "/" << f.table
+         << ".csv), [gnuplot script](" << base << ".gp))\n\n";
+    }
+    for (const auto& t : d.tables) write_report_table(html, md, t);
+  }
+  html << "</body></html>\n";
+  html_file.commit();
+  md_file.commit();
+  return missing_figures ? exit_figures_missing : 0;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,25 @@
+// The report (`solverlab report --from DIR...`, and the last stage of `solverlab suite`):
+// reads the case files of one suite run (or of its shards), assembles each experiment's
+// tables into DIR/<experiment>/<table>.csv, draws every figure with gnuplot, and writes
+// DIR/index.html and DIR/report.md. It reads result files only; it never runs a solver.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace solverlab {
+
+struct ReportOptions {
+  std::vector<std::string> from;  // suite output folders (one, or the shards of one suite)
+  std::string out;                // where the report goes; default: the first `from`
+};
+
+// Exit code when some figure could not be drawn (gnuplot missing or failing): the data,
+// scripts and report are still written.
+inline constexpr int exit_figures_missing = 4;
+
+// Returns 0, or exit_figures_missing. Throws UsageError for folders that are not suite
+// output, do not belong together, or hold truncated or malformed files.
+int build_report(const ReportOptions& options);
+
+}  // namespace solverlab
