@@ -1,5 +1,6 @@
 file(GLOB SOLVERLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES})
+# allocation_counter.cpp replaces global operator new/delete for the whole binary.
+add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cpp)
 target_link_libraries(solverlab_tests PRIVATE solverlab_core solverlab_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>")
 add_dependencies(solverlab_tests solverlab)
