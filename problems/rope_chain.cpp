@@ -5,7 +5,7 @@
 // and dashpot c = n C (springs and dashpots in series). For the spring from p_i to p_j
 // with D = q_j - q_i, d = |D|, u = D/d and stretch rate d' = u . (v_j - v_i):
 //   force on p_j = -(k (d - l0) + c d') u = -(force on p_i);  plus gravity -m g y_hat.
-// With pin_both_ends, pn is pinned at (0.8 L, 0) (its velocity stays 0, a = 0).
+// With pin_both_ends, pn is pinned at (0.8 L, 0): f gives it q' = 0 and a = 0.
 // State s = [q; v], q = [x1, y1, ..., xn, yn], v = [vx1, vy1, ...]; dim 4n.
 // Start: at rest, straight along +x, p_i at (i l0, 0) (pinned: evenly spaced to 0.8 L, so
 // the springs start compressed to 0.8 l0 and the slack rope sags).
@@ -81,6 +81,7 @@ class RopeChain final : public Problem {
     const Eigen::Index p = 2 * n_;
     sdot.head(p) = s.tail(p);
     acceleration(t, s.head(p), s.tail(p), sdot.tail(p));
+    if (pinned_) sdot[p - 2] = sdot[p - 1] = 0;  // held in place whatever its velocity says
   }
 
   bool has_energy() const override { return true; }
@@ -111,7 +112,7 @@ class RopeChain final : public Problem {
     const int p = 2 * n_;
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(size_t(p) + size_t(n_) * (c_ > 0 ? 32 : 16));
-    for (int i = 0; i < p; ++i) t.emplace_back(i, p + i, 1.0);
+    for (int i = 0; i < (pinned_ ? p - 2 : p); ++i) t.emplace_back(i, p + i, 1.0);
     auto add_block = [&](int row_particle, int col_particle, int offset, const double (&B)[2][2],
                          double sign) {
       if (pinned_ && row_particle == n_ - 1) return;  // the pinned end does not accelerate
