@@ -76,6 +76,7 @@ Convergence converge(const ConvergenceRequest& rq) {
     const RunResult r = simulate(*problem, *solver, RunOptions{dt, rq.t_end});
     c.errors.push_back(r.failed ? NAN : (r.final_state - truth.state).lpNorm<Eigen::Infinity>());
     c.failures.push_back(r.failed ? r.failure : "");
+    c.f_evals.push_back(r.f_evals);
   }
   // Round-off: from coarse to fine, the first refinement that reduces a small error
   // less than half as fast as the declared order predicts.

@@ -26,6 +26,7 @@ struct Convergence {
   int declared_order = 0;
   std::vector<double> dts, errors;  // dts decreasing; error NaN where the run failed
   std::vector<std::string> failures;
+  std::vector<long> f_evals;        // per dt, counted by the harness
   std::optional<double> order;      // null with fewer than 2 points in the window
   std::optional<double> window_dt_max, window_dt_min;
   std::optional<double> roundoff_floor;  // the error where round-off takes over

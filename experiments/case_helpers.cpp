@@ -1,0 +1,56 @@
+#include "experiments/case_helpers.h"
+
+#include "problems/parameters.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+std::vector<std::string> solvers_for(const Problem& problem, SolverKind kind) {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry()) {
+    auto solver = make_solver(e.name);
+    if (kind == SolverKind::fixed_step && solver->is_adaptive()) continue;
+    if (kind == SolverKind::adaptive && !solver->is_adaptive()) continue;
+    try {
+      check_fits(*solver, problem);
+    } catch (const UsageError&) {
+      continue;
+    }
+    names.push_back(e.name);
+  }
+  return names;
+}
+
+std::string solver_family(const std::string& spec) {
+  return find_solver(spec.substr(0, spec.find(':'))).family;
+}
+
+std::string Scene::label() const {
+  std::string s = problem;
+  for (const auto& kv : settings) s += " " + kv;
+  return s;
+}
+
+std::string Scene::id() const {
+  std::string s = label();
+  for (char& c : s)
+    if (c == ' ') c = '_';
+  return s;
+}
+
+std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
+                           const std::string& y, const std::string& style,
+                           const std::vector<std::string>& titles) {
+  const auto values = distinct(table, column);
+  const int c = table.column(column) + 1;  // gnuplot columns count from 1
+  std::string plot;
+  for (size_t i = 0; i < values.size(); ++i) {
+    const std::string title = i < titles.size() ? titles[i] : values[i];
+    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + x + ":(strcol(" +
+            std::to_string(c) + ") eq " + gnuplot_quote(values[i]) + " ? " + y + " : NaN) with " +
+            style + " lw 2 title " + gnuplot_quote(title);
+  }
+  return plot.empty() ? "plot NaN notitle" : plot;
+}
+
+}  // namespace solverlab

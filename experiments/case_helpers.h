@@ -1,0 +1,34 @@
+// Small pieces the experiments share: which solvers fit a problem, the scenes the
+// experiments sweep, and figure-script fragments.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+#include "problems/problem.h"
+
+namespace solverlab {
+
+enum class SolverKind { fixed_step, adaptive, any };
+
+// Names of the registered solvers of that kind that can run on the problem (in registry
+// order), with their default options.
+std::vector<std::string> solvers_for(const Problem& problem, SolverKind kind);
+std::string solver_family(const std::string& spec);  // "hand-written", "odeint", "gsl"
+
+// A problem with settings, as the experiments name it: "kepler" or "rope-chain n=10".
+struct Scene {
+  std::string problem;
+  std::vector<std::string> settings;
+  std::string label() const;  // problem and settings, for titles and ids
+  std::string id() const;     // label with spaces as '_'
+};
+
+// gnuplot: one curve per value of `column` in the table, `using` applied to the rows of
+// that value, e.g. plot_per_value(t, "solver", "3:5", "linespoints", titles).
+std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
+                           const std::string& y, const std::string& style,
+                           const std::vector<std::string>& titles = {});
+
+}  // namespace solverlab

@@ -1,0 +1,128 @@
+// convergence — global error at a fixed horizon T against dt, log-log, per problem,
+// for every fixed-step solver (hand-written and library), with the order fitted by
+// least squares over the asymptotic window (experiments/convergence.h: errors above
+// 100x the reference error bar, below 1e-1, and above the round-off takeover).
+// Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
+// rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
+// chosen per scene so that the errors run from ~1e-1 to round-off.
+#include <cmath>
+
+#include "experiments/case_helpers.h"
+#include "experiments/convergence.h"
+#include "problems/registry.h"
+
+namespace solverlab {
+namespace {
+
+struct ConvergenceScene {
+  Scene scene;
+  double t_end, dt_min, dt_max;
+};
+
+std::vector<ConvergenceScene> scenes() {
+  return {{{"harmonic", {}}, 10, 1e-3, 0.2},
+          {{"kepler", {}}, 2 * M_PI, 2e-4, 0.05},
+          {{"spring-pendulum", {}}, 5, 2e-4, 0.02},
+          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3}};
+}
+
+const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
+                       "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth"};
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const auto& s : scenes()) {
+    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
+      Case c;
+      c.id = "convergence/" + s.scene.id() + "/" + solver;
+      c.table = "convergence-" + s.scene.problem;
+      c.header = header;
+      c.run = [s, solver, quick = config.quick] {
+        const int n = quick ? 5 : 10;
+        std::vector<double> dts;
+        for (int i = 0; i < n; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (n - 1)));
+        const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, s.t_end});
+        std::vector<CsvRow> rows;
+        for (size_t i = 0; i < c.dts.size(); ++i) {
+          const bool in_window = c.window_dt_max && c.dts[i] <= *c.window_dt_max &&
+                                 c.dts[i] >= *c.window_dt_min;
+          const bool roundoff = c.roundoff_dt && c.dts[i] < *c.roundoff_dt;
+          rows.push_back({s.scene.label(), solver, solver_family(solver),
+                          std::to_string(c.declared_order), csv_number(c.dts[i]),
+                          csv_number(c.errors[i]), std::to_string(c.f_evals[i]),
+                          c.order ? csv_number(*c.order) : missing_value, in_window ? "1" : "0",
+                          roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth});
+        }
+        return rows;
+      };
+      all.push_back(std::move(c));
+    }
+  }
+  return all;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& [name, table] : tables) {
+    // One figure for the course's hand-written solvers, one for the library references.
+    for (const std::string family : {"hand-written", "references"}) {
+      CsvTable part = table;
+      std::erase_if(part.rows, [&](const CsvRow& r) {
+        return (r[2] == "hand-written") != (family == "hand-written");
+      });
+      if (part.rows.empty()) continue;
+      std::vector<std::string> titles;
+      for (const auto& solver : distinct(part, "solver")) {
+        std::string order = "n/a";
+        for (const auto& r : part.rows)
+          if (r[1] == solver && r[7] != missing_value) order = r[7].substr(0, 4);
+        titles.push_back(solver + " (p = " + order + ")");
+      }
+      const std::string scene = part.rows[0][0];
+      const std::string floor = part.rows[0][10];
+      const bool exact = part.rows[0][11] == "exact";
+      Figure f;
+      f.name = name + "-" + family;
+      f.table = name;
+      f.title = "Convergence on " + scene + ": " + family + " solvers";
+      f.caption = "Global error at the horizon against the step size, log-log; the legend gives "
+                  "each solver's order fitted over its asymptotic window. Slopes are the orders: "
+                  "a solver whose line flattens at small dt has reached round-off (black rings), " +
+                  std::string(exact ? "measured against the exact solution."
+                                    : "measured against the odeint-rkf78/gsl-rk8pd reference, whose "
+                                      "error bar is the dashed floor.");
+      f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
+                 "set ylabel 'global error at T, max norm'\nset key outside right top box opaque "
+                 "font ',10' spacing 0.9\n" +
+                 plot_per_value(part, "solver", "5", "$6", "linespoints", titles) +
+                 ", \\\n     data using 5:($10 == 1 ? $6 : NaN) with points pt 6 ps 2 lc rgb 'black' "
+                 "title 'round-off regime'" +
+                 (exact ? std::string()
+                        : ", \\\n     " + floor + " with lines dt 2 lw 2 lc rgb '#555555' title "
+                          "'reference error bar'");
+      // Keep only this family's rows visible: the per-solver filter already does; the
+      // round-off ring uses every row of the table, so restrict it to this family.
+      const std::string family_test = family == "hand-written" ? "strcol(3) eq 'hand-written'"
+                                                               : "strcol(3) ne 'hand-written'";
+      const std::string ring = "data using 5:($10 == 1 ? $6 : NaN)";
+      f.script.replace(f.script.find(ring), ring.size(),
+                       "data using 5:($10 == 1 && " + family_test + " ? $6 : NaN)");
+      all.push_back(f);
+    }
+  }
+  return all;
+}
+
+}  // namespace
+
+Experiment convergence_experiment() {
+  return {"convergence", "Convergence: error against step size",
+          "Global error at a fixed horizon against dt for every fixed-step solver, with the order "
+          "fitted by least squares over the asymptotic window (errors above 100x the truth's error "
+          "bar and below 1e-1, above where round-off takes over). Horizons: harmonic T=10, kepler "
+          "e=0.6 one orbit, spring-pendulum T=5, rope-chain n=10 T=1.",
+          cases, figures};
+}
+
+}  // namespace solverlab
