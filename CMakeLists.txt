@@ -30,6 +30,10 @@ file(GLOB SOLVERLAB_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/experiments/*.cpp)
 list(FILTER SOLVERLAB_CORE_SOURCES EXCLUDE REGEX ".*/experiments/main\\.cpp$")
 add_library(solverlab_core STATIC ${SOLVERLAB_CORE_SOURCES})
+# Boost 1.74's uBLAS (rosenbrock4's state and Jacobian types) calls std::allocator::construct,
+# removed in C++20: that one file is compiled as C++17 (same libstdc++ ABI).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenbrock4.cpp
+  PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_include_directories(solverlab_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(solverlab_core
   PUBLIC Eigen3::Eigen Boost::headers GSL::gsl

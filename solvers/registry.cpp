@@ -71,6 +71,10 @@ void check_fits(const Solver& solver, const Problem& problem) {
     throw UsageError("solver " + solver.name() + " needs a mechanical problem (state [q; v] "
                      "with accelerations) but " + problem.name() +
                      " is not one; use a first-order solver such as rk4");
+  if (solver.needs_position_only_forces() && problem.forces_depend_on_velocity())
+    throw UsageError("solver " + solver.name() + " needs forces that depend on positions only "
+                     "but " + problem.name() + " has velocity-dependent forces; use "
+                     "velocity-verlet or rk4");
 }
 
 }  // namespace solverlab

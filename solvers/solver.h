@@ -30,6 +30,9 @@ class Solver {
   // f (or acceleration) evaluations per step once started; -1 when it varies (Newton).
   virtual int f_evals_per_step() const = 0;
   virtual bool needs_mechanical() const { return false; }
+  // Symplectic RKN steppers take forces of q alone: problems with velocity-dependent
+  // forces are refused by check_fits().
+  virtual bool needs_position_only_forces() const { return false; }
   // One-step methods map s1 to s2 alone: one step on dahlquist gives R(h lambda).
   virtual bool is_one_step() const { return true; }
   // Adaptive references (solvers/adaptive_solver.h) integrate intervals, not steps.
