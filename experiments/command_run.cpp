@@ -1,5 +1,9 @@
 // `solverlab run`: one solver on one problem, the trajectory as CSV with header
 // t,<state component names>[,energy], a row every N steps plus t=0 and the last step.
+// Adaptive references take --tol TOL (rtol = atol = TOL) in place of --dt; --dt then only
+// sets the output interval (rows at each multiple of it, by dense output or by stepping
+// to each output time; without it, a row per accepted step). The last row is the state at T.
+#include <cmath>
 #include <iostream>
 
 #include "experiments/arguments.h"
@@ -13,15 +17,30 @@ namespace solverlab {
 
 int command_run(const Args& args) {
   Arguments a(args, "run",
-              {"solver", "dt", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
+              {"solver", "dt", "tol", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
               {});
   a.expect_positionals(1);
   auto problem = make_problem(a.positional(0, "PROBLEM (see `solverlab list`)"), a.all("set"));
-  auto solver = make_solver(a.required("solver"));
+  const std::string spec = a.required("solver");
+  auto solver = make_solver(spec);
+  const bool adaptive = solver->is_adaptive();
+  if (auto tol = a.optional_number("tol")) {
+    if (!adaptive)
+      throw UsageError("run: --tol is for the adaptive references (odeint-dopri5, odeint-rkf78, "
+                       "gsl-rk8pd, ...); " + solver->name() + " is fixed-step: give --dt");
+    if (!(*tol > 0) || !std::isfinite(*tol))
+      throw UsageError("run: --tol must be a finite number > 0, got " + format_number(*tol));
+    const std::string t = format_number(*tol);
+    solver = make_solver(spec + (spec.find(':') == std::string::npos ? ":" : ",") + "rtol=" + t +
+                         ",atol=" + t);
+  }
   check_fits(*solver, *problem);
 
   RunOptions options;
-  options.dt = a.number("dt");
+  if (!adaptive && !a.has("dt"))
+    throw UsageError("run: " + solver->name() + " is fixed-step and needs --dt (the step); "
+                     "--tol is only for the adaptive references");
+  options.dt = a.has("dt") ? a.number("dt") : 0;
   options.t_end = a.number("t-end");
   options.max_steps = a.integer("max-steps", options.max_steps, 1);
   if (auto last = a.value("last-step")) {
@@ -29,7 +48,7 @@ int command_run(const Args& args) {
       throw UsageError("run: --last-step='" + *last + "' is not valid; valid: exact, shorten");
     options.shorten_last_step = *last == "shorten";
   }
-  const long n = step_count(options);
+  const long n = adaptive ? -1 : step_count(options);
   const long every = a.integer("every", 1, 1);
   const auto contacts_path = a.value("contacts");
   if (contacts_path && !problem->has_constraints())
@@ -52,14 +71,14 @@ int command_run(const Args& args) {
     if (problem->has_energy()) csv << "," << format_number(problem->energy(s));
     csv << "\n";
   };
-  long last_written = -1;
+  double last_written = -1;  // the time of the last row
   RunResult result = simulate(*problem, *solver, options, [&](long i, double t, const State& s) {
-    if (i % every == 0 || i == n) {
+    if (i % every == 0 || i == n || (adaptive && t >= options.t_end)) {
       write_row(t, s);
-      last_written = i;
+      last_written = t;
     }
   });
-  if (result.failed && last_written != result.steps) write_row(result.t_final, result.final_state);
+  if (result.failed && last_written != result.t_final) write_row(result.t_final, result.final_state);
   out.commit();
 
   if (contacts) {

@@ -42,6 +42,8 @@ class OdeintDopri5 final : public SteppedAdaptive {
       x_old_.swap(x_new_);
       d_old_.swap(d_new_);
       t_old_ = t_new_;
+      x_new_.resize(x_old_.size());  // odeint does not size the output state
+      d_new_.resize(x_old_.size());
       double tt = t_old_;
       for (int fails = 0;; ++rejected) {
         if (!(dt_ > 1e-14 * std::max(1.0, std::abs(tt))) || fails >= 500) {

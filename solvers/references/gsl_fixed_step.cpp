@@ -1,0 +1,90 @@
+// gsl-rk4, gsl-rk2imp, gsl-rk4imp -- GSL odeiv2 steppers as fixed-step solvers, one
+// gsl_odeiv2_step_apply(s, t, h, y, yerr, NULL, NULL, sys) per step (GSL manual,
+// "Stepping Functions"); never gsl_odeiv2_driver_apply_fixed_step, which fails with
+// GSL_FAILURE when the local error estimate exceeds the driver's tolerance
+// (REFERENCES.md). All three use step doubling: a step of h returns two half steps.
+//   gsl-rk4    classical RK4 at h/2, twice, plus a full step for the error estimate:
+//              order 4, 11 f-evaluations per step with dydt_in = dydt_out = NULL
+//              (1 + 3 full step, 3 + 1 + 3 half steps); never pair it with rk4 at h.
+//   gsl-rk2imp implicit midpoint (Gauss 1-stage) at h/2, twice: order 2, symplectic.
+//   gsl-rk4imp Gauss-Legendre 2-stage at h/2, twice: order 4, symplectic.
+// The *imp steppers solve their stages by modified Newton with the Jacobian callback
+// (System::jacobian) and take the Newton tolerance from a driver's control
+// (REFERENCES.md), here gsl_odeiv2_driver_alloc_y_new(..., newton_tol, newton_tol):
+// f-evaluations per step vary (-1). A failed step_apply becomes the step's failure
+// with the code's name; GSL's error handler is off (GslSystem).
+#include <optional>
+
+#include "solvers/references/gsl_adapter.h"
+#include "solvers/solver.h"
+
+namespace solverlab {
+namespace {
+
+class GslFixed final : public Solver {
+ public:
+  GslFixed(const gsl_odeiv2_step_type* type, int order, int f_evals, double newton_tol)
+      : type_(type), order_(order), f_evals_(f_evals), newton_tol_(newton_tol) {}
+  int order() const override { return order_; }
+  int f_evals_per_step() const override { return f_evals_; }
+  void reset(System& sys, double, const State&, double h) override {
+    if (!gsys_ || dim_ != sys.dim()) {
+      driver_.reset();
+      gsys_.emplace(sys, false);
+      dim_ = sys.dim();
+      driver_.reset(gsl_odeiv2_driver_alloc_y_new(gsys_->get(), type_, h > 0 ? h : 1e-3,
+                                                  newton_tol_, newton_tol_));
+      yerr_.resize(dim_);
+    }
+    gsys_->bind(sys);
+    gsl_odeiv2_step_reset(driver_->s);
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    gsys_->bind(sys);
+    s2 = s1;
+    const int status = gsl_odeiv2_step_apply(driver_->s, t, h, s2.data(), yerr_.data(), nullptr,
+                                             nullptr, gsys_->get());
+    if (status != GSL_SUCCESS) return StepResult::fail(name() + ": " + gsl_reason(status));
+    return {};
+  }
+
+ private:
+  const gsl_odeiv2_step_type* type_;
+  int order_, f_evals_;
+  double newton_tol_;
+  int dim_ = -1;
+  std::optional<GslSystem> gsys_;
+  GslDriver driver_;
+  State yerr_;
+};
+
+Parameters newton_options() {
+  Parameters p;
+  p.real("newton_tol", 1e-12, 0, 1, "", "absolute and relative Newton tolerance of the stages")
+      .min_open = true;
+  return p;
+}
+
+}  // namespace
+
+SolverEntry gsl_rk4_solver() {
+  return {"gsl-rk4", "GSL rk4 (step doubling: RK4 at h/2 twice, 11 f per step)", "gsl",
+          [] { return Parameters{}; },
+          [](const Parameters&) { return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4, 4, 11, 1e-12); }};
+}
+
+SolverEntry gsl_rk2imp_solver() {
+  return {"gsl-rk2imp", "GSL rk2imp, implicit midpoint (step doubling)", "gsl", newton_options,
+          [](const Parameters& p) {
+            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk2imp, 2, -1, p.get("newton_tol"));
+          }};
+}
+
+SolverEntry gsl_rk4imp_solver() {
+  return {"gsl-rk4imp", "GSL rk4imp, Gauss-Legendre 2-stage (step doubling)", "gsl",
+          newton_options, [](const Parameters& p) {
+            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4imp, 4, -1, p.get("newton_tol"));
+          }};
+}
+
+}  // namespace solverlab
