@@ -5,7 +5,8 @@
 // (REFERENCES.md). All three use step doubling: a step of h returns two half steps.
 //   gsl-rk4    classical RK4 at h/2, twice, plus a full step for the error estimate:
 //              order 4, 11 f-evaluations per step with dydt_in = dydt_out = NULL
-//              (1 + 3 full step, 3 + 1 + 3 half steps); never pair it with rk4 at h.
+//              (1 + 3 full step, 3 + 1 + 3 half steps); 12 through the driver, which
+//              evaluates dydt_in before each step. Never pair it with rk4 at the same h.
 //   gsl-rk2imp implicit midpoint (Gauss 1-stage) at h/2, twice: order 2, symplectic.
 //   gsl-rk4imp Gauss-Legendre 2-stage at h/2, twice: order 4, symplectic.
 // The *imp steppers solve their stages by modified Newton with the Jacobian callback
