@@ -25,7 +25,12 @@ struct Scene {
   std::string id() const;     // label with spaces as '_'
 };
 
-// gnuplot: one curve per value of `column` in the table, `using` applied to the rows of
+// gnuplot line style of a solver, the same in every figure: a colour and point type from
+// its place in the registry; library references dashed, hand-written solvers solid.
+std::string solver_style(const std::string& spec);
+
+// gnuplot: one curve per value of `column` in the table (styled by solver_style when the
+// column is "solver"), `using` applied to the rows of
 // that value, e.g. plot_per_value(t, "solver", "3:5", "linespoints", titles).
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,

@@ -16,6 +16,8 @@ int command_run(const Args& args);
 int command_score(const Args& args);
 int command_converge(const Args& args);
 int command_stability(const Args& args);
+int command_suite(const Args& args);
+int command_report(const Args& args);
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).
 inline constexpr int exit_numerical_failure = 3;

@@ -66,7 +66,7 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& [name, table] : tables) {
     // One figure for the course's hand-written solvers, one for the library references.
-    for (const std::string family : {"hand-written", "references"}) {
+    for (const std::string family : {"hand-written", "library"}) {
       CsvTable part = table;
       std::erase_if(part.rows, [&](const CsvRow& r) {
         return (r[2] == "hand-written") != (family == "hand-written");
@@ -85,7 +85,7 @@ std::vector<Figure> figures(const Tables& tables) {
       Figure f;
       f.name = name + "-" + family;
       f.table = name;
-      f.title = "Convergence on " + scene + ": " + family + " solvers";
+      f.title = "Convergence on " + scene + (family == "hand-written" ? ": the course's hand-written solvers" : ": Boost.Odeint and GSL fixed-step references");
       f.caption = "Global error at the horizon against the step size, log-log; the legend gives "
                   "each solver's order fitted over its asymptotic window. Slopes are the orders: "
                   "a solver whose line flattens at small dt has reached round-off (black rings), " +

@@ -1,6 +1,8 @@
 // solverlab: compare time integrators on the particle-systems course's scenes.
 // Exit codes: 0 success; 2 bad input (one line on stderr, before any work starts);
-// 3 a run stopped early on a numerical failure (its result is still written).
+// 3 a run stopped early on a numerical failure (its result is still written);
+// 4 the suite or report finished but some figures could not be drawn (gnuplot missing or
+// failing): data, scripts and report are written.
 #include <gsl/gsl_errno.h>
 
 #include <iostream>
@@ -32,6 +34,11 @@ const Command commands[] = {
      "    [--format text|json]    global error against dt and the fitted order"},
     {"stability", solverlab::command_stability,
      "stability PROBLEM --solver SPEC --t-end T [--format text|json]   largest stable dt"},
+    {"suite", solverlab::command_suite,
+     "suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]\n"
+     "    every experiment, its data, figures and report"},
+    {"report", solverlab::command_report,
+     "report --from DIR [DIR...] [--out DIR]   the report again from a suite's CSVs (merges shards)"},
 };
 
 void usage(std::ostream& out) {
