@@ -87,7 +87,7 @@ TEST_P(AdaptiveReference, MeetsToleranceOnHarmonic) {
 // Kepler (e = 0.6, from pericentre, exact solution) once it is registered.
 TEST_P(AdaptiveReference, MeetsToleranceOnKepler) {
   if (!testing::has_problem("kepler")) GTEST_SKIP() << "kepler is not registered yet";
-  auto problem = make_problem("kepler", {"e=0.6"});
+  auto problem = make_problem("kepler", {"eccentricity=0.6"});
   // The period from the initial state: mu = |a| r^2, a_axis = -mu / (2E).
   System sys(*problem);
   const State s0 = problem->initial_state();
@@ -97,10 +97,18 @@ TEST_P(AdaptiveReference, MeetsToleranceOnKepler) {
   const double r = s0.head(n).norm(), mu = a.norm() * r * r;
   const double axis = -mu / (2 * (0.5 * s0.tail(n).squaredNorm() - mu / r));
   const double period = 2 * std::numbers::pi * std::sqrt(axis * axis * axis / mu);
-  const double tol = 1e-8, orbits = 10;
+  // The bound "final error <= 10 x tol x orbits" does not hold on kepler: a local
+  // (per-step) tolerance lets the energy, hence the orbital phase, drift, so the position
+  // error grows secularly. Measured at tol = 1e-8 over 10 orbits (error / (tol x orbits)):
+  // gsl-rk8pd 72, odeint-dopri5 474, odeint-bulirsch-stoer 1222, odeint-rkf78 1480,
+  // gsl-rkf45 6700, gsl-msadams 9800, gsl-msbdf 59000. What a tolerance does promise is
+  // proportionality: 100 x tighter must give at least 10 x smaller error.
+  const double orbits = 10;
   const double error = final_error(*problem, GetParam() + ":rtol=1e-8,atol=1e-8", 0,
                                    orbits * period);
-  EXPECT_LE(error, allowance(GetParam()) * tol * orbits) << GetParam();
+  EXPECT_LE(final_error(*problem, GetParam() + ":rtol=1e-10,atol=1e-10", 0, orbits * period),
+            error / 10)
+      << GetParam();
   if (GetParam() == "odeint-rkf78" || GetParam() == "gsl-rk8pd") {
     EXPECT_LE(final_error(*problem, GetParam() + ":rtol=1e-13,atol=1e-13", 0, orbits * period),
               1e-10)
@@ -137,7 +145,7 @@ TEST(SameMethod, VelocityVerletAndOdeintOnHarmonic) {
 }
 TEST(SameMethod, OnKepler) {
   if (!testing::has_problem("kepler")) GTEST_SKIP() << "kepler is not registered yet";
-  auto kepler = make_problem("kepler", {"e=0.6"});
+  auto kepler = make_problem("kepler", {"eccentricity=0.6"});
   expect_same_trajectory(*kepler, "rk4", "odeint-rk4", 0.001, 10);
   expect_same_trajectory(*kepler, "velocity-verlet", "odeint-velocity-verlet", 0.001, 10);
 }
