@@ -110,3 +110,15 @@ long Arguments::integer(const std::string& name, long fallback, long min) const 
 }
 
 }  // namespace solverlab
+
+namespace solverlab {
+
+std::string Arguments::choice(const std::string& name, const std::vector<std::string>& valid) const {
+  const std::string v = value(name).value_or(valid.front());
+  if (std::find(valid.begin(), valid.end(), v) != valid.end()) return v;
+  std::string list;
+  for (const auto& s : valid) list += (list.empty() ? "" : ", ") + s;
+  throw UsageError(command_ + ": --" + name + "='" + v + "' is not valid; valid: " + list);
+}
+
+}  // namespace solverlab

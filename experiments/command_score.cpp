@@ -14,9 +14,7 @@ int command_score(const Args& args) {
   Arguments a(args, "score",
               {"solver", "dt", "tol", "t-end", "set", "repeat", "format", "max-steps"}, {});
   a.expect_positionals(1);
-  const std::string format = a.value("format").value_or("json");
-  if (format != "json" && format != "csv")
-    throw UsageError("score: --format='" + format + "' is not valid; valid: json, csv");
+  const std::string format = a.choice("format", {"json", "csv"});
   if (a.all("solver").empty()) throw UsageError("score: --solver is required");
   if (!a.has("dt") && !a.has("tol")) throw UsageError("score: give --dt H or --tol TOL");
 

@@ -20,12 +20,7 @@ const std::vector<Experiment>& experiment_registry() {
 }
 
 const Experiment& find_experiment(const std::string& name) {
-  std::string valid;
-  for (const auto& e : experiment_registry()) {
-    if (e.name == name) return e;
-    valid += (valid.empty() ? "" : ", ") + e.name;
-  }
-  throw UsageError("unknown experiment '" + name + "'; valid: " + valid);
+  return find_by_name(experiment_registry(), name, "experiment");
 }
 
 std::string gnuplot_quote(const std::string& s) {

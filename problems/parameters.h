@@ -60,4 +60,17 @@ class Parameters {
 // Shortest text that reads back to the same double (round-trip exact).
 std::string format_number(double x);
 
+// The entry named `name` in a registry (problems, solvers, experiments: anything with a
+// `name`); throws UsageError "unknown <what> 'name'; valid: a, b, c".
+template <class Entry>
+const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& name,
+                          const std::string& what) {
+  std::string valid;
+  for (const auto& e : entries) {
+    if (e.name == name) return e;
+    valid += (valid.empty() ? "" : ", ") + e.name;
+  }
+  throw UsageError("unknown " + what + " '" + name + "'; valid: " + valid);
+}
+
 }  // namespace solverlab

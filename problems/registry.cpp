@@ -16,12 +16,7 @@ const std::vector<ProblemEntry>& problem_registry() {
 }
 
 const ProblemEntry& find_problem(const std::string& name) {
-  std::string valid;
-  for (const auto& e : problem_registry()) {
-    if (e.name == name) return e;
-    valid += (valid.empty() ? "" : ", ") + e.name;
-  }
-  throw UsageError("unknown problem '" + name + "'; valid: " + valid);
+  return find_by_name(problem_registry(), name, "problem");
 }
 
 std::unique_ptr<Problem> make_problem(const std::string& name,

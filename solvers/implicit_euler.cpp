@@ -8,28 +8,10 @@
 #include "solvers/newton.h"
 
 namespace solverlab {
-namespace {
-
-class ImplicitEuler final : public Solver {
- public:
-  explicit ImplicitEuler(const Parameters& p)
-      : newton_(1.0, p.get("tol"), int(p.get_integer("max_iterations"))) {}
-  int order() const override { return 1; }
-  int f_evals_per_step() const override { return -1; }
-  void reset(System& sys, double, const State&, double) override { newton_.reset(sys); }
-  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
-    return newton_.solve(sys, t, s1, h, s2);
-  }
-
- private:
-  ThetaNewton newton_;
-};
-
-}  // namespace
 
 SolverEntry implicit_euler_solver() {
   return {"implicit-euler", "backward Euler, s2 = s1 + h f(s2), by Newton", "hand-written",
-          &newton_options, [](const Parameters& p) { return std::make_unique<ImplicitEuler>(p); }};
+          &newton_options, [](const Parameters& p) { return std::make_unique<ThetaMethod>(1.0, 1, p); }};
 }
 
 }  // namespace solverlab

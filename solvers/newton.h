@@ -38,4 +38,22 @@ class ThetaNewton {
 // The options both implicit solvers take.
 Parameters newton_options();
 
+// The one-stage implicit method s2 = s1 + h f(t + theta h, s1 + theta (s2 - s1)):
+// theta = 1 is implicit-euler, theta = 1/2 is implicit-midpoint (their files say more).
+class ThetaMethod final : public Solver {
+ public:
+  ThetaMethod(double theta, int order, const Parameters& p)
+      : order_(order), newton_(theta, p.get("tol"), int(p.get_integer("max_iterations"))) {}
+  int order() const override { return order_; }
+  int f_evals_per_step() const override { return -1; }
+  void reset(System& sys, double, const State&, double) override { newton_.reset(sys); }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    return newton_.solve(sys, t, s1, h, s2);
+  }
+
+ private:
+  int order_;
+  ThetaNewton newton_;
+};
+
 }  // namespace solverlab

@@ -18,12 +18,7 @@ const std::vector<SolverEntry>& solver_registry() {
 }
 
 const SolverEntry& find_solver(const std::string& name) {
-  std::string valid;
-  for (const auto& e : solver_registry()) {
-    if (e.name == name) return e;
-    valid += (valid.empty() ? "" : ", ") + e.name;
-  }
-  throw UsageError("unknown solver '" + name + "'; valid: " + valid);
+  return find_by_name(solver_registry(), name, "solver");
 }
 
 std::string Solver::spec() const {
