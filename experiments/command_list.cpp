@@ -15,7 +15,7 @@ int command_list(const Args& args) {
   a.expect_positionals(0);
   std::cout << "problems:\n";
   for (const auto& p : problem_registry())
-    std::cout << "  " << std::left << std::setw(18) << p.name << "  " << p.summary << "\n";
+    std::cout << "  " << std::left << std::setw(22) << p.name << "  " << p.summary << "\n";
   std::cout << "solvers (name, family, order, f-evaluations per step, options):\n";
   for (const auto& e : solver_registry()) {
     const Parameters defaults = e.options();
@@ -24,10 +24,14 @@ int command_list(const Args& args) {
     std::string options;
     for (const auto& o : defaults.all())
       options += (options.empty() ? "" : ",") + o.name + "=" + o.text();
-    std::cout << "  " << std::left << std::setw(18) << e.name << "  " << std::setw(12) << e.family
+    std::cout << "  " << std::left << std::setw(22) << e.name << "  " << std::setw(12) << e.family
               << "  order=" << solver->order()
-              << "  f/step=" << (evals < 0 ? std::string("newton") : std::to_string(evals))
+              << "  f/step="
+              << (solver->is_adaptive() ? std::string("adaptive")
+                  : evals < 0           ? std::string("newton")
+                                        : std::to_string(evals))
               << (solver->needs_mechanical() ? "  mechanical-only" : "")
+              << (solver->needs_position_only_forces() ? "  position-only-forces" : "")
               << (options.empty() ? "" : "  options:" + options) << "  " << e.summary << "\n";
   }
   return 0;

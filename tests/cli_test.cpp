@@ -103,9 +103,9 @@ TEST(CliRun, BlowUpIsARecordedResultNotACrash) {
 TEST(CliList, NamesEverySolverWithOrderAndCost) {
   const auto r = run_cli("list");
   ASSERT_EQ(r.exit_code, 0);
-  for (const char* line : {"euler               hand-written  order=1  f/step=1",
-                           "rk4                 hand-written  order=4  f/step=4",
-                           "backwind-euler      hand-written  order=2  f/step=2"})
+  for (const char* line : {"euler                   hand-written  order=1  f/step=1",
+                           "rk4                     hand-written  order=4  f/step=4",
+                           "backwind-euler          hand-written  order=2  f/step=2"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line;
 }
 
