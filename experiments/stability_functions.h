@@ -1,0 +1,65 @@
+// Stability functions R(z) = P(z)/Q(z) of the one-step solvers, written from each method's
+// update formula (the solver files' headers), and the curve |R(z)| = 1 computed from them
+// by the boundary-locus method: for each theta in [0, 2 pi) the points of the curve with
+// R(z) = e^(i theta) are the roots of P(z) - e^(i theta) Q(z). Used by the stability-regions
+// and backwind-iterations experiments as the analytic overlay on what they MEASURE from
+// the code (one_step_factor below), and tested against it both ways.
+#pragma once
+
+#include <complex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace solverlab {
+
+using Complex = std::complex<double>;
+
+// A real polynomial, coefficients from z^0 up.
+struct Polynomial {
+  std::vector<double> c;
+  Complex operator()(Complex z) const;
+};
+Polynomial operator+(const Polynomial& a, const Polynomial& b);
+Polynomial operator*(const Polynomial& a, const Polynomial& b);
+Polynomial operator*(double s, const Polynomial& a);
+Polynomial scaled_argument(const Polynomial& a, double s);  // p(s z)
+Polynomial taylor_exp(int degree);                          // 1 + z + ... + z^n/n!
+
+struct RationalFunction {
+  Polynomial p, q;
+  Complex operator()(Complex z) const { return p(z) / q(z); }
+};
+RationalFunction square(const RationalFunction& r);
+
+// R(z) of a solver spec ("rk4", "backwind-euler:iterations=3", ...), when it is one of
+// the methods written in stability_functions.cpp; nullopt otherwise (a newly registered
+// solver still gets its measured map, without an analytic overlay).
+std::optional<RationalFunction> known_stability_function(const std::string& spec);
+
+// Points z with |R(z)| = 1: for `thetas` equally spaced theta, every finite root of
+// P - e^(i theta) Q, polished by Newton's method. Points outside the box are dropped.
+struct Box {
+  double re_min, re_max, im_min, im_max;
+  bool contains(Complex z) const {
+    return z.real() >= re_min && z.real() <= re_max && z.imag() >= im_min && z.imag() <= im_max;
+  }
+};
+std::vector<Complex> unit_modulus_curve(const RationalFunction& r, int thetas, const Box& box);
+
+// R(z) measured from the code: one step of the solver on dahlquist (lambda = z, y0 = 1)
+// with h = 1 gives y1 = R(z). nullopt when the step fails (a Newton solve near a pole) or
+// is not finite.
+std::optional<Complex> one_step_factor(const std::string& spec, Complex z);
+
+// The solvers whose one step on dahlquist is R(z): one-step, fixed-step, not mechanical.
+std::vector<std::string> one_step_solvers();
+
+// The largest r such that |R(s d)| <= 1 + 1e-12 at every s on a grid of spacing `resolution`
+// in (0, r] along the direction d (|d| = 1): the stability interval that starts at the
+// origin, refined by bisection to 1e-6 between the last stable and the first unstable grid
+// point. 0 when the first grid point is already unstable; r_max when nothing up to r_max is.
+double stability_extent(const std::string& spec, Complex direction, double r_max,
+                        double resolution = 0.01);
+
+}  // namespace solverlab

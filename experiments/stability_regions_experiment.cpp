@@ -1,0 +1,147 @@
+// stability-regions — the region |R(z)| <= 1 of every one-step solver (one-step, fixed-step,
+// not mechanical; hand-written and library), MEASURED from the code: one step of the solver
+// on dahlquist with lambda = z, h = 1, y0 = 1 returns R(z) (experiments/stability_functions.h).
+// Grid: Re z in [-6, 2] x Im z in [-4, 4], 161 x 161 points (81 x 81 with --quick). A point is
+// stable when |R| <= 1 + 1e-12; a failed step (a Newton solve at a pole) counts as unstable.
+// Overlay: the analytic curve |R(z)| = 1 by the boundary-locus method (roots of
+// P(z) - e^(i theta) Q(z), 720 values of theta) for the solvers whose R = P/Q is known
+// (stability_functions.cpp cites each formula's solver file). Where the map's colour break
+// and the black curve part, the code is not the method its header describes.
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/case_helpers.h"
+#include "experiments/stability_functions.h"
+
+namespace solverlab {
+namespace {
+
+const Box box{-6, 2, -4, 4};
+constexpr int boundary_thetas = 720;
+constexpr double clip = 2;  // log10 |R| shown in [-2, 2]
+
+const CsvRow grid_header = {"re", "im", "abs_R", "log10_abs_R_clipped", "stable"};
+const CsvRow boundary_header = {"solver", "re", "im"};
+
+std::string grid_table(const std::string& solver) { return "stability-regions-" + solver; }
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  const int n = config.quick ? 81 : 161;
+  for (const auto& solver : one_step_solvers()) {
+    Case c;
+    c.id = "stability-regions/" + solver;
+    c.table = grid_table(solver);
+    c.header = grid_header;
+    c.run = [solver, n] {
+      std::vector<CsvRow> rows;
+      // Scan order (re fastest, then im) is what gnuplot's `with image` reads as a grid.
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          const Complex z(box.re_min + (box.re_max - box.re_min) * i / (n - 1),
+                          box.im_min + (box.im_max - box.im_min) * j / (n - 1));
+          const auto r = one_step_factor(solver, z);
+          const double a = r ? std::abs(*r) : INFINITY;
+          const double shown = std::isfinite(a) ? std::clamp(std::log10(a), -clip, clip) : clip;
+          rows.push_back({csv_number(z.real()), csv_number(z.imag()), csv_number(a),
+                          csv_number(shown), a <= 1 + 1e-12 ? "1" : "0"});
+        }
+      }
+      return rows;
+    };
+    all.push_back(std::move(c));
+  }
+  Case b;
+  b.id = "stability-regions/analytic-boundary";
+  b.table = "stability-regions-boundary";
+  b.header = boundary_header;
+  b.run = [] {
+    std::vector<CsvRow> rows;
+    for (const auto& solver : one_step_solvers()) {
+      const auto r = known_stability_function(solver);
+      if (!r) continue;
+      for (Complex z : unit_modulus_curve(*r, boundary_thetas, box))
+        rows.push_back({solver, csv_number(z.real()), csv_number(z.imag())});
+    }
+    return rows;
+  };
+  all.push_back(std::move(b));
+  return all;
+}
+
+// One panel: the measured map of log10 |R| and, when known, the analytic |R| = 1 curve.
+std::string panel(const std::string& solver, bool known, bool colorbox) {
+  return "set title " + gnuplot_quote(solver) + " font ',12' offset 0,-0.6\n" +
+         (colorbox ? "set colorbox user origin screen 0.9, screen 0.2 size screen 0.022, screen 0.6\n"
+                   : "unset colorbox\n") +
+         "plot " +
+         gnuplot_quote(grid_table(solver) + ".csv") + " using 1:2:4 with image notitle" +
+         (known ? ", \\\n     'stability-regions-boundary.csv' using 2:(strcol(1) eq " +
+                      gnuplot_quote(solver) + " ? $3 : NaN) with points pt 7 ps 0.25 lc rgb "
+                      "'black' notitle"
+                : std::string()) +
+         "\n";
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<std::string> known;
+  if (auto it = tables.find("stability-regions-boundary"); it != tables.end())
+    known = distinct(it->second, "solver");
+  // Panels of up to six solvers per figure, hand-written first, in registry order.
+  std::vector<std::vector<std::string>> groups;
+  std::string last_family;
+  for (const auto& solver : one_step_solvers()) {
+    if (!tables.count(grid_table(solver))) continue;
+    const std::string family = solver_family(solver) == "hand-written" ? "hand-written" : "library";
+    if (groups.empty() || family != last_family || groups.back().size() == 6) groups.push_back({});
+    groups.back().push_back(solver);
+    last_family = family;
+  }
+  std::vector<Figure> all;
+  for (size_t g = 0; g < groups.size(); ++g) {
+    const auto& group = groups[g];
+    const int columns = group.size() <= 2 ? int(group.size()) : 3;
+    const int rows = int((group.size() + columns - 1) / columns);
+    Figure f;
+    f.name = "stability-regions-" + std::to_string(g + 1);
+    f.table = grid_table(group[0]);
+    std::string names;
+    for (const auto& s : group) names += (names.empty() ? "" : ", ") + s;
+    f.title = "Stability regions |R(z)| <= 1 measured from one step: " + names;
+    f.caption = "Colour: log10 |R(z)| of one step of the code on y' = z y (h = 1), clipped to "
+                "[-2, 2]; blue is stable (|R| < 1), red unstable, the colour break is |R| = 1. "
+                "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus). "
+                "They coincide for every solver with a known formula; GSL's steppers show the "
+                "regions of two half steps (twice as large).";
+    f.script =
+        "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
+        " margins 0.05, 0.86, 0.08, 0.9 spacing 0.07, 0.12 title " + gnuplot_quote(f.title) +
+        " font ',13'\nunset title\nunset key\n"
+        "set size ratio -1\nset xrange [" + std::to_string(box.re_min) + ":" +
+        std::to_string(box.re_max) + "]\nset yrange [" + std::to_string(box.im_min) + ":" +
+        std::to_string(box.im_max) + "]\nset xtics 2\nset ytics 2\nset xlabel 'Re z' offset 0,0.5\n"
+        "set ylabel 'Im z' offset 1,0\nset cbrange [-2:2]\nset cbtics ('0.01' -2, '0.1' -1, '1' 0, "
+        "'10' 1, '100' 2)\nset cblabel '|R(z)|'\n"
+        "set palette defined (-2 '#08306b', -1 '#4292c6', -0.001 '#c6dbef', 0.001 '#fcbba1', "
+        "1 '#ef3b2c', 2 '#67000d')\n";
+    for (size_t i = 0; i < group.size(); ++i) {
+      const bool is_known = std::find(known.begin(), known.end(), group[i]) != known.end();
+      f.script += panel(group[i], is_known, i + 1 == group.size());
+    }
+    f.script += "unset multiplot";
+    all.push_back(f);
+  }
+  return all;
+}
+
+}  // namespace
+
+Experiment stability_regions_experiment() {
+  return {"stability-regions", "Stability regions measured from the code",
+          "For each one-step solver, |R(z)| on a grid over Re z in [-6, 2], Im z in [-4, 4] "
+          "(161 x 161), measured by one step of the code on y' = z y with h = 1, with the "
+          "analytic curve |R| = 1 (boundary locus of the method's known R = P/Q) overlaid.",
+          cases, figures};
+}
+
+}  // namespace solverlab

@@ -1,0 +1,106 @@
+// The stability and backwind-iterations experiments' cases against theory: that each case
+// runs the scene it names and its rows say what the textbook says of that scene.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+
+#include "tests/suite_case.h"
+
+namespace solverlab {
+namespace {
+
+using testing::run_case;
+
+// stability rows: scene, solver, family, T, omega_max, max_stable_dt, omega_max_dt,
+// max_stable_dt_4T, horizon_dependent, limit_above_search, dt_max_searched.
+TEST(StabilityExperiment, DahlquistAxesGiveTheTextbookIntervals) {
+  const std::string real = "stability/dahlquist_lambda_re=-1_lambda_im=0/";
+  const std::string imaginary = "stability/dahlquist_lambda_re=0_lambda_im=1/";
+  // |R(-x)| = 1 at x = 2.7853 for rk4. Over T = 500 the 1e6 growth criterion lets
+  // |R| reach 1 + 14.5 h / T ~ 1 + 0.08: with d|R|/dx ~ 1.9 there, x may exceed 2.7853 by
+  // up to ~0.05 (and the bisection adds 0.5 %).
+  const auto rk4 = run_case("stability", real + "rk4");
+  ASSERT_EQ(rk4.size(), 1u);
+  EXPECT_GT(std::stod(rk4[0][6]), 2.7853 * 0.995);
+  EXPECT_LT(std::stod(rk4[0][6]), 2.7853 + 0.08);
+  EXPECT_EQ(rk4[0][8], "0");
+  const auto rk4_im = run_case("stability", imaginary + "rk4");
+  EXPECT_NEAR(std::stod(rk4_im[0][6]), 2 * std::sqrt(2.0), 0.05);
+  // Euler on the imaginary axis: |R(iy)|^2 = 1 + y^2 for every y, no interval.
+  EXPECT_EQ(run_case("stability", imaginary + "euler")[0][8], "1");
+  EXPECT_EQ(run_case("stability", real + "implicit-euler")[0][9], "1");
+}
+
+TEST(StabilityExperiment, HarmonicLimitIsOmegaDtTwoForVelocityVerlet) {
+  const auto rows = run_case("stability", "stability/harmonic/velocity-verlet");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_NEAR(std::stod(rows[0][6]), 2.0, 0.02);
+}
+
+// Rope-chain: the scene's omega_max is the chain's 2 sqrt(k/m) sin((2n-1) pi / (2(2n+1)))
+// with k = n K, m = M/n, and rk4's limit is omega_max dt ~ 2.8 (the linearised chain).
+TEST(StabilityExperiment, RopeChainLimitScalesWithTheHighestFrequency) {
+  const int n = 16;
+  const double K = 1e4;
+  const auto rows = run_case("stability", "stability/rope-chain_masses=16_stiffness=1e4/rk4");
+  ASSERT_EQ(rows.size(), 1u);
+  const double omega = 2 * std::sqrt(n * K * n) * std::sin((2 * n - 1) * M_PI / (2.0 * (2 * n + 1)));
+  EXPECT_NEAR(std::stod(rows[0][4]), omega, 1e-9 * omega);
+  EXPECT_NEAR(std::stod(rows[0][6]), 2 * std::sqrt(2.0), 0.4);
+}
+
+// backwind-iterations error rows: scene, solver, iterations, dt, error, f_evals, order.
+// On x'' = -x (x0 = 1, v0 = 0, A = [0 1; -1 0]) a linear one-step method is s_N = M^N s0:
+// k = 1 is Heun, M = I + hA + (hA)^2/2; k = 20 is implicit Euler, M = (I - hA)^-1, up to
+// ((1 + z)/2)^21 ~ 1e-6 relative.
+double linear_error(const Eigen::Matrix2d& M, double h, double T) {
+  const int N = int(std::lround(T / h));
+  Eigen::Vector2d s(1, 0);
+  for (int i = 0; i < N; ++i) s = M * s;
+  return (s - Eigen::Vector2d(std::cos(T), -std::sin(T))).lpNorm<Eigen::Infinity>();
+}
+
+TEST(BackwindIterations, HarmonicErrorsAreHeunAtOneAndImplicitEulerAtTwenty) {
+  const auto rows = run_case("backwind-iterations", "backwind-iterations/harmonic/backwind-euler");
+  Eigen::Matrix2d A;
+  A << 0, 1, -1, 0;
+  const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+  int checked = 0;
+  for (double nominal : {0.1, 0.03, 0.01}) {
+    std::map<std::string, double> error;  // by k
+    double dt = 0;  // as converge() rounded it to a whole number of steps of T = 10
+    for (const auto& r : rows)
+      if (std::abs(std::stod(r[3]) / nominal - 1) < 0.01) error[r[2]] = std::stod(r[4]), dt = std::stod(r[3]);
+    ASSERT_TRUE(error.count("0") && error.count("1") && error.count("2") && error.count("20"));
+    const double e0 = error["0"], e1 = error["1"], e2 = error["2"], e20 = error["20"];
+    const Eigen::Matrix2d heun = I + dt * A + dt * dt * A * A / 2;
+    const Eigen::Matrix2d implicit = (I - dt * A).inverse();
+    EXPECT_NEAR(e1, linear_error(heun, dt, 10), 1e-9 * linear_error(heun, dt, 10) + 1e-13) << dt;
+    EXPECT_NEAR(e20, linear_error(implicit, dt, 10), 1e-3 * linear_error(implicit, dt, 10)) << dt;
+    // The course's claim: the first iteration is best, more iterations make it worse.
+    EXPECT_LT(e1, e0) << dt;
+    EXPECT_LT(e1, e2) << dt;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
+// extent rows: solver, iterations, real, imaginary, contraction limits. k = 0 is Euler
+// (real 2, imaginary 0); no k exceeds the contraction limit (3, sqrt 3), which large k
+// approach (R_k -> 1/(1 - z), stable there, as long as the iteration converges).
+TEST(BackwindIterations, ExtentsStayInsideTheContractionLimit) {
+  const auto rows = run_case("backwind-iterations", "backwind-iterations/extent/backwind-euler");
+  ASSERT_EQ(rows.size(), 21u);
+  EXPECT_NEAR(std::stod(rows[0][2]), 2.0, 1e-5);
+  EXPECT_EQ(std::stod(rows[0][3]), 0.0);
+  for (const auto& r : rows) {
+    EXPECT_LE(std::stod(r[2]), 3.0 + 1e-6) << "k=" << r[1];
+    EXPECT_LE(std::stod(r[3]), std::sqrt(3.0) + 1e-6) << "k=" << r[1];
+  }
+  EXPECT_GT(std::stod(rows[20][2]), 2.5);
+}
+
+}  // namespace
+}  // namespace solverlab
