@@ -13,6 +13,7 @@
 #include "problems/parameters.h"
 #include "reports/build_info.h"
 #include "reports/gnuplot.h"
+#include "reports/performance.h"
 #include "reports/summary.h"
 
 namespace solverlab {
@@ -188,6 +189,35 @@ int build_report(const ReportOptions& o) {
     }
     drawn.push_back(std::move(d));
   }
+
+  // --- performance hook (issue 7): when DIR/performance/benchmarks.csv (scripts/bench.sh's
+  // Google Benchmark CSV) exists, a Performance section with its tidy table and figures.
+  static const Experiment performance_section = [] {
+    Experiment e;
+    e.name = "performance";
+    e.title = "Performance: time per step against Boost.Odeint and GSL";
+    e.summary =
+        "solverlab_bench (scripts/bench.sh; docs/performance.md): CPU time per step of each "
+        "hand-written solver and its library counterparts on rope-chain, with the f-evaluations "
+        "alone and the memory-bandwidth bound of a STREAM-like triad on this machine.";
+    return e;
+  }();
+  if (const auto bench = performance_table(o.from[0] + "/performance/benchmarks.csv")) {
+    const std::string dir = out + "/performance";
+    fs::create_directories(dir);
+    OutputFile f(dir + "/" + bench->name + ".csv");
+    f.stream() << csv_line(bench->header) << "\n";
+    for (const auto& row : bench->rows) f.stream() << csv_line(row) << "\n";
+    f.commit();
+    Drawn d{&performance_section, {}, {}};
+    for (const auto& figure : performance_figures(*bench)) {
+      DrawResult r = draw_figure(dir, figure);
+      if (!r.ok) missing_figures = true;
+      d.figures.push_back({figure, r});
+    }
+    drawn.push_back(std::move(d));
+  }
+  // --- end of performance hook
 
   // index.html and report.md, the same content.
   OutputFile html_file(out + "/index.html"), md_file(out + "/report.md");
