@@ -7,11 +7,12 @@
 #include <string>
 
 #include "experiments/csv.h"
+#include "reports/gnuplot.h"
 #include "reports/performance.h"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: solverlab_bench_summary BENCH.csv [--tidy OUT.csv]\n";
+    std::cerr << "usage: solverlab_bench_summary BENCH.csv [--tidy DIR/performance.csv (and figures in DIR)]\n";
     return 2;
   }
   const auto t = solverlab::performance_table(argv[1]);
@@ -23,6 +24,11 @@ int main(int argc, char** argv) {
     std::ofstream out(argv[3]);
     out << solverlab::csv_line(t->header) << "\n";
     for (const auto& row : t->rows) out << solverlab::csv_line(row) << "\n";
+    out.close();
+    // The figures beside the tidy table (they read it as performance.csv).
+    const std::string path = argv[3], dir = path.substr(0, path.find_last_of('/'));
+    for (const auto& f : solverlab::performance_figures(*t))
+      if (!solverlab::draw_figure(dir, f).ok) std::cerr << "figure " << f.name << " not drawn\n";
   }
   const char* keep[] = {"solver", "pair", "library", "problem", "n", "ns_per_step", "f_per_step",
                         "overhead", "ratio", "bandwidth_fraction"};

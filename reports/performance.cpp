@@ -171,12 +171,12 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                     col_fns = std::to_string(bench.column("f_ns") + 1),
                     col_bound = std::to_string(bench.column("bound_ns") + 1);
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"euler", "Boost.Odeint euler"},
-      {"midpoint", "GSL rk2 (embedded 2(3))"},
-      {"rk4", "Boost.Odeint runge_kutta4 and GSL rk4 (step doubling, 11 f)"},
-      {"ab2", "Boost.Odeint adams_bashforth<2>"},
-      {"velocity-verlet", "Boost.Odeint velocity_verlet"},
-      {"implicit-euler", "Boost.Odeint rosenbrock4 and GSL rk1imp (dense LU)"}};
+      {"euler", "odeint euler"},
+      {"midpoint", "GSL rk2"},
+      {"rk4", "odeint rk4 and GSL rk4"},
+      {"ab2", "odeint adams-bashforth 2"},
+      {"velocity-verlet", "odeint velocity-verlet"},
+      {"implicit-euler", "odeint rosenbrock4 and GSL rk1imp"}};
   std::vector<Figure> figures;
   for (const auto& [solver, against] : pairs) {
     // Which (solver, library) rows this figure draws.
@@ -209,7 +209,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
       ++k;
     }
     plot += ", \\\n     " + select(solver, "hand-written", "$" + col_fps + " * $" + col_fns) +
-            " with lines lw 1.5 lc rgb '#888888' title 'f-evaluations alone (" + solver + "\\'s count)'";
+            " with lines lw 1.5 lc rgb '#888888' title 'f-evaluations alone (" + solver + " count)'";
     if (state_passes_per_step(solver) > 0)
       plot += ", \\\n     " + select(solver, "hand-written", "$" + col_bound) +
               " with lines lw 2 dt 3 lc rgb 'black' title 'bandwidth bound (" +
@@ -217,7 +217,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
     Figure f;
     f.name = "performance-" + solver;
     f.table = bench.name;
-    f.title = "Time per step on rope-chain: " + solver + " against " + against;
+    f.title = "Step time on rope-chain: " + solver + " vs " + against;
     f.caption =
         "CPU time of one step (median of the repetitions) against the number of masses n "
         "(state dimension 4n), log-log; all libraries call the same System::f on the same "

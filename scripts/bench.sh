@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 out="${1:-out/bench/benchmarks.csv}"
 shift || true
 cmake --preset release >/dev/null
-cmake --build --preset release -j2 --target solverlab_bench solverlab_bench_summary
+cmake --build --preset release -j2 --target solverlab_bench solverlab_bench_summary >&2
 mkdir -p "$(dirname "$out")"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores" >&2
 build/release/benchmarks/solverlab_bench --benchmark_repetitions=5 \
