@@ -1,0 +1,342 @@
+// energy — relative energy error e(t) = (E(t) - E0)/E_scale against time over long horizons,
+// one curve per fixed-step solver (hand-written and library), and kepler's relative angular
+// momentum error (L - L0)/|L0|. E, E_scale and L are the problem's own energy(),
+// energy_scale() and invariant(). Each run records ~500 log-spaced points through the
+// simulate() observer; each point carries the signed error at that step and its envelope
+// (max |e| since the previous point), which is what the log-log figures draw. A run stops at
+// a blow-up (|s| above 1e12 (1 + |s0|), relative energy error above 1e6, a failed step): its
+// curve ends there and the table says why and when.
+// The drift class of each run (GAIN / LOSS / BOUNDED / FAILED) is decided over every step by
+// classify_drift() (experiments/energy_experiment.h): bounded when max |e| over (T/2, T] is at
+// most 1.5 x max |e| over [0, T/2] (a linear drift gives exactly 2) and max |e| < 0.1, or when
+// max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the least-squares slope of e
+// against t. Geometric integration predicts BOUNDED for the symplectic
+// methods (velocity/position Verlet, symplectic Euler, implicit midpoint; Hairer, Lubich &
+// Wanner, "Geometric Numerical Integration", IX.8) and a drift for the others.
+// Step sizes, one per scene, common to every solver:
+//   kepler (e = 0.6), dt = 2 pi/400 (400 steps an orbit), T = 1000 orbits (quick 50): at
+//     pericentre the orbital rate v/r = 5 /time gives w dt = 0.08, well inside the
+//     imaginary-axis stability intervals of rk3 (sqrt 3), rk4 (2 sqrt 2) and the Verlets (2).
+//   spring-pendulum (k = 40, m = 1), dt = 0.01, T = 500 (quick 50): spring frequency
+//     sqrt(k/m) = 6.3 rad/s, w dt = 0.063.
+//   rope-chain n = 10 (K = 100), dt = 1e-3, T = 50 (quick 20): highest frequency ~ 200 rad/s,
+//     w dt = 0.2, 10x inside velocity Verlet's limit.
+// Euler, midpoint and AB2 have no stability interval on the imaginary axis (Euler multiplies an
+// undamped mode's energy by 1 + (w dt)^2 every step), so no dt keeps them bounded; whether
+// they blow up before T at these dt is a result the table records.
+#include "experiments/energy_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "experiments/case_helpers.h"
+#include "experiments/score.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+void ErrorTrend::add(double t, double e) {
+  n_ += 1, st_ += t, se_ += e, stt_ += t * t, ste_ += t * e;
+  const double a = std::abs(e);
+  max_abs = std::max(max_abs, a);
+  double& half = t <= t_half ? first_half_max : second_half_max;
+  half = std::max(half, a);
+  last = e;
+}
+
+double ErrorTrend::slope() const {
+  const double d = n_ * stt_ - st_ * st_;
+  return d > 0 ? (n_ * ste_ - st_ * se_) / d : 0;
+}
+
+Drift classify_drift(const ErrorTrend& trend, bool failed) {
+  if (failed) return Drift::failed;
+  if (trend.max_abs <= roundoff_level) return Drift::bounded;
+  if (trend.max_abs < lost_level && trend.second_half_max <= bounded_growth_ratio * trend.first_half_max)
+    return Drift::bounded;
+  return trend.slope() > 0 ? Drift::gain : Drift::loss;
+}
+
+std::string drift_name(Drift d) {
+  switch (d) {
+    case Drift::gain: return "GAIN";
+    case Drift::loss: return "LOSS";
+    case Drift::bounded: return "BOUNDED";
+    case Drift::failed: break;
+  }
+  return "FAILED";
+}
+
+std::vector<long> log_spaced_steps(long n, int count) {
+  std::vector<long> steps;
+  for (int j = 0; j < count; ++j) {
+    const long k = std::lround(std::pow(double(n), double(j) / std::max(1, count - 1)));
+    if (k >= 1 && k <= n && (steps.empty() || k > steps.back())) steps.push_back(k);
+  }
+  if (steps.empty() || steps.back() != n) steps.push_back(n);
+  return steps;
+}
+
+EnergyTrace trace_energy(const Problem& problem, const std::string& spec, double dt, double t_end,
+                         int samples) {
+  auto solver = make_solver(spec);
+  check_fits(*solver, problem);
+  RunOptions options;
+  options.dt = dt;
+  options.t_end = t_end;
+  options.max_rel_energy_error = score_energy_blow_up;
+  const std::vector<long> steps = log_spaced_steps(step_count(options), samples);
+
+  EnergyTrace trace;
+  const State s0 = problem.initial_state();
+  const double e0 = problem.energy(s0), e_scale = problem.energy_scale(s0);
+  const auto names = problem.invariant_names();
+  const auto found = std::find(names.begin(), names.end(), "angular_momentum");
+  const int l_index = found == names.end() ? -1 : int(found - names.begin());
+  const double l0 = l_index >= 0 ? problem.invariant(l_index, s0) : 0;
+  trace.has_momentum = l_index >= 0;
+  trace.energy.t_half = trace.momentum.t_half = t_end / 2;
+
+  size_t next = 0;
+  EnergySample current;
+  current.momentum_error = current.momentum_envelope = l_index >= 0 ? 0 : NAN;
+  bool recorded = true;
+  const Observer observe = [&](long step, double t, const State& s) {
+    const double e = (problem.energy(s) - e0) / e_scale;
+    const double l = l_index >= 0 ? (problem.invariant(l_index, s) - l0) / std::abs(l0) : NAN;
+    trace.energy.add(t, e);
+    if (l_index >= 0) trace.momentum.add(t, l);
+    if (step == 0) return;  // e = 0 by definition: nothing a log axis could show
+    if (recorded) current.energy_envelope = current.momentum_envelope = 0;
+    current.step = step;
+    current.t = t;
+    current.energy_error = e;
+    current.momentum_error = l;
+    current.energy_envelope = std::max(current.energy_envelope, std::abs(e));
+    current.momentum_envelope = l_index >= 0 ? std::max(current.momentum_envelope, std::abs(l)) : NAN;
+    recorded = next < steps.size() && step == steps[next];
+    if (recorded) {
+      trace.samples.push_back(current);
+      ++next;
+    }
+  };
+  trace.run = simulate(problem, *solver, options, observe);
+  // A run that stopped between two points (or before its first step) still ends with one.
+  if (!recorded || trace.samples.empty()) trace.samples.push_back(current);
+  return trace;
+}
+
+namespace {
+
+struct EnergyScene {
+  Scene scene;
+  double dt, t_full, t_quick;
+  std::string dt_label, time_unit;
+};
+
+std::vector<EnergyScene> scenes() {
+  const double orbit = 2 * M_PI;
+  return {{{"kepler", {}}, orbit / 400, 1000 * orbit, 50 * orbit, "2π/400",
+           "time units; one orbit = 2π"},
+          {{"spring-pendulum", {}}, 0.01, 500, 50, "0.01 s", "s"},
+          {{"rope-chain", {"masses=10"}}, 1e-3, 50, 20, "0.001 s", "s"}};
+}
+
+constexpr int samples_per_run = 300;
+
+// The methods that preserve a modified energy (hand-written ones; figure grouping only).
+bool symplectic(const std::string& solver) {
+  for (const char* s : {"velocity-verlet", "position-verlet", "symplectic-euler", "implicit-midpoint"})
+    if (solver == s) return true;
+  return false;
+}
+
+std::string group_of(const std::string& solver) {
+  if (solver_family(solver) != "hand-written") return "library";
+  return symplectic(solver) ? "symplectic" : "other";
+}
+
+const CsvRow header = {"scene", "solver", "family", "group", "dt", "t_end", "step", "t",
+                       "energy_error", "energy_envelope", "momentum_error", "momentum_envelope",
+                       "last", "energy_class", "energy_drift_rate", "energy_first_half_max",
+                       "energy_second_half_max", "momentum_class", "momentum_drift_rate",
+                       "momentum_first_half_max", "momentum_second_half_max", "failure",
+                       "failure_time", "f_evals"};
+
+std::vector<CsvRow> rows_of(const EnergyScene& s, const std::string& solver, double t_end,
+                            const EnergyTrace& tr) {
+  std::vector<CsvRow> rows;
+  const CsvRow none(11, "");
+  for (size_t i = 0; i < tr.samples.size(); ++i) {
+    const EnergySample& p = tr.samples[i];
+    CsvRow row = {s.scene.label(), solver, solver_family(solver), group_of(solver), csv_number(s.dt),
+                  csv_number(t_end), std::to_string(p.step), csv_number(p.t), csv_number(p.energy_error),
+                  csv_number(p.energy_envelope), csv_number(p.momentum_error),
+                  csv_number(p.momentum_envelope)};
+    const bool last = i + 1 == tr.samples.size();
+    row.push_back(last ? "1" : "0");
+    if (!last) {
+      row.insert(row.end(), none.begin(), none.end());
+    } else {
+      for (const auto* trend : {&tr.energy, &tr.momentum}) {
+        const bool present = trend == &tr.energy || tr.has_momentum;
+        row.push_back(present ? drift_name(classify_drift(*trend, tr.run.failed)) : missing_value);
+        row.push_back(present ? csv_number(trend->slope()) : missing_value);
+        row.push_back(present ? csv_number(trend->first_half_max) : missing_value);
+        const bool reached_second_half = !tr.run.failed || tr.run.failure_time > t_end / 2;
+        row.push_back(present && reached_second_half ? csv_number(trend->second_half_max) : missing_value);
+      }
+      row.push_back(tr.run.failure);
+      row.push_back(tr.run.failed ? csv_number(tr.run.failure_time) : missing_value);
+      row.push_back(std::to_string(tr.run.f_evals));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const auto& s : scenes()) {
+    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
+      Case c;
+      c.id = "energy/" + s.scene.id() + "/" + solver;
+      c.table = "energy-" + s.scene.problem;
+      c.header = header;
+      c.run = [s, solver, quick = config.quick] {
+        auto problem = make_problem(s.scene.problem, s.scene.settings);
+        const double t_end = quick ? s.t_quick : s.t_full;
+        return rows_of(s, solver, t_end, trace_energy(*problem, solver, s.dt, t_end, samples_per_run));
+      };
+      all.push_back(std::move(c));
+    }
+  }
+  return all;
+}
+
+// Index of a column of the header (every energy table has it); gnuplot counts from 1.
+size_t col(const std::string& name) { return size_t(std::find(header.begin(), header.end(), name) - header.begin()); }
+std::string gp(const std::string& name) { return std::to_string(col(name) + 1); }
+
+// The last row of each solver: the run's summary.
+std::vector<CsvRow> last_rows(const CsvTable& table) {
+  std::vector<CsvRow> rows;
+  for (const auto& r : table.rows)
+    if (r[col("last")] == "1") rows.push_back(r);
+  return rows;
+}
+
+const EnergyScene& scene_of(const std::string& table) {
+  static const auto all = scenes();
+  for (const auto& s : all)
+    if ("energy-" + s.scene.problem == table) return s;
+  return all.front();
+}
+
+// Three significant digits for the report (the CSV keeps every digit).
+std::string short_number(const std::string& text) {
+  if (text.empty() || text == missing_value) return text;
+  char out[32];
+  std::snprintf(out, sizeof out, "%.3g", std::stod(text));
+  return out;
+}
+
+// group: "other", "symplectic", "library" (the group column), or "hand-written" (the family).
+Figure figure_for(const std::string& name, const CsvTable& table, const std::string& group, bool momentum) {
+  const std::string selector = group == "hand-written" ? "family" : "group";
+  CsvTable part = table;
+  std::erase_if(part.rows, [&](const CsvRow& r) { return r[col(selector)] != group; });
+  std::vector<std::string> titles;
+  for (const auto& r : last_rows(part))
+    titles.push_back(r[col("solver")] + ": " + r[col(momentum ? "momentum_class" : "energy_class")]);
+  const EnergyScene& s = scene_of(name);
+  const std::string who = group == "other"        ? "non-symplectic hand-written solvers"
+                          : group == "symplectic" ? "symplectic hand-written solvers"
+                          : group == "library"    ? "Boost.Odeint and GSL fixed-step references"
+                                                  : "hand-written solvers";
+  std::string y = "$";  // (not "$" + ...: GCC 12's -Wrestrict false positive)
+  y += gp(momentum ? "momentum_envelope" : "energy_envelope");
+  const std::string t = gp("t");
+  Figure f;
+  f.name = name + (momentum ? "-momentum-" : "-") + group;
+  f.table = name;
+  f.title = std::string(momentum ? "Angular momentum" : "Energy") + " error, " + s.scene.label() +
+            ", dt = " + s.dt_label + ": " + who;
+  f.caption = (momentum ? "|L - L0|/|L0|" : std::string("|E - E0|/E_scale")) +
+              " against time, log-log; each point is the largest error since the previous one, so a "
+              "bounded oscillation shows as a flat band and a drift as a rising line (slope 1: linear "
+              "growth). The legend gives each run's class over the horizon: GAIN/LOSS when the error grew "
+              "by more than 1.5x from the first half to the second or passed 0.1, signed by its trend, "
+              "BOUNDED otherwise; a black dot marks where a run stopped early.";
+  f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
+             "set xlabel 't (" + s.time_unit + ")'\nset ylabel '" +
+             (momentum ? "|L - L_0| / |L_0|" : "|E - E_0| / E_{scale}") + "'\n"
+             "set key outside right top box opaque font ',10' spacing 0.9\n" +
+             plot_per_value(part, "solver", t, y, "lines", titles) + ", \\\n     data using " + t +
+             ":(strcol(" + gp("failure") + ") ne '' && strcol(" + gp(selector) + ") eq '" + group + "' ? " +
+             y + " : NaN) with points pt 7 ps 1.5 lc rgb 'black' title 'run stopped early'";
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& [name, table] : tables) {
+    for (const std::string group : {"other", "symplectic", "library"})
+      all.push_back(figure_for(name, table, group, false));
+    if (table.rows.empty() || table.rows[0][col("momentum_error")] == missing_value) continue;
+    for (const std::string group : {"hand-written", "library"}) all.push_back(figure_for(name, table, group, true));
+  }
+  return all;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  std::vector<ReportTable> all;
+  for (const auto& [name, table] : tables) {
+    const auto last = last_rows(table);
+    if (last.empty()) continue;
+    for (const std::string quantity : {"energy", "momentum"}) {
+      if (last[0][col(quantity + "_class")] == missing_value) continue;
+      const bool momentum = quantity == "momentum";
+      ReportTable t;
+      t.title = std::string(momentum ? "Angular momentum" : "Energy") + " drift on " + last[0][col("scene")] +
+                " (dt = " + scene_of(name).dt_label + ", T = " + short_number(last[0][col("t_end")]) + ")";
+      t.caption = std::string("Per solver: the drift class, the signed relative error at the end (") +
+                  (momentum ? "(L - L0)/|L0|" : "(E - E0)/E_scale") +
+                  "; positive: gained), the least-squares drift rate of the signed error over every step, "
+                  "and the largest |error| in each half of the horizon. BOUNDED: second-half max <= 1.5 x "
+                  "first-half max and every |error| < 0.1, or every |error| <= 1e-10 (round-off); otherwise "
+                  "GAIN or LOSS by the sign of the drift rate. A run that stopped early is FAILED, with the "
+                  "time and reason.";
+      t.header = {"solver", "class", "final signed error", "drift rate (1/time)", "max |error|, first half",
+                  "max |error|, second half", "stopped"};
+      for (const auto& r : last) {
+        const std::string stopped =
+            r[col("failure")].empty() ? "" : "t = " + short_number(r[col("failure_time")]) + ": " + r[col("failure")];
+        t.rows.push_back({r[col("solver")], r[col(quantity + "_class")], short_number(r[col(quantity + "_error")]),
+                          short_number(r[col(quantity + "_drift_rate")]),
+                          short_number(r[col(quantity + "_first_half_max")]),
+                          short_number(r[col(quantity + "_second_half_max")]), stopped});
+      }
+      all.push_back(std::move(t));
+    }
+  }
+  return all;
+}
+
+}  // namespace
+
+Experiment energy_experiment() {
+  Experiment e{"energy", "Energy: drift over long horizons",
+               "Relative energy error (E - E0)/E_scale against time for every fixed-step solver, one "
+               "common dt per scene (kepler e=0.6: 400 steps an orbit over 1000 orbits; spring-pendulum "
+               "dt=0.01 over T=500; rope-chain n=10 dt=1e-3 over T=50; quick: 50 orbits, T=50, T=20), and "
+               "kepler's angular momentum error. Each run is classed GAIN, LOSS or BOUNDED (max |error| "
+               "over the second half at most 1.5x that over the first half), or FAILED when it blew up.",
+               cases, figures};
+  e.report_tables = report_tables;
+  return e;
+}
+
+}  // namespace solverlab

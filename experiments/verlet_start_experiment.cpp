@@ -1,0 +1,262 @@
+// verlet-start — how position Verlet's missing previous positions q0 are made decides its
+// order (solvers/position_verlet.cpp): start=extrapolate (q0 = q1 - h v1 + (h^2/2) a1) keeps
+// order 2; start=motionless (q0 = q1) gives the first step the velocity (q1 - q0)/h = 0 at
+// t = -h/2 instead of v1 - (h/2) a1, an O(1) error when v1 != 0 and an O(h) one when the scene
+// starts at rest, which the method then carries forever. For harmonic from rest the recursion
+// q_{n+1} = 2 q_n - q_{n-1} - h^2 q_n with q_{-1} = q_0 = 1 is solved exactly by
+// q_n = cos(n th) - tan(th/2) sin(n th), cos th = 1 - h^2/2: an amplitude error ~ h/2.
+// Measured, against the exact solution, with velocity-verlet as the reference line:
+//   error against time: max-norm state error and relative energy error |E - E0|/E_scale
+//     (the problem's own energy()/energy_scale()), ~500 points a run through the observer;
+//     harmonic dt = 0.02 over T = 50 (where the h/2 offset is 12x the O(T h^2/24) phase error
+//     both starts share), kepler (e = 0.6) dt = 2 pi/400 over 10 orbits;
+//   convergence: the final error against dt (converge(), experiments/convergence.h: order
+//     fitted over errors in [100 x truth error bar, 1e-1]) on harmonic T = 10 and kepler one
+//     orbit; 10 dts (quick: 5). Theory: extrapolate 2 everywhere; motionless 1 on harmonic
+//     from rest, no convergence on harmonic v0 = 1 and on kepler (which starts at pericentre
+//     with |v| = 2: from rest the moon falls straight into the centre).
+#include "experiments/verlet_start_experiment.h"
+
+#include <cmath>
+
+#include "experiments/score.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+std::vector<StartScene> start_scenes() {
+  const double orbit = 2 * M_PI;
+  return {{{"harmonic", {}}, "harmonic-rest", 0.02, 50, "0.02", 10, 1e-3, 0.1},
+          {{"harmonic", {"v0=1"}}, "harmonic-moving", 0.02, 50, "0.02", 10, 1e-3, 0.1},
+          {{"kepler", {}}, "kepler", orbit / 400, 10 * orbit, "2π/400", orbit, 2e-4, 0.02}};
+}
+
+std::vector<std::string> start_solvers() {
+  return {"velocity-verlet", "position-verlet:start=extrapolate", "position-verlet:start=motionless"};
+}
+
+StartTrace trace_against_exact(const Problem& problem, const std::string& spec, double dt,
+                               double t_end, long every) {
+  auto solver = make_solver(spec);
+  check_fits(*solver, problem);
+  RunOptions options;
+  options.dt = dt;
+  options.t_end = t_end;
+  options.max_rel_energy_error = score_energy_blow_up;
+  const long n = step_count(options);
+  const State s0 = problem.initial_state();
+  const double e0 = problem.energy(s0), e_scale = problem.energy_scale(s0);
+  const int nq = problem.position_count();
+  StartTrace trace;
+  State exact(s0.size());
+  StartSample current;
+  bool recorded = false;
+  const Observer observe = [&](long step, double t, const State& s) {
+    problem.exact(t, exact);
+    current = {step, t, (s - exact).lpNorm<Eigen::Infinity>(),
+               (s - exact).head(nq).lpNorm<Eigen::Infinity>(), (problem.energy(s) - e0) / e_scale};
+    recorded = step % every == 0 || step == n;
+    if (recorded) trace.samples.push_back(current);
+  };
+  trace.run = simulate(problem, *solver, options, observe);
+  if (!recorded) trace.samples.push_back(current);  // the last finite step of a stopped run
+  return trace;
+}
+
+Convergence start_convergence(const StartScene& s, const std::string& solver, int count) {
+  std::vector<double> dts;
+  for (int i = 0; i < count; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (count - 1)));
+  return converge({s.scene.problem, s.scene.settings, solver, dts, s.t_converge});
+}
+
+std::string order_text(const Convergence& c) {
+  if (c.order) return csv_number(std::round(*c.order * 100) / 100);
+  double lo = INFINITY, hi = 0;
+  int failed = 0;
+  for (double e : c.errors) {
+    if (!std::isfinite(e)) {
+      ++failed;
+      continue;
+    }
+    lo = std::min(lo, e), hi = std::max(hi, e);
+  }
+  if (failed == int(c.errors.size())) return "none (every run stopped: " + c.failures.front() + ")";
+  char text[160];
+  std::snprintf(text, sizeof text, "none (error %.2g to %.2g over dt %.2g to %.2g%s)", lo, hi,
+                c.dts.back(), c.dts.front(), failed ? ", some runs stopped" : "");
+  return text;
+}
+
+namespace {
+
+const CsvRow trace_header = {"scene", "solver", "dt", "step", "t", "error", "position_error",
+                             "energy_error", "failure"};
+const CsvRow convergence_header = {"scene", "solver", "dt", "error", "in_window", "fitted_order",
+                                   "order_text", "failure"};
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const StartScene& s : start_scenes()) {
+    for (const auto& solver : start_solvers()) {
+      Case trace{"verlet-start/trace/" + s.scene.id() + "/" + solver, "verlet-start-trace-" + s.key,
+                 trace_header, [s, solver] {
+                   auto problem = make_problem(s.scene.problem, s.scene.settings);
+                   const long every = std::max(1L, std::lround(s.t_trace / s.dt) / 500);
+                   const StartTrace tr = trace_against_exact(*problem, solver, s.dt, s.t_trace, every);
+                   std::vector<CsvRow> rows;
+                   for (const auto& p : tr.samples)
+                     rows.push_back({s.scene.label(), solver, csv_number(s.dt), std::to_string(p.step),
+                                     csv_number(p.t), csv_number(p.error), csv_number(p.position_error),
+                                     csv_number(p.energy_error), &p == &tr.samples.back() ? tr.run.failure : ""});
+                   return rows;
+                 }};
+      Case sweep{"verlet-start/convergence/" + s.scene.id() + "/" + solver,
+                 "verlet-start-convergence-" + s.key, convergence_header, [s, solver, quick = config.quick] {
+                   const Convergence c = start_convergence(s, solver, quick ? 5 : 10);
+                   std::vector<CsvRow> rows;
+                   for (size_t i = 0; i < c.dts.size(); ++i) {
+                     const bool in = c.window_dt_max && c.dts[i] <= *c.window_dt_max && c.dts[i] >= *c.window_dt_min;
+                     rows.push_back({s.scene.label(), solver, csv_number(c.dts[i]), csv_number(c.errors[i]),
+                                     in ? "1" : "0", c.order ? csv_number(*c.order) : missing_value,
+                                     order_text(c), c.failures[i]});
+                   }
+                   return rows;
+                 }};
+      all.push_back(std::move(trace));
+      all.push_back(std::move(sweep));
+    }
+  }
+  return all;
+}
+
+const StartScene& scene_of(const std::string& table) {
+  static const auto all = start_scenes();
+  for (const auto& s : all)
+    if (table.ends_with("-" + s.key)) return s;
+  return all.front();
+}
+
+// Velocity Verlet is the reference: thick black dashes, under start=extrapolate, which
+// coincides with it.
+std::string start_style(const std::string& solver) {
+  if (solver == "velocity-verlet") return "lw 4 dt 2 lc rgb '#000000' pt 6";
+  if (solver.ends_with("extrapolate")) return "lw 2 dt 1 lc rgb '#0077BB' pt 7";
+  return "lw 2 dt 1 lc rgb '#EE7733' pt 5";
+}
+
+std::string plot_starts(const std::string& x, const std::string& y, const std::string& with,
+                        const std::vector<std::string>& titles) {
+  std::string plot;
+  const auto solvers = start_solvers();
+  for (size_t i = 0; i < solvers.size(); ++i)
+    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + x + ":(strcol(2) eq " +
+            gnuplot_quote(solvers[i]) + " ? " + y + " : NaN) with " + with + " " + start_style(solvers[i]) +
+            " title " + gnuplot_quote(i < titles.size() ? titles[i] : solvers[i]);
+  return plot;
+}
+
+Figure trace_figure(const std::string& name) {
+  const StartScene& s = scene_of(name);
+  const bool kepler = s.scene.problem == "kepler";
+  Figure f;
+  f.name = name;
+  f.table = name;
+  f.title = "Position Verlet's start on " + s.scene.label() + ", dt = " + s.dt_label +
+            ": error and energy error against time";
+  f.caption = "Top: max-norm error of the state against the exact solution; bottom: relative energy error "
+              "|E - E0|/E_scale, both on a log axis. With start=extrapolate position Verlet gives velocity "
+              "Verlet's trajectory (the blue curve covers the black dashes); start=motionless begins with "
+              "the wrong velocity and keeps that error: O(h) from rest, O(1) when the scene starts moving" +
+              std::string(kepler ? " (kepler: the moon, released from rest, falls into the centre and is "
+                                   "flung out)." : ".");
+  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' margins 0.09,0.68,0.09,0.91 "
+             "spacing 0,0.08\nunset title\nset logscale y\nset format y '10^{%L}'\n"
+             "set key outside right top box opaque font ',10'\nset ylabel 'state error, max norm'\nunset xlabel\n" +
+             plot_starts("5", "$6", "lines", {}) + "\nset ylabel '|E - E_0| / E_{scale}'\nset xlabel 't (time units; " +
+             (kepler ? "one orbit" : "period") + " = 2π)'\nunset key\n" + plot_starts("5", "abs($8)", "lines", {}) +
+             "\nunset multiplot";
+  return f;
+}
+
+Figure convergence_figure(const std::string& name, const CsvTable& table) {
+  std::vector<std::string> titles;
+  for (const auto& solver : start_solvers()) {
+    std::string order = "n/a";
+    for (const auto& r : table.rows)
+      if (r[1] == solver) order = r[6].substr(0, r[6].find(" ("));
+    titles.push_back(solver + " (p = " + order + ")");
+  }
+  // Slope guides through the reference's error at the largest dt.
+  std::string anchor_dt = "1", anchor_error = "1";
+  for (const auto& r : table.rows)
+    if (r[1] == "velocity-verlet" && r[3] != missing_value) {
+      anchor_dt = r[2], anchor_error = r[3];
+      break;
+    }
+  Figure f;
+  f.name = name;
+  f.table = name;
+  f.title = "Convergence of each start on " + scene_of(name).scene.label();
+  f.caption = "Final error against the exact solution at the horizon, against dt, log-log; the legend gives "
+              "the order fitted over errors below 1e-1 ('none' when no error is that small). Dashed grey: "
+              "slopes 1 and 2 through velocity Verlet's coarsest point. Extrapolate follows slope 2; "
+              "motionless follows slope 1 from rest and does not converge at all when v0 != 0.";
+  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
+             "set ylabel 'final error, max norm'\nset key outside right top box opaque font ',10'\n" +
+             plot_starts("3", "$4", "linespoints", titles) + ", \\\n     " +
+             anchor_error + "*(x/" + anchor_dt + ")**2 with lines dt 2 lw 1 lc rgb '#888888' title 'slope 2', \\\n     " +
+             anchor_error + "*(x/" + anchor_dt + ") with lines dt 3 lw 1 lc rgb '#888888' title 'slope 1'";
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& s : start_scenes()) {
+    const std::string trace = "verlet-start-trace-" + s.key, sweep = "verlet-start-convergence-" + s.key;
+    if (tables.count(trace)) all.push_back(trace_figure(trace));
+    if (tables.count(sweep)) all.push_back(convergence_figure(sweep, tables.at(sweep)));
+  }
+  return all;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  ReportTable t;
+  t.title = "Fitted order of each start";
+  t.caption = "Order fitted by least squares over the asymptotic window (errors in [100 x truth error bar, "
+              "1e-1]) of the final error against dt. Theory: velocity Verlet and start=extrapolate 2 on "
+              "every scene; start=motionless 1 on harmonic from rest, none when the scene starts moving.";
+  t.header = {"solver"};
+  std::vector<const CsvTable*> present;
+  for (const auto& s : start_scenes()) {
+    const auto c = tables.find("verlet-start-convergence-" + s.key);
+    if (c == tables.end() || c->second.rows.empty()) continue;
+    present.push_back(&c->second);
+    t.header.push_back(c->second.rows[0][0]);
+  }
+  for (const auto& solver : start_solvers()) {
+    CsvRow row = {solver};
+    for (const CsvTable* c : present) {
+      std::string text = missing_value;
+      for (const auto& r : c->rows)
+        if (r[1] == solver) text = r[6];
+      row.push_back(text);
+    }
+    t.rows.push_back(row);
+  }
+  return {t};
+}
+
+}  // namespace
+
+Experiment verlet_start_experiment() {
+  Experiment e{"verlet-start", "Position Verlet: how the start sets the order",
+               "Position Verlet with start=extrapolate against start=motionless, velocity Verlet as the "
+               "reference: error and energy error against time against the exact solution (harmonic from "
+               "rest and with v0=1, kepler e=0.6), and the final error against dt with the fitted order.",
+               cases, figures};
+  e.report_tables = report_tables;
+  return e;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,47 @@
+// The measurements of the verlet-start experiment (experiments/verlet_start_experiment.cpp),
+// exposed so that tests/verlet_start_experiment_test.cpp can check them against theory.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/case_helpers.h"
+#include "experiments/convergence.h"
+#include "experiments/simulation.h"
+
+namespace solverlab {
+
+struct StartScene {
+  Scene scene;
+  std::string key;           // for table names: "harmonic-rest", "harmonic-moving", "kepler"
+  double dt, t_trace;        // the error-against-time run
+  std::string dt_label;      // dt for titles
+  double t_converge;         // the convergence horizon
+  double dt_min, dt_max;     // the convergence sweep
+};
+
+// harmonic (x0 = 1, v0 = 0), harmonic v0 = 1, kepler (e = 0.6); every one has an exact solution.
+std::vector<StartScene> start_scenes();
+// velocity-verlet (the reference line), then the two starts of position-verlet.
+std::vector<std::string> start_solvers();
+
+// One recorded point: max-norm error of the state and of the positions against the exact
+// solution, and the signed relative energy error (E - E0)/E_scale.
+struct StartSample {
+  long step = 0;
+  double t = 0, error = 0, position_error = 0, energy_error = 0;
+};
+struct StartTrace {
+  std::vector<StartSample> samples;  // step 0, every `every`-th step, and the last finite step
+  RunResult run;
+};
+StartTrace trace_against_exact(const Problem& problem, const std::string& solver, double dt,
+                               double t_end, long every);
+
+// The convergence sweep of one solver on one scene (converge(): order fitted over the
+// asymptotic window), with `count` log-spaced dts in [dt_min, dt_max].
+Convergence start_convergence(const StartScene& scene, const std::string& solver, int count);
+// The fitted order for the report: "2.00", or "none (...)" saying why there is none.
+std::string order_text(const Convergence& c);
+
+}  // namespace solverlab
