@@ -27,7 +27,7 @@ namespace solverlab {
 
 std::vector<StartScene> start_scenes() {
   const double orbit = 2 * M_PI;
-  return {{{"harmonic", {}}, "harmonic-rest", 0.02, 50, "0.02", 10, 1e-3, 0.1},
+  return {{{"harmonic", {"v0=0"}}, "harmonic-rest", 0.02, 50, "0.02", 10, 1e-3, 0.1},
           {{"harmonic", {"v0=1"}}, "harmonic-moving", 0.02, 50, "0.02", 10, 1e-3, 0.1},
           {{"kepler", {}}, "kepler", orbit / 400, 10 * orbit, "2π/400", orbit, 2e-4, 0.02}};
 }
@@ -71,7 +71,11 @@ Convergence start_convergence(const StartScene& s, const std::string& solver, in
 }
 
 std::string order_text(const Convergence& c) {
-  if (c.order) return csv_number(std::round(*c.order * 100) / 100);
+  char text[160];
+  if (c.order) {
+    std::snprintf(text, sizeof text, "%.2f", *c.order);
+    return text;
+  }
   double lo = INFINITY, hi = 0;
   int failed = 0;
   for (double e : c.errors) {
@@ -82,7 +86,6 @@ std::string order_text(const Convergence& c) {
     lo = std::min(lo, e), hi = std::max(hi, e);
   }
   if (failed == int(c.errors.size())) return "none (every run stopped: " + c.failures.front() + ")";
-  char text[160];
   std::snprintf(text, sizeof text, "none (error %.2g to %.2g over dt %.2g to %.2g%s)", lo, hi,
                 c.dts.back(), c.dts.front(), failed ? ", some runs stopped" : "");
   return text;
@@ -187,26 +190,29 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
       if (r[1] == solver) order = r[6].substr(0, r[6].find(" ("));
     titles.push_back(solver + " (p = " + order + ")");
   }
-  // Slope guides through the reference's error at the largest dt.
+  // Slope guides, 3x above velocity Verlet's coarsest point so as not to hide it.
   std::string anchor_dt = "1", anchor_error = "1";
   for (const auto& r : table.rows)
     if (r[1] == "velocity-verlet" && r[3] != missing_value) {
       anchor_dt = r[2], anchor_error = r[3];
       break;
     }
+  const std::string guide = "3*" + anchor_error + "*(x/" + anchor_dt + ")";
+  const StartScene& s = scene_of(name);
   Figure f;
   f.name = name;
   f.table = name;
-  f.title = "Convergence of each start on " + scene_of(name).scene.label();
+  f.title = "Convergence of each start on " + s.scene.label() + ", final error at T = " +
+            (s.scene.problem == "kepler" ? std::string("one orbit") : csv_number(s.t_converge));
   f.caption = "Final error against the exact solution at the horizon, against dt, log-log; the legend gives "
-              "the order fitted over errors below 1e-1 ('none' when no error is that small). Dashed grey: "
-              "slopes 1 and 2 through velocity Verlet's coarsest point. Extrapolate follows slope 2; "
-              "motionless follows slope 1 from rest and does not converge at all when v0 != 0.";
+              "the order fitted over errors below 1e-1 ('none' when no error is that small; points missing "
+              "where a run blew up). Grey: slopes 1 and 2. Extrapolate follows velocity Verlet on slope 2; "
+              "motionless follows slope 1 from rest and does not converge at all when the scene starts moving.";
   f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
              "set ylabel 'final error, max norm'\nset key outside right top box opaque font ',10'\n" +
-             plot_starts("3", "$4", "linespoints", titles) + ", \\\n     " +
-             anchor_error + "*(x/" + anchor_dt + ")**2 with lines dt 2 lw 1 lc rgb '#888888' title 'slope 2', \\\n     " +
-             anchor_error + "*(x/" + anchor_dt + ") with lines dt 3 lw 1 lc rgb '#888888' title 'slope 1'";
+             plot_starts("3", "$4", "linespoints", titles) + ", \\\n     " + guide +
+             "**2 with lines dt 2 lw 1.5 lc rgb '#666666' title 'slope 2', \\\n     " + guide +
+             " with lines dt 3 lw 1.5 lc rgb '#666666' title 'slope 1'";
   return f;
 }
 

@@ -52,7 +52,7 @@ TEST(VerletStartExperiment, MotionlessFollowsTheClosedFormStormerSolution) {
 TEST(VerletStartExperiment, FittedOrdersAreTheTheorysOnes) {
   const auto scenes = start_scenes();
   ASSERT_GE(scenes.size(), 2u);
-  ASSERT_EQ(scenes[0].scene.label(), "harmonic");
+  ASSERT_EQ(scenes[0].scene.label(), "harmonic v0=0");
   ASSERT_EQ(scenes[1].scene.label(), "harmonic v0=1");
   const auto order = [&](const StartScene& s, const std::string& solver) {
     return start_convergence(s, solver, 5);
