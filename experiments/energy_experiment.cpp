@@ -7,125 +7,38 @@
 // a blow-up (|s| above 1e12 (1 + |s0|), relative energy error above 1e6, a failed step): its
 // curve ends there and the table says why and when.
 // The drift class of each run (GAIN / LOSS / BOUNDED / FAILED) is decided over every step by
-// classify_drift() (experiments/energy_experiment.h): bounded when max |e| over (T/2, T] is at
+// classify_drift() (experiments/energy_trace.h): bounded when max |e| over (T/2, T] is at
 // most 1.5 x max |e| over [0, T/2] (a linear drift gives exactly 2) and max |e| < 0.1, or when
 // max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the least-squares slope of e
 // against t. Geometric integration predicts BOUNDED for the symplectic
 // methods (velocity/position Verlet, symplectic Euler, implicit midpoint; Hairer, Lubich &
 // Wanner, "Geometric Numerical Integration", IX.8) and a drift for the others.
 // Step sizes, one per scene, common to every solver:
-//   kepler (e = 0.6), dt = 2 pi/400 (400 steps an orbit), T = 1000 orbits (quick 50): at
-//     pericentre the orbital rate v/r = 5 /time gives w dt = 0.08, well inside the
-//     imaginary-axis stability intervals of rk3 (sqrt 3), rk4 (2 sqrt 2) and the Verlets (2).
+//   kepler (e = 0.6), dt = 2 pi/400 (400 steps an orbit), T = 1000 orbits (quick 50): the
+//     highest frequency, radial at pericentre, is 5.6 rad/time (highest_frequency()), so
+//     w dt = 0.088, far inside the imaginary-axis stability intervals of rk3 (sqrt 3), rk4
+//     (2 sqrt 2) and the Verlets (2).
 //   spring-pendulum (k = 40, m = 1), dt = 0.01, T = 500 (quick 50): spring frequency
 //     sqrt(k/m) = 6.3 rad/s, w dt = 0.063.
-//   rope-chain n = 10 (K = 100), dt = 1e-3, T = 50 (quick 20): highest frequency ~ 200 rad/s,
+//   rope-chain n = 10 (K = 100), dt = 1e-3, T = 50 (quick 20: the rope's first swings are a
+//     transient over which even symplectic errors grow): highest frequency 199 rad/s,
 //     w dt = 0.2, 10x inside velocity Verlet's limit.
 // Euler, midpoint and AB2 have no stability interval on the imaginary axis (Euler multiplies an
 // undamped mode's energy by 1 + (w dt)^2 every step), so no dt keeps them bounded; whether
-// they blow up before T at these dt is a result the table records.
-#include "experiments/energy_experiment.h"
+// they blow up before T at these dt is a result the table records. Measured (full size):
+// euler on kepler does not blow up: it gains energy until the orbit is unbound (final error
+// +1.09) and the moon escapes; implicit-euler loses it until the moon falls in and Newton
+// fails at t = 4.4; euler and AB2 blow up on rope-chain, euler on spring-pendulum.
+#include "experiments/energy_trace.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "experiments/case_helpers.h"
-#include "experiments/score.h"
 #include "problems/registry.h"
-#include "solvers/registry.h"
 
 namespace solverlab {
-
-void ErrorTrend::add(double t, double e) {
-  n_ += 1, st_ += t, se_ += e, stt_ += t * t, ste_ += t * e;
-  const double a = std::abs(e);
-  max_abs = std::max(max_abs, a);
-  double& half = t <= t_half ? first_half_max : second_half_max;
-  half = std::max(half, a);
-  last = e;
-}
-
-double ErrorTrend::slope() const {
-  const double d = n_ * stt_ - st_ * st_;
-  return d > 0 ? (n_ * ste_ - st_ * se_) / d : 0;
-}
-
-Drift classify_drift(const ErrorTrend& trend, bool failed) {
-  if (failed) return Drift::failed;
-  if (trend.max_abs <= roundoff_level) return Drift::bounded;
-  if (trend.max_abs < lost_level && trend.second_half_max <= bounded_growth_ratio * trend.first_half_max)
-    return Drift::bounded;
-  return trend.slope() > 0 ? Drift::gain : Drift::loss;
-}
-
-std::string drift_name(Drift d) {
-  switch (d) {
-    case Drift::gain: return "GAIN";
-    case Drift::loss: return "LOSS";
-    case Drift::bounded: return "BOUNDED";
-    case Drift::failed: break;
-  }
-  return "FAILED";
-}
-
-std::vector<long> log_spaced_steps(long n, int count) {
-  std::vector<long> steps;
-  for (int j = 0; j < count; ++j) {
-    const long k = std::lround(std::pow(double(n), double(j) / std::max(1, count - 1)));
-    if (k >= 1 && k <= n && (steps.empty() || k > steps.back())) steps.push_back(k);
-  }
-  if (steps.empty() || steps.back() != n) steps.push_back(n);
-  return steps;
-}
-
-EnergyTrace trace_energy(const Problem& problem, const std::string& spec, double dt, double t_end,
-                         int samples) {
-  auto solver = make_solver(spec);
-  check_fits(*solver, problem);
-  RunOptions options;
-  options.dt = dt;
-  options.t_end = t_end;
-  options.max_rel_energy_error = score_energy_blow_up;
-  const std::vector<long> steps = log_spaced_steps(step_count(options), samples);
-
-  EnergyTrace trace;
-  const State s0 = problem.initial_state();
-  const double e0 = problem.energy(s0), e_scale = problem.energy_scale(s0);
-  const auto names = problem.invariant_names();
-  const auto found = std::find(names.begin(), names.end(), "angular_momentum");
-  const int l_index = found == names.end() ? -1 : int(found - names.begin());
-  const double l0 = l_index >= 0 ? problem.invariant(l_index, s0) : 0;
-  trace.has_momentum = l_index >= 0;
-  trace.energy.t_half = trace.momentum.t_half = t_end / 2;
-
-  size_t next = 0;
-  EnergySample current;
-  current.momentum_error = current.momentum_envelope = l_index >= 0 ? 0 : NAN;
-  bool recorded = true;
-  const Observer observe = [&](long step, double t, const State& s) {
-    const double e = (problem.energy(s) - e0) / e_scale;
-    const double l = l_index >= 0 ? (problem.invariant(l_index, s) - l0) / std::abs(l0) : NAN;
-    trace.energy.add(t, e);
-    if (l_index >= 0) trace.momentum.add(t, l);
-    if (step == 0) return;  // e = 0 by definition: nothing a log axis could show
-    if (recorded) current.energy_envelope = current.momentum_envelope = 0;
-    current.step = step;
-    current.t = t;
-    current.energy_error = e;
-    current.momentum_error = l;
-    current.energy_envelope = std::max(current.energy_envelope, std::abs(e));
-    current.momentum_envelope = l_index >= 0 ? std::max(current.momentum_envelope, std::abs(l)) : NAN;
-    recorded = next < steps.size() && step == steps[next];
-    if (recorded) {
-      trace.samples.push_back(current);
-      ++next;
-    }
-  };
-  trace.run = simulate(problem, *solver, options, observe);
-  // A run that stopped between two points (or before its first step) still ends with one.
-  if (!recorded || trace.samples.empty()) trace.samples.push_back(current);
-  return trace;
-}
 
 namespace {
 
@@ -270,7 +183,9 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
               "growth). The legend gives each run's class over the horizon: GAIN/LOSS when the error grew "
               "by more than 1.5x from the first half to the second or passed 0.1, signed by its trend, "
               "BOUNDED otherwise; a black dot marks where a run stopped early.";
-  f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
+  // A floor: runs from rest (the rope) start many decades below where anything happens.
+  f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset yrange [" +
+             std::string(momentum ? "1e-17" : "1e-12") + ":*]\n"
              "set xlabel 't (" + s.time_unit + ")'\nset ylabel '" +
              (momentum ? "|L - L_0| / |L_0|" : "|E - E_0| / E_{scale}") + "'\n"
              "set key outside right top box opaque font ',10' spacing 0.9\n" +

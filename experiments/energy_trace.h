@@ -1,5 +1,6 @@
-// The measurement and the decision of the energy experiment (experiments/energy_experiment.cpp),
-// exposed so that tests/energy_experiment_test.cpp can check them against theory.
+// Energy drift of one run: the measurement and the decision of the energy experiment
+// (experiments/energy_experiment.cpp), apart so that tests/energy_experiment_test.cpp can check
+// them against theory.
 #pragma once
 
 #include <string>
