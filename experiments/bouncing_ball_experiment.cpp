@@ -1,0 +1,258 @@
+// bouncing-ball — how each solver's bounces follow the exact law (drag 0, vx0 = 0,
+// height 1 m, e = 0.8, rest_speed 0.05 m/s; experiments/bouncing_ball_helpers.h):
+//   impact times t_k = t0 (1 + e - 2 e^k)/(1 - e), t0 = sqrt(2 h/g), and vertical energy
+//   after impact k, E_k/(g h) = e^(2k); the ball rests at impact 21 (e^k g t0 < rest_speed).
+// Per hand-written fixed-step solver, dt = 1e-2 and 1e-3, T = 5 s (t_inf = 4.06 s), with
+// contact=course (the course's doConstraints repairs s2 after the step: the impact is
+// recorded at the step's end, so t_k is late by up to dt) against contact=event (the loop
+// bisects the step for the crossing). The adaptive references always locate the crossing
+// (solvers/references/stepped_adaptive.cpp, whatever `contact` says): run once, at
+// rtol = atol = 1e-10. Metrics over impacts 1..5: max |t_k - t_k exact| (s) and max
+// |E_k/(g h) - e^(2k)| / e^(2k); and the impact at which the ball came to rest (exact 21).
+// Trajectories y(t) at dt = 1e-2 (course contacts) show what position-verlet does at a
+// bounce (it keeps its previous position, so the reversed velocity is ignored: the course,
+// "State-Space Verlet? (5)": "simple 'bouncy balls' walls still won't work") and that ab2,
+// which restarts its history after each bounce, bounces like a one-step method.
+#include <cmath>
+#include <cstdio>
+
+#include "experiments/bouncing_ball_helpers.h"
+#include "experiments/case_helpers.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+namespace {
+
+const std::vector<std::string> ball_settings = {"vx0=0", "drag=0"};
+constexpr double horizon = 5, trajectory_horizon = 2, reference_tol = 1e-10;
+const std::vector<double> dts = {1e-2, 1e-3};
+const std::vector<std::string> trajectory_solvers = {"euler", "ab2", "rk4", "velocity-verlet",
+                                                     "position-verlet"};
+
+const CsvRow bounce_header = {"solver", "family", "contact", "dt", "tol", "k", "t", "t_exact",
+                              "t_error", "energy_ratio", "energy_ratio_exact", "energy_rel_error",
+                              "rested", "failure"};
+const CsvRow trajectory_header = {"solver", "t", "y", "y_exact"};
+
+std::vector<std::string> with_contact(const std::string& contact) {
+  std::vector<std::string> s = ball_settings;
+  s.push_back("contact=" + contact);
+  return s;
+}
+
+// One run's impacts as rows; a run with none is one row with k = 0 (a point, not a gap).
+std::vector<CsvRow> bounce_rows(const std::string& solver, const std::string& contact,
+                                std::optional<double> dt, std::optional<double> tol) {
+  auto ball = make_problem("bouncing-ball", with_contact(contact));
+  auto s = make_solver(tol ? solver + ":rtol=" + format_number(*tol) + ",atol=" + format_number(*tol) : solver);
+  RunOptions options;
+  options.dt = dt.value_or(0);
+  options.t_end = horizon;
+  const RunResult run = simulate(*ball, *s, options);
+  const BallLaw law = ball_law(*ball);
+  const CsvRow head = {solver, solver_family(solver), contact, dt ? csv_number(*dt) : missing_value,
+                       tol ? csv_number(*tol) : missing_value};
+  std::vector<CsvRow> rows;
+  for (const Bounce& b : floor_bounces(law, run)) {
+    CsvRow row = head;
+    row.insert(row.end(), {std::to_string(b.k), csv_number(b.t), csv_number(b.t_exact),
+                           csv_number(std::abs(b.t - b.t_exact)), csv_number(b.energy_ratio),
+                           csv_number(b.energy_ratio_exact),
+                           csv_number(std::abs(b.energy_ratio - b.energy_ratio_exact) / b.energy_ratio_exact),
+                           b.rested ? "1" : "0", run.failure});
+    rows.push_back(std::move(row));
+  }
+  if (rows.empty()) {
+    CsvRow row = head;
+    row.insert(row.end(), {"0", missing_value, missing_value, missing_value, missing_value,
+                           missing_value, missing_value, "0", run.failure});
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::vector<Case> cases(const SuiteConfig&) {
+  std::vector<Case> all;
+  auto ball = make_problem("bouncing-ball", with_contact("course"));
+  for (const auto& solver : solvers_for(*ball, SolverKind::fixed_step)) {
+    if (solver_family(solver) != "hand-written") continue;
+    for (const std::string contact : {"course", "event"})
+      for (double dt : dts)
+        all.push_back({"bouncing-ball/" + solver + "/" + contact + "/dt=" + format_number(dt),
+                       "bouncing-ball-bounces", bounce_header,
+                       [solver, contact, dt] { return bounce_rows(solver, contact, dt, std::nullopt); }});
+  }
+  for (const auto& solver : solvers_for(*ball, SolverKind::adaptive))
+    all.push_back({"bouncing-ball/" + solver, "bouncing-ball-bounces", bounce_header,
+                   [solver] { return bounce_rows(solver, "event", std::nullopt, reference_tol); }});
+  for (const auto& solver : trajectory_solvers)
+    all.push_back({"bouncing-ball-trajectory/" + solver, "bouncing-ball-trajectory", trajectory_header, [solver] {
+                     auto ball = make_problem("bouncing-ball", with_contact("course"));
+                     auto s = make_solver(solver);
+                     std::vector<CsvRow> rows;
+                     State exact;
+                     simulate(*ball, *s, RunOptions{dts[0], trajectory_horizon}, [&](long, double t, const State& x) {
+                       ball->exact(t, exact);
+                       rows.push_back({solver, csv_number(t), csv_number(x[1]), csv_number(exact[1])});
+                     });
+                     return rows;
+                   }});
+  return all;
+}
+
+// gnuplot: one curve of the bounce table, selected by solver, contact and dt (NA: a reference).
+std::string curve(const std::string& solver, const std::string& contact, std::optional<double> dt,
+                  const std::string& y, const std::string& title) {
+  std::string style = solver_style(solver);
+  if (contact == "event" && dt) style.replace(style.find(" dt 1"), 5, " dt 2");
+  const std::string select = "strcol(1) eq " + gnuplot_quote(solver) + " && strcol(3) eq " +
+                             gnuplot_quote(contact) +
+                             (dt ? " && abs($4 - " + format_number(*dt) + ") < 1e-12" : "");
+  return "data using 6:(" + select + " ? " + y + " : NaN) with linespoints lw 2 " + style +
+         " title " + gnuplot_quote(title);
+}
+
+std::string join(const std::vector<std::string>& curves) {
+  std::string plot;
+  for (const auto& c : curves) plot += (plot.empty() ? "plot " : ", \\\n     ") + c;
+  return plot;
+}
+
+const std::vector<std::string> figure_solvers = {"euler", "ab2", "rk4", "velocity-verlet",
+                                                 "position-verlet", "symplectic-euler",
+                                                 "implicit-midpoint"};
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  if (!tables.count("bouncing-ball-bounces")) return all;
+  const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:21.5]\nset key outside right top box opaque font ',10'\n";
+  for (const std::string contact : {"course", "event"}) {
+    std::vector<std::string> curves;
+    for (const auto& s : figure_solvers) curves.push_back(curve(s, contact, 1e-2, "$10", s));
+    curves.push_back("0.8**(2*x) with lines lw 3 lc rgb 'black' dt 3 title 'exact e^{2k}'");
+    all.push_back({"bouncing-ball-energy-" + contact,
+                   "Vertical energy after each impact, contact=" + contact + ", dt = 1e-2",
+                   "E_k/(g h) after impact k against the exact e^{2k} (dotted), e = 0.8, h = 1 m; rk4, "
+                   "velocity-verlet, ab2 and implicit-midpoint coincide (exact in flight). " +
+                       std::string(contact == "course"
+                                       ? "The course's repair after the step reflects the overshoot; "
+                                         "a solver whose points leave the line gains or loses energy at "
+                                         "its bounces. A curve that stops early came to rest early."
+                                       : "With the crossing located inside the step the energy after "
+                                         "each impact is set by the solver's error in flight alone."),
+                   "bouncing-ball-bounces",
+                   "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
+  }
+  {
+    std::vector<std::string> curves;
+    for (const std::string s : {"euler", "rk4", "velocity-verlet"})
+      for (const std::string contact : {"course", "event"})
+        curves.push_back(curve(s, contact, 1e-3, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
+    all.push_back({"bouncing-ball-time-error", "Impact-time error |t_k - t_k exact|, dt = 1e-3",
+                   "Solid: contact=course (the impact is recorded at the end of the step that crossed "
+                   "the floor, up to dt late, and the repair reverses the step-end velocity, larger than "
+                   "the impact velocity by g tau: each bounce gains energy, every later flight is longer "
+                   "and the error grows with k); dashed: contact=event (bisected crossing). rk4 and "
+                   "velocity-verlet integrate the parabolas exactly, so with events their error is "
+                   "round-off; euler's remains its O(dt) flight error.",
+                   "bouncing-ball-bounces",
+                   "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
+                       join(curves)});
+  }
+  {
+    std::vector<std::string> curves;
+    for (const auto& s : distinct(tables.at("bouncing-ball-bounces"), "solver"))
+      if (make_solver(s)->is_adaptive())
+        curves.push_back(curve(s, "event", std::nullopt, "($9 > 0 ? $9 : 1e-17)", s));
+    all.push_back({"bouncing-ball-time-error-references",
+                   "Impact-time error of the adaptive references, rtol = atol = 1e-10",
+                   "Every reference locates each crossing by bisection on its dense output or by "
+                   "re-integration, then restarts; their impact times follow t_k to about the tolerance. "
+                   "Errors of exactly 0 are drawn at 1e-17.",
+                   "bouncing-ball-bounces",
+                   "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
+                       join(curves)});
+  }
+  if (tables.count("bouncing-ball-trajectory")) {
+    const CsvTable& t = tables.at("bouncing-ball-trajectory");
+    all.push_back({"bouncing-ball-trajectory", "Height y(t) over the first impacts, dt = 1e-2, contact=course",
+                   "Each solver's height against the exact parabolas (thick grey). ab2, rk4 and "
+                   "velocity-verlet coincide (exact in flight; ab2 restarts its history after each "
+                   "bounce) and all bounce too high: the course's repair gains energy. position-verlet "
+                   "ignores the reversed velocity (it keeps its previous position), rebounds only through "
+                   "the position reflection and soon chatters at the floor.",
+                   "bouncing-ball-trajectory",
+                   "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [-0.05:1.05]\n"
+                   "set key outside right top box opaque font ',10'\n"
+                   "plot data using 2:(strcol(1) eq 'euler' ? $4 : NaN) with lines lw 6 lc rgb '#bbbbbb' "
+                   "title 'exact', \\\n     " +
+                       plot_per_value(t, "solver", "2", "$3", "lines").substr(5)});
+  }
+  return all;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  if (!tables.count("bouncing-ball-bounces")) return {};
+  const CsvTable& table = tables.at("bouncing-ball-bounces");
+  auto ball = make_problem("bouncing-ball", with_contact("course"));
+  const int exact_rest = ball_law(*ball).impacts_until_rest();
+  // Rebuild each run's bounces from its rows, then the same summary the tests check.
+  auto summary = [&](const std::string& solver, const std::string& contact, const std::string& dt) {
+    std::vector<Bounce> bounces;
+    std::string failure;
+    for (const auto& r : table.rows) {
+      if (r[0] != solver || r[2] != contact || r[3] != dt) continue;
+      failure = r[13];
+      if (r[5] == "0") continue;
+      bounces.push_back({std::stoi(r[5]), std::stod(r[6]), std::stod(r[7]), std::stod(r[9]),
+                         std::stod(r[10]), r[12] == "1"});
+    }
+    const BounceErrors e = bounce_errors(bounces);
+    auto short_number = [](double x) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g", x);
+      return std::string(text);
+    };
+    return CsvRow{e.time_error ? short_number(*e.time_error) : "no impact",
+                  e.energy_error ? short_number(*e.energy_error) : "no impact",
+                  e.rest_impact ? std::to_string(*e.rest_impact)
+                                : failure.empty() ? "not at rest (" + std::to_string(e.impacts) + " impacts)"
+                                                  : failure};
+  };
+  ReportTable t{"Bouncing ball: impacts against the exact law",
+                "Over impacts 1..5: max |t_k - t_k exact| (s) and max relative error of E_k/(g h) "
+                "against e^(2k); and the impact at which the ball came to rest (exact: " +
+                    std::to_string(exact_rest) + "). Course contacts repair the state after the "
+                    "step; event contacts bisect for the crossing. The references always locate it.",
+                {"solver", "dt", "course: t_k error", "course: energy error", "course: rest at impact",
+                 "event: t_k error", "event: energy error", "event: rest at impact"},
+                {}};
+  for (const auto& solver : distinct(table, "solver")) {
+    const bool adaptive = make_solver(solver)->is_adaptive();
+    for (double dt : dts) {
+      const std::string d = adaptive ? missing_value : csv_number(dt);
+      CsvRow row = {solver, adaptive ? "tol " + format_number(reference_tol) : d};
+      const CsvRow course = adaptive ? CsvRow{"(located)", "", ""} : summary(solver, "course", d);
+      const CsvRow event = summary(solver, "event", d);
+      row.insert(row.end(), course.begin(), course.end());
+      row.insert(row.end(), event.begin(), event.end());
+      t.rows.push_back(row);
+      if (adaptive) break;
+    }
+  }
+  return {t};
+}
+
+}  // namespace
+
+Experiment bouncing_ball_experiment() {
+  return {"bouncing-ball", "Bouncing ball: impacts against the exact law",
+          "A ball dropped from 1 m (e = 0.8, no drag): impact times against t_k = t0 (1 + e - 2 e^k)/(1 - e) "
+          "and vertical energy after each impact against e^(2k) g h, per hand-written solver with the "
+          "course's after-the-step repair (contact=course) and with the crossing located in the step "
+          "(contact=event), dt = 1e-2 and 1e-3; the adaptive references locate every crossing.",
+          cases, figures, {}, report_tables};
+}
+
+}  // namespace solverlab

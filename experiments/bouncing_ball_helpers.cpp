@@ -1,0 +1,56 @@
+#include "experiments/bouncing_ball_helpers.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace solverlab {
+
+double BallLaw::t0() const { return std::sqrt(2 * height / gravity); }
+
+double BallLaw::impact_time(int k) const {
+  const double e = restitution;
+  return e < 1 ? t0() * (1 + e - 2 * std::pow(e, k)) / (1 - e) : t0() * (2 * k - 1);
+}
+
+double BallLaw::energy_ratio(int k) const { return std::pow(restitution, 2 * k); }
+
+int BallLaw::impacts_until_rest() const {
+  const double u1 = restitution * gravity * t0();  // outgoing speed of impact 1
+  if (u1 < rest_speed) return 1;
+  if (rest_speed <= 0 || restitution >= 1) return 0;
+  // e^k g t0 < rest_speed: the smallest such k (the problem's own rule, with its guard).
+  return int(std::ceil(std::log(rest_speed / (gravity * t0())) / std::log(restitution) + 1e-12));
+}
+
+BallLaw ball_law(const Problem& ball) {
+  const Parameters& p = ball.parameters();
+  return {p.get("gravity"), p.get("height"), p.get("restitution"), p.get("rest_speed")};
+}
+
+std::vector<Bounce> floor_bounces(const BallLaw& law, const RunResult& run) {
+  std::vector<Bounce> out;
+  for (const auto& c : run.contacts) {
+    if (c.kind != "floor") continue;
+    const int k = int(out.size()) + 1;
+    const double vy = c.after[3], y = c.after[1];
+    const double energy = 0.5 * vy * vy + law.gravity * y;
+    out.push_back({k, c.t, law.impact_time(k), energy / (law.gravity * law.height),
+                   law.energy_ratio(k), y == 0 && vy == 0});
+  }
+  return out;
+}
+
+BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first) {
+  BounceErrors r;
+  r.impacts = int(bounces.size());
+  for (const auto& b : bounces) {
+    if (b.rested && !r.rest_impact) r.rest_impact = b.k;
+    if (b.k > first) continue;
+    r.time_error = std::max(r.time_error.value_or(0), std::abs(b.t - b.t_exact));
+    r.energy_error = std::max(r.energy_error.value_or(0),
+                              std::abs(b.energy_ratio - b.energy_ratio_exact) / b.energy_ratio_exact);
+  }
+  return r;
+}
+
+}  // namespace solverlab

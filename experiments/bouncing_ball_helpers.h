@@ -1,0 +1,46 @@
+// The bouncing-ball experiment's arithmetic, kept apart so that tests can check it against
+// the exact law (problems/bouncing_ball.cpp, drag = 0): with t0 = sqrt(2 h/g), impact k
+// (k = 1, 2, ...) happens at
+//   t_k = t0 (1 + e - 2 e^k) / (1 - e)
+// with outgoing speed u_k = e^k g t0, so the vertical energy just after it is
+//   E_k = u_k^2 / 2 = e^(2k) g h      (per unit mass; E_k/(g h) = e^(2k)).
+// The ball rests at the first impact whose outgoing speed is below rest_speed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/simulation.h"
+#include "problems/problem.h"
+
+namespace solverlab {
+
+struct BallLaw {
+  double gravity, height, restitution, rest_speed;
+  double t0() const;
+  double impact_time(int k) const;     // t_k
+  double energy_ratio(int k) const;    // E_k / (g h) = e^(2k)
+  int impacts_until_rest() const;      // the index of the resting impact (0: never)
+};
+BallLaw ball_law(const Problem& ball);  // from the problem's parameters
+
+// One floor impact as a run recorded it (RunResult::contacts of kind "floor").
+struct Bounce {
+  int k;
+  double t, t_exact;
+  double energy_ratio, energy_ratio_exact;  // vertical energy after it / (g h)
+  bool rested;                              // the impact left the ball at rest
+};
+std::vector<Bounce> floor_bounces(const BallLaw& law, const RunResult& run);
+
+// Over the first `first` impacts (fewer if the run made fewer): max |t_k - t_k exact| and
+// max |E_k/(g h) - e^(2k)| / e^(2k); none when the run made no impact.
+struct BounceErrors {
+  std::optional<double> time_error, energy_error;
+  int impacts = 0;                 // floor impacts made
+  std::optional<int> rest_impact;  // the impact that left it at rest, if any
+};
+BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first = 5);
+
+}  // namespace solverlab

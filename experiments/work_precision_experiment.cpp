@@ -1,0 +1,329 @@
+// work-precision — error at the horizon T against cost, per scene, for every solver on one
+// pair of axes: the fixed-step solvers (hand-written and library) over a dt sweep, the
+// adaptive references (odeint dopri5, rkf78, bulirsch-stoer, rosenbrock4; GSL rkf45,
+// rk8pd, msadams, msbdf, bsimp) over a tolerance sweep rtol = atol = 1e-3 .. 1e-12.
+// Cost: f-evaluations counted by the harness (Jacobian evaluations are listed, not added),
+// and wall time, the minimum of 3 timed repeats after one untimed warm-up (as SciML's
+// DiffEqDevTools; experiments/score.h). Error: |s(T) - truth|_inf (experiments/truth.h);
+// errors below 100 x the reference truth's error bar are flagged below_truth_floor.
+// A failed or blown-up run is a row with error NA and its failure text.
+// Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic T=10.
+// dts: 8 log-spaced from dt_max down to dt_min^(min(1, 3/p)) relative to dt_max for a
+// solver of order p: higher orders reach round-off at larger steps, and the smallest steps
+// of the order-2 range would only cost time at round-off. --quick keeps the 4 largest dts
+// and the tolerances 1e-3, 1e-5, 1e-7, 1e-9 (the CI size: it does not reach 1e-8 for most).
+// The wall-clock table is separate (work-precision-time-<problem>, a timing table): the
+// error/f-evaluation table is identical across runs and --jobs.
+// Report: per scene and target error (1e-2 .. 1e-8), the cheapest solver by f-evaluations
+// (experiments/work_precision.h: log-log interpolation between sweep points, no extrapolation).
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <map>
+#include <mutex>
+
+#include "experiments/case_helpers.h"
+#include "experiments/score.h"
+#include "experiments/work_precision.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+namespace {
+
+struct WorkScene {
+  Scene scene;
+  double t_end, dt_min, dt_max;
+};
+
+std::vector<WorkScene> scenes() {
+  return {{{"kepler", {}}, 10 * M_PI, 2e-4, 0.05},
+          {{"spring-pendulum", {}}, 10, 2e-4, 0.02},
+          {{"rope-chain", {"masses=10"}}, 2, 2.5e-4, 1e-2},
+          {{"harmonic", {}}, 10, 1e-3, 0.2}};
+}
+
+constexpr int timing_repeats = 3;
+const std::vector<double> targets = {1e-2, 1e-4, 1e-6, 1e-8};
+
+const CsvRow header = {"scene", "solver", "family", "kind", "dt", "tol", "error", "f_evals",
+                       "jac_evals", "steps", "stable", "failure", "truth", "reference_error_bar",
+                       "below_truth_floor"};
+const CsvRow time_header = {"scene", "solver", "family", "kind", "dt", "tol", "error", "f_evals",
+                            "wall_seconds_min", "wall_seconds_median", "repeats"};
+
+// Accepted-step budget of an adaptive run: far above what any reference needs here
+// (rosenbrock4 at 1e-12 on rope-chain: ~4e4 steps) so that only a stalled run hits it.
+// Extrapolation methods take ~100 f-evaluations per step and fewer than 300 steps here;
+// gsl-bsimp stalls on rope-chain (steps of ~1e-9 from t = 0), so their budget is smaller
+// to keep such a failure cheap. Exhausting it is a recorded failure.
+long step_budget(const std::string& solver) {
+  return solver == "gsl-bsimp" || solver == "odeint-bulirsch-stoer" ? 500 : 100000;
+}
+
+// One solver's sweep, cheapest first: dts (whole numbers of steps of T) or tolerances.
+std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool quick) {
+  auto probe = make_solver(solver);
+  std::vector<Score> scores;
+  // Full: 10 tolerances 1e-3..1e-12, 8 dts; quick: every other tolerance down to 1e-9 and
+  // the 4 largest dts of the full sweep (the same points, without the expensive end).
+  const int n = probe->is_adaptive() ? (quick ? 4 : 10) : (quick ? 4 : 8);
+  for (int i = 0; i < n; ++i) {
+    ScoreRequest rq{s.scene.problem, s.scene.settings, solver, 0, std::nullopt, s.t_end, timing_repeats};
+    if (probe->is_adaptive()) {
+      rq.tol = std::pow(10.0, -3.0 - (quick ? 2 * i : i));
+      rq.solver += ":max_steps=" + std::to_string(step_budget(solver));
+    } else {
+      const double exponent = std::min(1.0, 3.0 / probe->order());
+      const double dt_min = s.dt_max * std::pow(s.dt_min / s.dt_max, exponent);
+      const double dt = s.dt_max * std::pow(dt_min / s.dt_max, i / 7.0);
+      rq.dt = s.t_end / std::max(1.0, std::round(s.t_end / dt));
+    }
+    scores.push_back(score(rq));
+  }
+  return scores;
+}
+
+// The error table and the timing table come from the same runs: the first case to ask
+// runs the sweep, the other waits for it (or reruns it in another shard: same numbers).
+const std::vector<Score>& sweep(const WorkScene& s, const std::string& solver, bool quick) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_future<std::vector<Score>>> memo;
+  const std::string key = s.scene.id() + "|" + solver + (quick ? "|quick" : "|full");
+  std::promise<std::vector<Score>> promise;
+  std::shared_future<std::vector<Score>> result;
+  bool mine = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = memo.find(key);
+    if (it == memo.end()) {
+      it = memo.emplace(key, promise.get_future().share()).first;
+      mine = true;
+    }
+    result = it->second;
+  }
+  if (mine) {
+    try {
+      promise.set_value(run_sweep(s, solver, quick));
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return result.get();
+}
+
+CsvRow common(const WorkScene& s, const Score& r, const std::string& solver) {
+  return {s.scene.label(), solver, solver_family(solver), r.tol ? "adaptive" : "fixed",
+          r.tol ? missing_value : csv_number(*r.dt), r.tol ? csv_number(*r.tol) : missing_value,
+          r.final_error ? csv_number(*r.final_error) : missing_value, std::to_string(r.rhs_evals)};
+}
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const auto& s : scenes()) {
+    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    for (const auto& solver : solvers_for(*problem, SolverKind::any)) {
+      Case c{"work-precision/" + s.scene.id() + "/" + solver, "work-precision-" + s.scene.problem, header, {}};
+      c.run = [s, solver, quick = config.quick] {
+        std::vector<CsvRow> rows;
+        for (const Score& r : sweep(s, solver, quick)) {
+          CsvRow row = common(s, r, solver);
+          const bool below = r.final_error && r.truth != "exact" &&
+                             *r.final_error < 100 * r.reference_error_bar;
+          row.insert(row.end(), {std::to_string(r.jac_evals), std::to_string(r.steps),
+                                 r.stable ? "1" : "0", r.failure.value_or(""), r.truth,
+                                 csv_number(r.reference_error_bar), below ? "1" : "0"});
+          rows.push_back(std::move(row));
+        }
+        return rows;
+      };
+      all.push_back(c);
+      c.id = "work-precision-time/" + s.scene.id() + "/" + solver;
+      c.table = "work-precision-time-" + s.scene.problem;
+      c.header = time_header;
+      c.run = [s, solver, quick = config.quick] {
+        std::vector<CsvRow> rows;
+        for (const Score& r : sweep(s, solver, quick)) {
+          CsvRow row = common(s, r, solver);
+          row.insert(row.end(), {csv_number(r.wall_seconds_min), csv_number(r.wall_seconds_median),
+                                 std::to_string(timing_repeats)});
+          rows.push_back(std::move(row));
+        }
+        return rows;
+      };
+      all.push_back(std::move(c));
+    }
+  }
+  return all;
+}
+
+bool is_adaptive(const std::string& solver) { return make_solver(solver)->is_adaptive(); }
+
+// Solvers of `candidates` ranked by the cost to reach 1e-6, then (not reaching it) by the
+// smallest error they reached; the first `keep`.
+std::vector<std::string> best(const std::vector<WorkPoint>& points,
+                              const std::vector<std::string>& candidates, size_t keep) {
+  std::vector<std::pair<std::pair<double, double>, std::string>> ranked;
+  for (const auto& solver : candidates) {
+    std::vector<WorkPoint> mine;
+    double smallest = INFINITY;
+    for (const auto& p : points)
+      if (p.solver == solver) mine.push_back(p), smallest = std::min(smallest, p.error.value_or(INFINITY));
+    const auto c = cost_to_reach(mine, 1e-6);
+    ranked.push_back({{c ? c->cost : INFINITY, smallest}, solver});
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::string> kept;
+  for (size_t i = 0; i < ranked.size() && i < keep; ++i) kept.push_back(ranked[i].second);
+  return kept;
+}
+
+Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, const std::string& name,
+              const std::string& title, const std::string& caption, const std::string& cost_column) {
+  CsvTable part = table;
+  std::erase_if(part.rows, [&](const CsvRow& r) {
+    return std::find(solvers.begin(), solvers.end(), r[1]) == solvers.end();
+  });
+  // Rows in the order of `solvers`, so that the legend follows it.
+  std::stable_sort(part.rows.begin(), part.rows.end(), [&](const CsvRow& a, const CsvRow& b) {
+    return std::find(solvers.begin(), solvers.end(), a[1]) < std::find(solvers.begin(), solvers.end(), b[1]);
+  });
+  std::vector<std::string> titles;
+  for (const auto& solver : distinct(part, "solver"))
+    titles.push_back(solver + (is_adaptive(solver) ? " (tol sweep)" : ""));
+  const std::string x = std::to_string(table.column(cost_column) + 1);
+  const bool time = cost_column != "f_evals";
+  Figure f{name, title, caption, table.name, ""};
+  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel '" +
+             std::string(time ? "wall time, min of 3 repeats (s)" : "f-evaluations (counted by the harness)") +
+             "'\nset ylabel 'error at T, max norm'\nset key outside right top box opaque font ',10' "
+             "spacing 0.9\n" + plot_per_value(part, "solver", x, "$7", "linespoints", titles);
+  std::string shown;
+  for (const auto& s : solvers) shown += (shown.empty() ? "" : " || ") + std::string("strcol(2) eq ") + gnuplot_quote(s);
+  const int below = table.column("below_truth_floor");
+  const bool any_below = std::any_of(part.rows.begin(), part.rows.end(),
+                                     [&](const CsvRow& r) { return below >= 0 && r[size_t(below)] == "1"; });
+  if (any_below)
+    f.script += ", \\\n     data using " + x + ":($" + std::to_string(below + 1) + " == 1 && (" + shown +
+                ") ? $7 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'below 100x truth error bar'";
+  // A failed run has no error: drawn as a cross on the top edge, so it is seen, not missed.
+  const bool any_failed = std::any_of(part.rows.begin(), part.rows.end(),
+                                      [](const CsvRow& r) { return r[6] == missing_value; });
+  if (any_failed) {
+    f.caption += " Red crosses at 10^3 are failed or blown-up runs (error NA; the failure is in the CSV).";
+    f.script += ", \\\n     data using " + x +
+               ":(strcol(7) eq 'NA' && (" + shown + ") ? 1e3 : NaN) with points pt 2 ps 1.5 lw 2 lc rgb "
+               "'#cc0000' title 'failed run (drawn at 10^3)'";
+  }
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& [name, table] : tables) {
+    if (table.rows.empty()) continue;
+    const bool time = name.rfind("work-precision-time-", 0) == 0;
+    const std::string scene = table.rows[0][0];
+    const auto points = work_points(table, time ? "wall_seconds_min" : "f_evals");
+    std::vector<std::string> hand, library, adaptive;
+    for (const auto& s : distinct(table, "solver"))
+      (is_adaptive(s) ? adaptive : solver_family(s) == "hand-written" ? hand : library).push_back(s);
+    if (time) {
+      std::vector<std::string> shown;
+      for (const std::string family : {"hand-written", "odeint", "gsl"}) {
+        std::vector<std::string> members;
+        for (const auto& s : distinct(table, "solver"))
+          if (solver_family(s) == family) members.push_back(s);
+        for (const auto& s : best(points, members, 3)) shown.push_back(s);
+      }
+      all.push_back(figure(table, shown, name, "Work-precision (wall time) on " + scene,
+                           "Error at T against wall-clock time (minimum of 3 timed repeats after a "
+                           "warm-up), for the 3 fastest solvers to 1e-6 of each family. Times depend on "
+                           "the machine and its load; the f-evaluation figures are the reproducible "
+                           "measure, this one shows what the bookkeeping of each library costs on top.",
+                           "wall_seconds_min"));
+      continue;
+    }
+    const bool exact = table.rows[0][12] == "exact";
+    const std::string floor_note =
+        exact ? " Errors are against the exact solution."
+              : " Errors are against the odeint-rkf78/gsl-rk8pd truth; black rings mark errors below "
+                "100x its error bar (" + table.rows[0][13] + "), which only bound the error.";
+    const auto landmarks = best(points, adaptive, 2);
+    auto with_landmarks = [&](std::vector<std::string> v) {
+      v.insert(v.end(), landmarks.begin(), landmarks.end());
+      return v;
+    };
+    all.push_back(figure(table, with_landmarks(hand), name + "-hand-written",
+                         "Work-precision on " + scene + ": the course's hand-written solvers",
+                         "Error at T against f-evaluations over a dt sweep, with the two cheapest "
+                         "adaptive references to 1e-6 (dashed) for scale. Down and left is better: "
+                         "a line's slope is -p for a solver of order p, and the gap to the "
+                         "references is the price of a fixed step." + floor_note, "f_evals"));
+    all.push_back(figure(table, with_landmarks(library), name + "-library-fixed",
+                         "Work-precision on " + scene + ": Boost.Odeint and GSL fixed-step solvers",
+                         "The library fixed-step peers of the course's solvers over the same dt sweep, "
+                         "with the two cheapest adaptive references (tolerance sweep). gsl-rk4 costs "
+                         "11-12 f per step (step doubling); implicit solvers' Newton iterations are "
+                         "counted as f-evaluations." + floor_note, "f_evals"));
+    all.push_back(figure(table, adaptive, name + "-adaptive",
+                         "Work-precision on " + scene + ": adaptive references, rtol = atol = 1e-3..1e-12",
+                         "Each point is one tolerance. High-order explicit pairs (rkf78, rk8pd, "
+                         "bulirsch-stoer) win at tight tolerances on smooth scenes; the stiff solvers "
+                         "(rosenbrock4, msbdf, bsimp) pay for Jacobians (not counted on the x axis)." +
+                             floor_note, "f_evals"));
+  }
+  return all;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  std::vector<ReportTable> all;
+  for (const auto& [name, table] : tables) {
+    if (table.rows.empty() || name.rfind("work-precision-time-", 0) == 0) continue;
+    const auto points = work_points(table);
+    std::vector<WorkPoint> hand;
+    for (const auto& p : points)
+      if (solver_family(p.solver) == "hand-written") hand.push_back(p);
+    const double floor = truth_floor(table);
+    ReportTable t{"Cheapest solver per target error: " + table.rows[0][0],
+                  "f-evaluations to reach each error at T, interpolated log-log between the two "
+                  "sweep points around it (never extrapolated); '<=' marks the cost of the "
+                  "cheapest sweep point when it already reached the target. " +
+                      (floor > 0 ? "Errors below the truth's floor (100x its error bar, " +
+                                       format_cost({"", floor, false}) + ") count as that floor."
+                                 : std::string("The truth is exact.")),
+                  {"target error", "cheapest solver", "f-evaluations", "cheapest hand-written",
+                   "f-evaluations"},
+                  {}};
+    for (double target : targets) {
+      CsvRow row = {format_number(target)};
+      for (const std::vector<WorkPoint>* set : {&points, static_cast<const std::vector<WorkPoint>*>(&hand)}) {
+        const auto c = cheapest_for_target(*set, target);
+        const CsvRow cells = target < floor ? CsvRow{"not measurable (truth floor)", ""}
+                             : !c           ? CsvRow{"none reached", ""}
+                                            : CsvRow{c->solver, format_cost(*c)};
+        row.insert(row.end(), cells.begin(), cells.end());
+      }
+      t.rows.push_back(row);
+    }
+    all.push_back(t);
+  }
+  return all;
+}
+
+}  // namespace
+
+Experiment work_precision_experiment() {
+  std::vector<std::string> timing;
+  for (const auto& s : scenes()) timing.push_back("work-precision-time-" + s.scene.problem);
+  return {"work-precision", "Work-precision: error against cost",
+          "Error at T against f-evaluations (reproducible) and against wall time (minimum of 3 "
+          "repeats after a warm-up; machine-dependent, kept in separate tables) for every solver: "
+          "fixed-step solvers over 8 dts, adaptive references over rtol = atol = 1e-3..1e-12. "
+          "Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic "
+          "T=10. Failed runs are kept as rows with error NA.",
+          cases, figures, timing, report_tables};
+}
+
+}  // namespace solverlab
