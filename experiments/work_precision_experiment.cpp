@@ -10,7 +10,7 @@
 // Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic T=10.
 // dts: 8 log-spaced from dt_max down to dt_min^(min(1, 3/p)) relative to dt_max for a
 // solver of order p: higher orders reach round-off at larger steps, and the smallest steps
-// of the order-2 range would only cost time at round-off. --quick keeps the 4 largest dts
+// of the order-2 range would only cost time at round-off (rope-chain: see scenes()). --quick keeps the 4 largest dts
 // and the tolerances 1e-3, 1e-5, 1e-7, 1e-9 (the CI size: it does not reach 1e-8 for most).
 // The wall-clock table is separate (work-precision-time-<problem>, a timing table): the
 // error/f-evaluation table is identical across runs and --jobs.
@@ -34,12 +34,17 @@ namespace {
 struct WorkScene {
   Scene scene;
   double t_end, dt_min, dt_max;
+  double order_scale = 3;        // dt range exponent min(1, order_scale / p)
+  double newton_dt_min = 0;      // a floor on dt for Newton-based solvers (cost), 0: none
 };
 
 std::vector<WorkScene> scenes() {
   return {{{"kepler", {}}, 10 * M_PI, 2e-4, 0.05},
           {{"spring-pendulum", {}}, 10, 2e-4, 0.02},
-          {{"rope-chain", {"masses=10"}}, 2, 2.5e-4, 1e-2},
+          // The whipping rope needs small steps at every order (rk4 at 6e-4: 2e-4 error), so
+          // every explicit solver sweeps the whole range; Newton-based solvers (~0.1 ms a
+          // step here) stop at 4e-4 to keep the experiment inside its time budget.
+          {{"rope-chain", {"masses=10"}}, 2, 1e-4, 1e-2, INFINITY, 4e-4},
           {{"harmonic", {}}, 10, 1e-3, 0.2}};
 }
 
@@ -50,7 +55,7 @@ const CsvRow header = {"scene", "solver", "family", "kind", "dt", "tol", "error"
                        "jac_evals", "steps", "stable", "failure", "truth", "reference_error_bar",
                        "below_truth_floor"};
 const CsvRow time_header = {"scene", "solver", "family", "kind", "dt", "tol", "error", "f_evals",
-                            "wall_seconds_min", "wall_seconds_median", "repeats"};
+                            "wall_seconds_min", "wall_seconds_median", "repeats", "stable"};
 
 // Accepted-step budget of an adaptive run: far above what any reference needs here
 // (rosenbrock4 at 1e-12 on rope-chain: ~4e4 steps) so that only a stalled run hits it.
@@ -74,8 +79,9 @@ std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool
       rq.tol = std::pow(10.0, -3.0 - (quick ? 2 * i : i));
       rq.solver += ":max_steps=" + std::to_string(step_budget(solver));
     } else {
-      const double exponent = std::min(1.0, 3.0 / probe->order());
-      const double dt_min = s.dt_max * std::pow(s.dt_min / s.dt_max, exponent);
+      const double exponent = std::min(1.0, s.order_scale / probe->order());
+      double dt_min = s.dt_max * std::pow(s.dt_min / s.dt_max, exponent);
+      if (probe->f_evals_per_step() < 0) dt_min = std::max(dt_min, s.newton_dt_min);
       const double dt = s.dt_max * std::pow(dt_min / s.dt_max, i / 7.0);
       rq.dt = s.t_end / std::max(1.0, std::round(s.t_end / dt));
     }
@@ -146,7 +152,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
         for (const Score& r : sweep(s, solver, quick)) {
           CsvRow row = common(s, r, solver);
           row.insert(row.end(), {csv_number(r.wall_seconds_min), csv_number(r.wall_seconds_median),
-                                 std::to_string(timing_repeats)});
+                                 std::to_string(timing_repeats), r.stable ? "1" : "0"});
           rows.push_back(std::move(row));
         }
         return rows;
@@ -207,13 +213,14 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
   if (any_below)
     f.script += ", \\\n     data using " + x + ":($" + std::to_string(below + 1) + " == 1 && (" + shown +
                 ") ? $7 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'below 100x truth error bar'";
-  // A failed run has no error: drawn as a cross on the top edge, so it is seen, not missed.
+  // A failed run has no error: drawn as a cross at 10^3, so it is seen, not missed (selected
+  // by the stable column: gnuplot skips a row whose selected column is the missing 'NA').
   const bool any_failed = std::any_of(part.rows.begin(), part.rows.end(),
                                       [](const CsvRow& r) { return r[6] == missing_value; });
   if (any_failed) {
     f.caption += " Red crosses at 10^3 are failed or blown-up runs (error NA; the failure is in the CSV).";
-    f.script += ", \\\n     data using " + x +
-               ":(strcol(7) eq 'NA' && (" + shown + ") ? 1e3 : NaN) with points pt 2 ps 1.5 lw 2 lc rgb "
+    f.script += ", \\\n     data using " + x + ":($" + std::to_string(table.column("stable") + 1) +
+               " == 0 && (" + shown + ") ? 1e3 : NaN) with points pt 2 ps 1.5 lw 2 lc rgb "
                "'#cc0000' title 'failed run (drawn at 10^3)'";
   }
   return f;
