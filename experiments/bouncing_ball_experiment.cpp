@@ -140,7 +140,10 @@ std::vector<Figure> figures(const Tables& tables) {
                                          "a solver whose points leave the line gains or loses energy at "
                                          "its bounces. A curve that stops early came to rest early."
                                        : "With the crossing located inside the step the energy after "
-                                         "each impact is set by the solver's error in flight alone."),
+                                         "each impact is set by the solver's error in flight alone: euler "
+                                         "gains, symplectic-euler loses, the rest follow the law. "
+                                         "position-verlet does too: after a split step the loop restarts "
+                                         "it from the repaired state, velocity included."),
                    "bouncing-ball-bounces",
                    "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
   }
