@@ -29,6 +29,7 @@ file(GLOB SOLVERLAB_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/solvers/*.cpp
   ${CMAKE_SOURCE_DIR}/solvers/references/*.cpp
   ${CMAKE_SOURCE_DIR}/experiments/*.cpp
+  ${CMAKE_SOURCE_DIR}/experiments/claims/*.cpp
   ${CMAKE_SOURCE_DIR}/reports/*.cpp)
 list(FILTER SOLVERLAB_CORE_SOURCES EXCLUDE REGEX ".*/experiments/main\\.cpp$")
 add_library(solverlab_core STATIC ${SOLVERLAB_CORE_SOURCES})

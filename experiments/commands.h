@@ -18,6 +18,7 @@ int command_converge(const Args& args);
 int command_stability(const Args& args);
 int command_suite(const Args& args);
 int command_report(const Args& args);
+int command_claims(const Args& args);
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).
 inline constexpr int exit_numerical_failure = 3;

@@ -37,6 +37,9 @@ const Command commands[] = {
     {"suite", solverlab::command_suite,
      "suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]\n"
      "    every experiment, its data, figures and report"},
+    {"claims", solverlab::command_claims,
+     "claims [--only ID,...] [--format text|json|markdown] [--bench-results FILE]\n"
+     "    the course's claims: expected and observed verdicts (exit 1 on a mismatch)"},
     {"report", solverlab::command_report,
      "report --from DIR [DIR...] [--out DIR]   the report again from a suite's CSVs (merges shards)"},
 };

@@ -13,6 +13,14 @@
 // "Correct HALF the error: s2(1) = s2(0) + 0.5 * sErr(0)". (The later summary slide,
 // "Higher-Order Implicit Methods", writes s2(1) = s2(0) - sErr/2 with the same sErr:
 // a sign slip that the claims check measures; this file follows the detailed slides.)
+// Option correction=summary-slide takes that summary literally, s2 = s2 - (s1 - s3)/2:
+// for y' = lambda y each correction maps s2 to s2 (3 - z)/2 - s1/2, so
+//   k = 1: R = 1 + z - z^2/2 (z^2 coefficient -1/2, exact 1/2): order 1 only, and
+//          |R(i y)|^2 = 1 + 2 y^2 + y^4/4: on the oscillator it gains energy twice as
+//          fast as forward Euler (1 + y^2);
+//   the iteration multiplies the distance to backward Euler by (3 - z)/2, |.| > 1 near
+//   z = 0: it is repelled from the implicit fixed point, so more corrections diverge.
+// Claim backwind-summary-sign (experiments/claims/) measures it; default detailed-slides.
 #include "solvers/solver.h"
 
 namespace solverlab {
@@ -20,8 +28,9 @@ namespace {
 
 class BackwindEuler final : public Solver {
  public:
-  explicit BackwindEuler(int iterations) : iterations_(iterations) {}
-  int order() const override { return iterations_ == 1 ? 2 : 1; }
+  BackwindEuler(int iterations, bool summary_slide)
+      : iterations_(iterations), sign_(summary_slide ? -1.0 : 1.0) {}
+  int order() const override { return iterations_ == 1 && sign_ > 0 ? 2 : 1; }
   int f_evals_per_step() const override { return 1 + iterations_; }
   void reset(System& sys, double, const State&, double) override {
     k_.resize(sys.dim());
@@ -33,13 +42,14 @@ class BackwindEuler final : public Solver {
     for (int i = 0; i < iterations_; ++i) {
       sys.f(t + h, s2, k_);
       s3_ = s2 - h * k_;
-      s2 += (s1 - s3_) / 2;
+      s2 += sign_ * (s1 - s3_) / 2;
     }
     return {};
   }
 
  private:
   int iterations_;
+  double sign_;  // +1: the detailed slides' s2 + sErr/2; -1: the summary slide's s2 - sErr/2
   State k_, s3_;
 };
 
@@ -51,10 +61,14 @@ SolverEntry backwind_euler_solver() {
           [] {
             Parameters p;
             p.integer("iterations", 1, 0, 1000, "backwind corrections per step");
+            p.choice("correction", {"detailed-slides", "summary-slide"},
+                     "s2 + (s1 - s3)/2 (detailed slides) or s2 - (s1 - s3)/2 (summary, literal)");
             return p;
           },
           [](const Parameters& p) {
-            return std::make_unique<BackwindEuler>(int(p.get_integer("iterations")));
+            return std::make_unique<BackwindEuler>(
+                int(p.get_integer("iterations")),
+                p.get_choice("correction") == "summary-slide");
           }};
 }
 

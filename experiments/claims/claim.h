@@ -1,0 +1,86 @@
+// A claim of the course notes made a checked fact (issue 6). Each claim is one file in
+// experiments/claims/ defining `Claim my_claim();` and one line in claim_list.inc. It
+// states where it comes from (slide title, exact quote), a testable statement with its
+// thresholds, the project's expected verdict with the reasoning behind it, and a
+// `decide` function that computes the evidence every time and returns the observed
+// verdict. Nothing here states an observed number: verdicts come from computation.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace solverlab {
+
+enum class Verdict { confirmed, refuted, depends, not_decided };
+std::string verdict_name(Verdict v);  // "CONFIRMED", "REFUTED", "DEPENDS", "NOT DECIDED"
+
+// One named figure that decided the claim, e.g. {"euler/harmonic energy factor", 1.0001}.
+struct Evidence {
+  std::string name;
+  double value;
+};
+
+// Data for the claim's plot in the report: points of named series.
+struct SeriesPoint {
+  std::string series;
+  double x, y;
+};
+
+struct Observation {
+  Verdict verdict = Verdict::not_decided;
+  std::string detail;  // one sentence: which side of the thresholds the figures fell
+  std::vector<Evidence> evidence;
+  std::vector<SeriesPoint> points;
+};
+
+// What a run of the claims may be given from outside.
+struct ClaimContext {
+  std::optional<std::string> bench_results;  // Google Benchmark CSV (inverse-mass-faster)
+};
+
+// How the report plots a claim's points (static: the suite draws figures from tables).
+struct ClaimPlot {
+  std::string xlabel, ylabel;
+  bool logx = false, logy = false;
+  std::string caption;  // what it shows and what to notice
+};
+
+struct Claim {
+  std::string id;
+  std::string slide;      // the slide's title in the notes
+  std::string quote;      // exact words from the notes
+  std::string statement;  // testable: problem, parameters, dt range, measure, thresholds
+  std::string experiment; // what is run to decide it
+  Verdict expected = Verdict::confirmed;
+  std::string condition;  // for DEPENDS: the condition that splits it
+  std::string reasoning;  // derivation or reference behind the expected verdict
+  ClaimPlot plot;         // empty xlabel: no figure
+  bool timing = false;    // decided by benchmark results only: NOT DECIDED is no failure
+  std::function<Observation(const ClaimContext&)> decide;
+};
+
+const std::vector<Claim>& claim_registry();
+// Throws UsageError naming the valid ids.
+const Claim& find_claim(const std::string& id);
+
+// A claim's evaluation: the observation and whether it matched the expectation.
+struct ClaimResult {
+  const Claim* claim;
+  Observation observed;
+  // A timing claim left undecided (no benchmark file) is not a failure.
+  bool passed() const {
+    return observed.verdict == claim->expected ||
+           (claim->timing && observed.verdict == Verdict::not_decided);
+  }
+};
+
+ClaimResult evaluate(const Claim& claim, const ClaimContext& context);
+// The same evaluation, computed once per process and reused (claims command and suite).
+const Observation& cached_observation(const Claim& claim, const ClaimContext& context);
+
+// "a=1.5; b=2" for tables.
+std::string evidence_text(const std::vector<Evidence>& evidence);
+
+}  // namespace solverlab

@@ -1,0 +1,84 @@
+// Decision helpers the claims share: each turns runs of the harness (simulate,
+// converge, stability) into the one figure a claim's threshold is applied to. They are
+// unit-tested on cases whose answer is known from theory (tests/claims_test.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/claims/claim.h"
+#include "experiments/csv.h"
+#include "experiments/simulation.h"
+#include "problems/problem.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+// The relative energy error (E(t) - E0) / E_scale of one run, sampled every `every` steps.
+struct EnergyTrace {
+  std::vector<double> t, rel;  // rel: signed relative energy error
+  bool failed = false;         // the run blew up or a step failed
+  double final_rel = 0;        // at t_end (or at the failure)
+  double max_abs_rel = 0;      // over every step
+  double max_rel = 0;          // the largest signed value over every step (gain)
+  long steps = 0;
+};
+EnergyTrace energy_trace(const Problem& problem, const std::string& solver, double dt,
+                         double t_end, long every = 1);
+// The signed relative energy change at t_end: > 0 the run gained energy, < 0 it lost it.
+double energy_growth(const std::string& problem, const std::vector<std::string>& settings,
+                     const std::string& solver, double dt, double t_end);
+// The mean energy multiplier per step, (E(T)/E0)^(1/N) (N steps; NaN on failure).
+double energy_factor_per_step(const std::string& problem, const std::vector<std::string>& settings,
+                              const std::string& solver, double dt, double t_end);
+
+// Secular trend of the energy error: mean of rel over the last tenth of the samples minus
+// the mean over the first tenth, and the oscillation amplitude: max - min within a tenth,
+// the smaller of the first and the last tenth (a decaying run's first tenth holds decay). A drag-like loss has trend < -amplitude; a bounded error has |trend| <~ amplitude.
+struct EnergyDrift {
+  double trend = 0, amplitude = 0;
+};
+EnergyDrift energy_drift(const EnergyTrace& trace);
+
+// Global error at t_end (max norm, against the truth) for each dt, and the order fitted
+// by converge() (NaN when no asymptotic window was found).
+struct OrderFit {
+  std::vector<double> dts, errors;
+  std::vector<long> f_evals;
+  double order = 0;
+};
+OrderFit fitted_order(const std::string& problem, const std::vector<std::string>& settings,
+                      const std::string& solver, const std::vector<double>& dts, double t_end);
+// Global error at t_end of one run (NaN when it failed).
+double global_error(const std::string& problem, const std::vector<std::string>& settings,
+                    const std::string& solver, double dt, double t_end);
+// n log-spaced values from lo to hi.
+std::vector<double> log_space(double lo, double hi, int n);
+
+// Bounce behaviour of one bouncing-ball run: floor contacts, and the highest point the
+// ball reaches after its first floor contact (NaN if it never touched the floor).
+struct BounceRecord {
+  int floor_contacts = 0;
+  double first_contact_time = 0;
+  double apex_after_first = 0;
+  double min_y = 0;  // the deepest the ball went (negative: inside the floor)
+  long steps_below_floor = 0;
+  std::vector<double> t, y;  // sampled trajectory
+};
+BounceRecord bounce_record(const Problem& problem, const std::string& solver, double dt,
+                           double t_end, long every = 1);
+
+// The factor by which one more correction of the iterative backwind method
+// (backwind-euler) shrinks its distance to the backward-Euler answer, after one step of
+// size h on harmonic (omega = 1): (d_20/d_10)^(1/10). Theory sqrt(1 + h^2)/2.
+double backwind_contraction(double h);
+
+// Points of a named series for the claim's plot.
+void add_series(Observation& o, const std::string& series, const std::vector<double>& x,
+                const std::vector<double>& y);
+
+// "CONFIRMED" when `holds`, else "REFUTED" (the common two-way decision).
+inline Verdict holds_if(bool holds) { return holds ? Verdict::confirmed : Verdict::refuted; }
+
+}  // namespace solverlab

@@ -1,0 +1,51 @@
+// verlet-start — starting position Verlet by backwards quadratic extrapolation is better
+// than the 'motionless' start. Measure: global error at T of position-verlet with
+// start=extrapolate and start=motionless on harmonic (starts at rest; T=10) at dt = 0.1,
+// 0.01, 0.001 and on kepler (starts moving; e=0.6, T=2 pi) at dt = 1e-2, 1e-3.
+// Threshold: CONFIRMED when extrapolate's error is below motionless's / 5 at every run.
+#include <cmath>
+
+#include "experiments/claims/claim_helpers.h"
+
+namespace solverlab {
+
+Claim verlet_start_claim() {
+  Claim c;
+  c.id = "verlet-start";
+  c.slide = "State-Space Verlet? (6)";
+  c.quote = "Easy, first, 'Motionless' answer: set s0 = s1. … Better: quadratic extrapolation, backwards:";
+  c.statement = "position-verlet's global error at T with start=extrapolate is below 1/5 of "
+                "start=motionless's on harmonic (T=10, dt=0.1, 0.01, 0.001) and kepler (e=0.6, "
+                "T=2pi, dt=1e-2, 1e-3).";
+  c.experiment = "position-verlet runs with both starts";
+  c.expected = Verdict::confirmed;
+  c.reasoning = "q0 = q1 makes the implied initial velocity (q1 - q0)/h + (h/2) a1 = (h/2) a1 "
+                "instead of v1: an O(h) error on a scene at rest (order 1, harmonic) and an O(1) "
+                "error when v1 != 0 (no convergence, kepler). The extrapolated q0 = q1 - h v1 + "
+                "(h^2/2) a1 is the Taylor series to O(h^3): the method keeps order 2.";
+  c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
+            "Position Verlet's error with the two starts, log-log. On harmonic (at rest) the "
+            "motionless start costs an order; on kepler (moving) it does not converge at all."};
+  c.decide = [](const ClaimContext&) {
+    Observation o;
+    struct Run { const char* problem; double t_end; std::vector<double> dts; };
+    bool better = true;
+    for (const Run& r : {Run{"harmonic", 10, {0.1, 0.01, 0.001}}, Run{"kepler", 2 * M_PI, {1e-2, 1e-3}}})
+      for (double dt : r.dts) {
+        const double ex = global_error(r.problem, {}, "position-verlet:start=extrapolate", dt, r.t_end);
+        const double mo = global_error(r.problem, {}, "position-verlet:start=motionless", dt, r.t_end);
+        const std::string at = std::string(r.problem) + " dt=" + csv_number(dt);
+        o.evidence.push_back({at + " extrapolate", ex});
+        o.evidence.push_back({at + " motionless", mo});
+        o.points.push_back({std::string(r.problem) + " extrapolate", dt, ex});
+        o.points.push_back({std::string(r.problem) + " motionless", dt, mo});
+        better = better && ex < mo / 5;
+      }
+    o.verdict = holds_if(better);
+    o.detail = better ? "the extrapolated start is better at every step size" : "not better everywhere";
+    return o;
+  };
+  return c;
+}
+
+}  // namespace solverlab
