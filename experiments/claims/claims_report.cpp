@@ -30,7 +30,9 @@ std::vector<const Claim*> select_claims(const std::string& only) {
 }
 
 static std::string expected_text(const Claim& c) {
-  return verdict_name(c.expected) + (c.condition.empty() ? "" : " (" + c.condition + ")");
+  std::string s = verdict_name(c.expected);
+  if (!c.condition.empty()) s.append(" (").append(c.condition).append(")");
+  return s;
 }
 
 std::string claims_text(const std::vector<ClaimResult>& results) {
@@ -55,8 +57,10 @@ std::string claims_json(const std::vector<ClaimResult>& results) {
   for (const auto& r : results) {
     const Claim& c = *r.claim;
     std::string evidence = "{";
-    for (const auto& e : r.observed.evidence)
-      evidence += (evidence.size() > 1 ? "," : "") + json_string(e.name) + ":" + json_number(e.value);
+    for (const auto& e : r.observed.evidence) {
+      if (evidence.size() > 1) evidence += ",";
+      evidence.append(json_string(e.name)).append(":").append(json_number(e.value));
+    }
     evidence += "}";
     JsonObject o;
     o.text("id", c.id).text("slide", c.slide).text("quote", c.quote).text("statement", c.statement)
@@ -64,7 +68,8 @@ std::string claims_json(const std::vector<ClaimResult>& results) {
         .text("condition", c.condition).text("reasoning", c.reasoning)
         .text("observed", verdict_name(r.observed.verdict)).text("detail", r.observed.detail)
         .boolean("passed", r.passed()).raw("evidence", evidence);
-    s += (s.size() > 1 ? ",\n " : "") + o.str();
+    if (s.size() > 1) s += ",\n ";
+    s += o.str();
   }
   return s + "]";
 }

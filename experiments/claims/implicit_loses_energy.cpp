@@ -23,7 +23,7 @@ Claim implicit_loses_energy_claim() {
   Claim c;
   c.id = "implicit-loses-energy";
   c.slide = "REVIEW: Implicit Methods:";
-  c.quote = "errors lose energy ($E=||mv||$) due to reversed time; friction-like... "
+  c.quote = "errors lose energy ($E=||mv||$) due to reversed time; friction-like... … "
             "Can be FAR more stable... (but not necessarily more accurate)";
   c.statement = "harmonic: implicit-euler's energy factor per step = 1/(1+(omega h)^2) (dt=0.1), it "
                 "is stable at dt=4 over T=400 where rk4 is not, and its error at T=10, dt=0.01 is "

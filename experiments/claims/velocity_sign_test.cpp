@@ -71,7 +71,9 @@ Claim velocity_sign_test_claim() {
   c.plot = {"time t (s)", "height y (m)", false, false,
             "The ball dropped from 1 m with a velocity-only floor repair, with and without the "
             "velocity-sign test. With it the ball comes back out and bounces; without it, "
-            "reversed twice, it stays inside the floor (y < 0)."};
+            "reversed twice, it stays inside the floor (y < 0). Once the bounces die out both sink "
+            "slowly: a velocity-only repair never restores the position (why bouncing-ball also "
+            "reflects the overshoot)."};
   c.decide = [](const ClaimContext&) {
     Observation o;
     const std::vector<std::string> settings = {"restitution=0.5", "vx0=0", "rest_speed=0"};

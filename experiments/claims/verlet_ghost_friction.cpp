@@ -33,7 +33,8 @@ Claim verlet_ghost_friction_claim() {
   c.plot = {"time as a fraction of the horizon", "relative energy error (E - E0)/|E0|", false, false,
             "Velocity Verlet's energy error over long horizons on the conservative scenes: it "
             "oscillates within a band and does not drift down, unlike the damped control (a real "
-            "drag force), which falls steadily. Bounded error is not ghost friction."};
+            "drag force), which falls steadily. At this scale the conservative curves lie on 0 (their "
+            "bands are 1e-5 to 3e-3 wide, see the evidence). Bounded error is not ghost friction."};
   c.decide = [](const ClaimContext&) {
     Observation o;
     struct Run { std::string label, problem; std::vector<std::string> settings; double dt, t_end; };

@@ -1,0 +1,98 @@
+// claims — the course's claims (experiments/claims/), each decided by the same code as
+// `solverlab claims`: one case per claim, its verdict row in the table "claims" and the
+// data that decided it in "claims-evidence" (claim, series, x, y); a figure per claim
+// with data; the claims table in the report. Thresholds: each claim file's header.
+// The claims have no size knob: they are already CI-sized (all together ~2 s), so
+// --quick runs them unchanged. The timing claim is NOT DECIDED here (no benchmark file).
+#include <algorithm>
+
+#include "experiments/case_helpers.h"
+#include "experiments/claims/claims_report.h"
+
+namespace solverlab {
+namespace {
+
+const CsvRow claim_header = {"id", "slide", "quote", "statement", "expected", "condition",
+                             "observed", "as_expected", "detail", "evidence"};
+const CsvRow evidence_header = {"id", "series", "x", "y"};
+
+std::vector<Case> cases(const SuiteConfig&) {
+  std::vector<Case> all;
+  for (const auto& claim : claim_registry()) {
+    const Claim* c = &claim;
+    all.push_back({"claims/" + c->id, "claims", claim_header, [c] {
+                     const ClaimResult r{c, cached_observation(*c, {})};
+                     return std::vector<CsvRow>{{c->id, c->slide, c->quote, c->statement,
+                                                 verdict_name(c->expected), c->condition,
+                                                 verdict_name(r.observed.verdict), r.passed() ? "1" : "0",
+                                                 r.observed.detail, evidence_text(r.observed.evidence)}};
+                   }});
+    if (c->plot.xlabel.empty()) continue;
+    all.push_back({"claims-evidence/" + c->id, "claims-evidence", evidence_header, [c] {
+                     std::vector<CsvRow> rows;
+                     for (const auto& p : cached_observation(*c, {}).points)
+                       rows.push_back({c->id, p.series, csv_number(p.x), csv_number(p.y)});
+                     return rows;
+                   }});
+  }
+  return all;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  const auto it = tables.find("claims-evidence");
+  if (it == tables.end()) return all;
+  for (const auto& claim : claim_registry()) {
+    CsvTable part = it->second;
+    std::erase_if(part.rows, [&](const CsvRow& r) { return r[0] != claim.id; });
+    if (part.rows.empty()) continue;
+    Figure f;
+    f.name = "claim-" + claim.id;
+    f.table = "claims-evidence";
+    f.title = "Claim " + claim.id + ": " + claim.slide;
+    f.caption = claim.plot.caption;
+    std::string script = "set xlabel " + gnuplot_quote(claim.plot.xlabel) + "\nset ylabel " +
+                         gnuplot_quote(claim.plot.ylabel) + "\n";
+    if (claim.plot.logx) script += "set logscale x\nset format x '10^{%L}'\n";
+    if (claim.plot.logy) script += "set logscale y\nset format y '10^{%L}'\n";
+    script += "plot ";
+    int i = 0;
+    for (const auto& series : distinct(part, "series")) {
+      // x and y both NaN outside this claim and series, so autoscale sees only its points.
+      const std::string in = "(strcol(1) eq " + gnuplot_quote(claim.id) + " && strcol(2) eq " +
+                             gnuplot_quote(series) + ")";
+      const long n = std::count_if(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) { return r[1] == series; });
+      script += std::string(i ? ", \\\n     " : "") + "data using (" + in + " ? $3 : NaN):(" + in +
+                " ? $4 : NaN) with " + (n > 40 ? "lines lw 2" : "linespoints lw 2 pt " + std::to_string(5 + i)) +
+                " title " + gnuplot_quote(series);
+      ++i;
+    }
+    f.script = script;
+    all.push_back(f);
+  }
+  return all;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  const auto it = tables.find("claims");
+  if (it == tables.end()) return {};
+  ReportTable t{"The course's claims", "Each claim of the notes with the project's expected verdict "
+                "(reasoning in experiments/claims/<id>.cpp) and the verdict observed in this run, "
+                "with the figures that decided it. as_expected = 0 marks a mismatch.",
+                {"claim", "slide", "expected", "observed", "as_expected", "evidence"}, {}};
+  for (const auto& r : it->second.rows)
+    t.rows.push_back({r[0], r[1], r[4] + (r[5].empty() ? "" : " (" + r[5] + ")"), r[6], r[7], r[9]});
+  return {t};
+}
+
+}  // namespace
+
+Experiment claims_experiment() {
+  return {"claims", "The course's claims, checked",
+          "Every claim of the course notes in experiments/claims/, decided by computation on every "
+          "run (the same code as `solverlab claims`): expected and observed verdicts, and the data "
+          "behind each.",
+          cases, figures, {}, report_tables};
+}
+
+}  // namespace solverlab
