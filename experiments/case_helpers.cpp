@@ -55,8 +55,10 @@ std::string solver_style(const std::string& spec) {
     }
   }
   const size_t slot = reference ? index - hand_written : index;
-  return std::string("lc rgb '") + colours[slot % 13] + "' pt " + std::to_string(1 + slot % 13) +
-         (reference ? " dt 2" : " dt 1");
+  // Past 13 solvers of a family the colours repeat: the point type and dash then differ.
+  return std::string("lc rgb '") + colours[slot % 13] + "' pt " +
+         std::to_string(1 + (slot + slot / 13 * 5) % 14) +
+         (slot >= 13 ? " dt 4" : reference ? " dt 2" : " dt 1");
 }
 
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,

@@ -5,51 +5,107 @@
 #include <map>
 #include <string>
 
+#include "experiments/work_precision.h"
+#include "problems/parameters.h"
+
 namespace solverlab {
 
 namespace {
 
-// Column values of a table, keyed by (scene, solver).
-using Keyed = std::map<std::pair<std::string, std::string>, std::string>;
+std::string problem_of(const std::string& scene) { return scene.substr(0, scene.find(' ')); }
 
-Keyed keyed(const Tables& tables, const std::string& prefix, const std::string& scene_column,
-            const std::string& value_column) {
-  Keyed out;
-  for (const auto& [name, table] : tables) {
-    if (name.rfind(prefix, 0) != 0) continue;
-    const int s = table.column(scene_column), so = table.column("solver"), v = table.column(value_column);
-    if (s < 0 || so < 0 || v < 0) continue;
-    for (const auto& row : table.rows) out[{row[size_t(s)], row[size_t(so)]}] = row[size_t(v)];
-  }
-  return out;
-}
-
-std::string shorten(const std::string& number) {
-  if (number.empty() || number == missing_value) return number;
+std::string short_number(const std::string& number) {
+  if (number.empty() || number == missing_value) return "n/a";
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g", std::stod(number));
   return buffer;
 }
 
+std::string get(const CsvTable& t, const CsvRow& row, const std::string& column) {
+  const int c = t.column(column);
+  return c < 0 ? std::string() : row[size_t(c)];
+}
+
+// (problem, solver) -> text, and the solvers of each problem in first-seen order.
+struct Column {
+  std::map<std::pair<std::string, std::string>, std::string> cells;
+};
+
+struct Summary {
+  std::map<std::string, std::vector<std::string>> solvers;  // problem -> solvers
+  void saw(const std::string& problem, const std::string& solver) {
+    auto& list = solvers[problem];
+    if (std::find(list.begin(), list.end(), solver) == list.end()) list.push_back(solver);
+  }
+};
+
 }  // namespace
 
 std::vector<ReportTable> summary_tables(const Tables& tables) {
-  const Keyed order = keyed(tables, "convergence-", "scene", "fitted_order");
-  std::map<std::string, std::vector<std::string>> solvers_per_scene;
-  for (const auto& [key, value] : order) {
-    auto& list = solvers_per_scene[key.first];
-    if (std::find(list.begin(), list.end(), key.second) == list.end()) list.push_back(key.second);
+  Summary summary;
+  Column order, energy, stable, cost;
+  std::map<std::string, std::string> energy_dt;
+  for (const auto& [name, t] : tables) {
+    for (const auto& row : t.rows) {
+      const std::string problem = problem_of(get(t, row, "scene")), solver = get(t, row, "solver");
+      if (name.rfind("convergence-", 0) == 0) {
+        summary.saw(problem, solver);
+        order.cells[{problem, solver}] = short_number(get(t, row, "fitted_order"));
+      } else if (name.rfind("energy-", 0) == 0 && get(t, row, "last") == "1") {
+        const std::string first = get(t, row, "energy_first_half_max");
+        const std::string second = get(t, row, "energy_second_half_max");
+        const double worst = std::max(first.empty() || first == missing_value ? 0 : std::stod(first),
+                                      second.empty() || second == missing_value ? 0 : std::stod(second));
+        energy.cells[{problem, solver}] =
+            short_number(format_number(worst)) + " " + get(t, row, "energy_class");
+        energy_dt[problem] = short_number(get(t, row, "dt"));
+      } else if (name == "stability-harmonic") {
+        const std::string text = get(t, row, "horizon_dependent") == "1" ? "horizon-dependent"
+                                 : get(t, row, "limit_above_search") == "1"
+                                     ? ">= " + short_number(get(t, row, "omega_max_dt"))
+                                     : short_number(get(t, row, "omega_max_dt"));
+        stable.cells[{problem, solver}] = "w dt = " + text;
+      }
+    }
+    if (name.rfind("work-precision-", 0) == 0 && name.rfind("work-precision-time-", 0) != 0 &&
+        !t.rows.empty()) {
+      const std::string problem = problem_of(get(t, t.rows[0], "scene"));
+      const auto points = work_points(t);
+      std::map<std::string, std::vector<WorkPoint>> per_solver;
+      for (const auto& p : points) per_solver[p.solver].push_back(p);
+      for (const auto& [solver, mine] : per_solver) {
+        summary.saw(problem, solver);
+        const auto c = cost_to_reach(mine, 1e-6);
+        cost.cells[{problem, solver}] = c ? format_cost(*c) : "not reached";
+      }
+    }
   }
   std::vector<ReportTable> out;
-  for (const auto& [scene, solvers] : solvers_per_scene) {
+  for (const auto& [problem, solvers] : summary.solvers) {
     ReportTable t;
-    t.title = "Summary: " + scene;
+    t.title = "Summary: " + problem;
     t.caption = "Per solver: the order fitted in the convergence experiment (n/a: no asymptotic "
-                "window in the step sizes swept).";
-    t.header = {"solver", "observed order"};
-    for (const auto& solver : solvers) {
-      const std::string o = order.at({scene, solver});
-      t.rows.push_back({solver, o == missing_value ? "n/a" : shorten(o)});
+                "window in the sweep); the largest relative energy error over the energy "
+                "experiment's run" +
+                (energy_dt.count(problem) ? " at dt = " + energy_dt[problem] : std::string()) +
+                " and whether it drifts (GAIN, LOSS) or stays BOUNDED; the largest stable "
+                "omega dt (harmonic only); and the f-evaluations needed to reach an error of "
+                "1e-6 in the work-precision experiment (interpolated, '<=' when the cheapest "
+                "sweep point already reached it). '-' where the experiment did not run it.";
+    t.header = {"solver", "observed order", "max energy error", "largest stable", "f-evals to 1e-6"};
+    auto cell = [](const Column& c, const std::string& p, const std::string& s) {
+      auto it = c.cells.find({p, s});
+      return it == c.cells.end() ? std::string("-") : it->second;
+    };
+    for (const auto& s : solvers)
+      t.rows.push_back({s, cell(order, problem, s), cell(energy, problem, s),
+                        cell(stable, problem, s), cell(cost, problem, s)});
+    // Leave out the columns no experiment filled for this problem.
+    for (size_t c = t.header.size(); c-- > 1;) {
+      if (std::all_of(t.rows.begin(), t.rows.end(), [&](const CsvRow& r) { return r[c] == "-"; })) {
+        t.header.erase(t.header.begin() + long(c));
+        for (auto& r : t.rows) r.erase(r.begin() + long(c));
+      }
     }
     out.push_back(t);
   }
