@@ -8,6 +8,7 @@
 
 #include "experiments/arguments.h"
 #include "experiments/commands.h"
+#include "experiments/csv.h"
 #include "experiments/output_file.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
@@ -48,6 +49,11 @@ int command_run(const Args& args) {
       throw UsageError("run: --last-step='" + *last + "' is not valid; valid: exact, shorten");
     options.shorten_last_step = *last == "shorten";
   }
+  if (adaptive && options.dt != 0) {  // the output interval: checked like a step
+    RunOptions interval = options;
+    interval.shorten_last_step = true;
+    step_count(interval);
+  }
   const long n = adaptive ? -1 : step_count(options);
   const long every = a.integer("every", 1, 1);
   const auto contacts_path = a.value("contacts");
@@ -66,9 +72,9 @@ int command_run(const Args& args) {
   if (problem->has_energy()) csv << ",energy";
   csv << "\n";
   auto write_row = [&](double t, const State& s) {
-    csv << format_number(t);
-    for (double x : s) csv << "," << format_number(x);
-    if (problem->has_energy()) csv << "," << format_number(problem->energy(s));
+    csv << format_number(t);  // csv_number: a non-finite value is written NA, never nan
+    for (double x : s) csv << "," << csv_number(x);
+    if (problem->has_energy()) csv << "," << csv_number(problem->energy(s));
     csv << "\n";
   };
   double last_written = -1;  // the time of the last row

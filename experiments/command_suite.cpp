@@ -12,6 +12,7 @@
 #include "experiments/arguments.h"
 #include "experiments/commands.h"
 #include "experiments/convergence.h"
+#include "experiments/interrupt.h"
 #include "experiments/suite.h"
 #include "problems/parameters.h"
 #include "reports/report.h"
@@ -45,6 +46,11 @@ void prepare_output(const std::string& out, bool force) {
   if (force) {
     fs::remove(out / fs::path("suite.manifest"), ec);
     fs::remove_all(out / fs::path("cases"), ec);
+    // Temporaries a killed (SIGKILL) earlier run could not remove.
+    std::vector<fs::path> stale;
+    for (auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::end(it); it.increment(ec))
+      if (it->is_regular_file() && is_temporary_name(it->path().string())) stale.push_back(it->path());
+    for (const auto& p : stale) fs::remove(p, ec);
   }
 }
 
@@ -84,12 +90,23 @@ int command_suite(const Args& args) {
 }
 
 int command_report(const Args& args) {
-  Arguments a(args, "report", {"from", "out"}, {});
+  Arguments a(args, "report", {"from", "out"}, {"force"});
   ReportOptions o;
   o.from = a.all("from");
   for (const auto& p : a.positionals()) o.from.push_back(p);
   if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
   o.out = a.value("out").value_or("");
+  // Rebuilding a suite folder's own report is what `report` is for; writing over another
+  // folder's report or suite result needs --force.
+  if (!o.out.empty() && !a.has("force")) {
+    std::error_code ec;
+    bool is_source = false;
+    for (const auto& from : o.from) is_source = is_source || fs::equivalent(from, o.out, ec);
+    for (const char* name : {"index.html", "report.md", "suite.manifest"})
+      if (!is_source && fs::exists(o.out / fs::path(name)))
+        throw UsageError("report: '" + o.out + "' already holds " + name +
+                         "; pass --force to overwrite it");
+  }
   const int code = build_report(o);
   std::cerr << "report: " << (o.out.empty() ? o.from[0] : o.out) << "/index.html\n";
   return code;

@@ -57,6 +57,8 @@ void validate(const ConvergenceRequest& rq) {
   if (!(rq.t_end > 0) || !std::isfinite(rq.t_end))
     throw UsageError("--t-end must be a positive finite number");
   if (rq.dts.size() < 2) throw UsageError("converge needs at least 2 step sizes");
+  // Each dt as given (before rounding to whole steps, which would turn 0 or -1 into T).
+  for (double dt : rq.dts) step_count(RunOptions{dt, rq.t_end, RunOptions{}.max_steps, true});
   for (double dt : whole_steps(rq.dts, rq.t_end)) step_count(RunOptions{dt, rq.t_end});
 }
 

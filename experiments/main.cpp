@@ -2,13 +2,15 @@
 // Exit codes: 0 success; 2 bad input (one line on stderr, before any work starts);
 // 3 a run stopped early on a numerical failure (its result is still written);
 // 4 the suite or report finished but some figures could not be drawn (gnuplot missing or
-// failing): data, scripts and report are written.
+// failing): data, scripts and report are written; 130 (128 + the signal) interrupted by
+// SIGINT/SIGTERM/SIGHUP: temporaries removed, complete files kept (experiments/interrupt.h).
 #include <gsl/gsl_errno.h>
 
 #include <iostream>
 #include <string>
 
 #include "experiments/commands.h"
+#include "experiments/interrupt.h"
 #include "problems/parameters.h"
 
 namespace {
@@ -38,7 +40,7 @@ const Command commands[] = {
      "suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]\n"
      "    every experiment, its data, figures and report"},
     {"report", solverlab::command_report,
-     "report --from DIR [DIR...] [--out DIR]   the report again from a suite's CSVs (merges shards)"},
+     "report --from DIR [DIR...] [--out DIR [--force]]   the report again from a suite's CSVs (merges shards)"},
 };
 
 void usage(std::ostream& out) {
@@ -50,6 +52,7 @@ void usage(std::ostream& out) {
 
 int main(int argc, char** argv) {
   gsl_set_error_handler_off();  // GSL's default handler aborts; every code is checked instead
+  solverlab::remove_temporaries_on_interrupt();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
     usage(argc < 2 ? std::cerr : std::cout);
     return argc < 2 ? 2 : 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "experiments/interrupt.h"
 #include "problems/parameters.h"
 
 namespace solverlab {
@@ -14,9 +15,13 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
     to_stdout_ = true;
     return;
   }
-  temporary_ = path + ".tmp." + std::to_string(::getpid());
+  temporary_ = temporary_name(path);
+  register_temporary(temporary_);
   file_.open(temporary_, std::ios::binary | std::ios::trunc);
-  if (!file_) throw UsageError("cannot write '" + path + "' (its folder must exist and be writable)");
+  if (!file_) {
+    unregister_temporary(temporary_);
+    throw UsageError("cannot write '" + path + "' (its folder must exist and be writable)");
+  }
   file_.precision(17);
 }
 
@@ -24,6 +29,7 @@ OutputFile::~OutputFile() {
   if (!to_stdout_ && !committed_) {
     file_.close();
     std::remove(temporary_.c_str());
+    unregister_temporary(temporary_);
   }
 }
 
@@ -35,8 +41,9 @@ void OutputFile::commit() {
     return;
   }
   file_.close();
-  if (!file_ || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+  if (!file_ || !commit_temporary(temporary_, path_)) {
     std::remove(temporary_.c_str());
+    unregister_temporary(temporary_);
     throw std::runtime_error("could not finish writing '" + path_ + "'");
   }
   committed_ = true;

@@ -81,7 +81,11 @@ void validate(const ScoreRequest& rq) {
   if (solver->is_adaptive()) {
     options.shorten_last_step = true;
     if (rq.dt < 0 || !std::isfinite(rq.dt)) throw UsageError("--dt must be >= 0 and finite");
-    if (rq.dt == 0) return;
+    if (rq.dt == 0) {  // no output interval: only the horizon to check
+      if (!(rq.t_end > 0) || !std::isfinite(rq.t_end))
+        throw UsageError("--t-end must be a positive finite number, got " + format_number(rq.t_end));
+      return;
+    }
   }
   step_count(options);
 }

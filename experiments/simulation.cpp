@@ -10,8 +10,12 @@ namespace solverlab {
 long step_count(const RunOptions& o) {
   if (!(o.dt > 0) || !std::isfinite(o.dt))
     throw UsageError("--dt must be a positive finite number, got " + format_number(o.dt));
-  if (!(o.t_end >= 0) || !std::isfinite(o.t_end))
-    throw UsageError("--t-end must be a finite number >= 0, got " + format_number(o.t_end));
+  if (!(o.t_end > 0) || !std::isfinite(o.t_end))
+    throw UsageError("--t-end must be a positive finite number, got " + format_number(o.t_end));
+  // A step longer than the horizon is a typo (the two swapped), never a useful run.
+  if (o.dt > o.t_end)
+    throw UsageError("--dt=" + format_number(o.dt) + " is longer than --t-end=" +
+                     format_number(o.t_end) + "; dt must be <= t_end");
   const double ratio = o.t_end / o.dt;
   if (ratio > double(o.max_steps))
     throw UsageError("t_end/dt = " + format_number(ratio) + " steps exceeds the step budget of " +
@@ -52,8 +56,8 @@ double locate_crossing(System& sys, Solver& solver, double t, const State& s1, d
 // step (dt = 0), always ending with the state at t_end.
 static RunResult simulate_adaptive(const Problem& problem, AdaptiveSolver& solver,
                                    const RunOptions& options, const Observer& observe) {
-  if (!(options.t_end >= 0) || !std::isfinite(options.t_end))
-    throw UsageError("--t-end must be a finite number >= 0, got " + format_number(options.t_end));
+  if (!(options.t_end > 0) || !std::isfinite(options.t_end))
+    throw UsageError("--t-end must be a positive finite number, got " + format_number(options.t_end));
   std::vector<double> output_times;
   if (options.dt > 0) {
     const long n = step_count(RunOptions{options.dt, options.t_end, options.max_steps, true});

@@ -42,8 +42,9 @@ struct RunResult {
 // Called with the step index (0 for the initial state), its time and state.
 using Observer = std::function<void(long step, double t, const State& s)>;
 
-// Number of steps of size dt in [0, t_end]; throws UsageError when t_end is not a whole
-// number of steps (unless shortening is allowed) or the budget is exceeded.
+// Number of steps of size dt in [0, t_end]; throws UsageError when dt or t_end is not
+// positive and finite, dt > t_end, t_end is not a whole number of steps (unless
+// shortening is allowed) or the step budget (max_steps, 1e9 by default) is exceeded.
 long step_count(const RunOptions& options);
 
 // Runs a fixed-step solver, or an adaptive reference (solvers/adaptive_solver.h).

@@ -1,15 +1,21 @@
 #include "reports/gnuplot.h"
 
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "experiments/interrupt.h"
 #include "experiments/output_file.h"
+
+extern char** environ;  // for posix_spawn
 
 namespace solverlab {
 
@@ -59,6 +65,31 @@ static std::string shell_quote(const std::string& s) {
   return r + "'";
 }
 
+// Runs `command` with /bin/sh and returns its wait status. Not std::system: it ignores
+// SIGINT in the caller while the child runs, and the child would inherit the signal mask
+// of experiments/interrupt.h; here the child gets the default mask, so Ctrl-C stops both.
+static int run_shell(const std::string& command) {
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none, defaults;
+  sigemptyset(&none);
+  sigemptyset(&defaults);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, s);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, "/bin/sh", nullptr, &attributes,
+                                const_cast<char* const*>(argv), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (error != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return status;
+}
+
 DrawResult draw_figure(const std::string& dir, const Figure& figure) {
   {
     OutputFile script(dir + "/" + figure.name + ".gp");
@@ -68,12 +99,13 @@ DrawResult draw_figure(const std::string& dir, const Figure& figure) {
   if (!gnuplot_available()) return {false, "gnuplot not found on PATH"};
   for (const char* fmt : {"png", "svg"}) {
     const std::string final_name = figure.name + "." + fmt;
-    const std::string temporary = final_name + ".tmp." + std::to_string(::getpid());
+    const std::string temporary = temporary_name(final_name);
+    register_temporary(dir + "/" + temporary);
     const std::string log = dir + "/" + figure.name + ".gnuplot.log";
     const std::string command = "cd " + shell_quote(dir) + " && gnuplot -e " +
                                 shell_quote("fmt='" + std::string(fmt) + "'; out='" + temporary + "'") +
                                 " " + shell_quote(figure.name + ".gp") + " >" + shell_quote(log) + " 2>&1";
-    const int status = std::system(command.c_str());
+    const int status = run_shell(command);
     std::ifstream in(log);
     std::stringstream message;
     message << in.rdbuf();
@@ -82,13 +114,15 @@ DrawResult draw_figure(const std::string& dir, const Figure& figure) {
     if (!ok) {
       std::error_code ec;
       fs::remove(dir + "/" + temporary, ec);
+      unregister_temporary(dir + "/" + temporary);
       std::string text = message.str();
       if (text.size() > 400) text = text.substr(0, 400) + "...";
       return {false, "gnuplot failed on " + figure.name + ".gp (" + fmt + "): " + text};
     }
     std::error_code ec;
     fs::remove(log, ec);
-    fs::rename(dir + "/" + temporary, dir + "/" + final_name);
+    if (!commit_temporary(dir + "/" + temporary, dir + "/" + final_name))
+      return {false, "could not rename " + temporary + " to " + final_name};
   }
   return {true, ""};
 }

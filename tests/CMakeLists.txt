@@ -2,7 +2,14 @@ file(GLOB SOLVERLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 # allocation_counter.cpp replaces global operator new/delete for the whole binary.
 add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cpp)
 target_link_libraries(solverlab_tests PRIVATE solverlab_core solverlab_warnings GTest::gtest GTest::gtest_main)
-target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>")
+target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>"
+  SOLVERLAB_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/suite_cache")
 add_dependencies(solverlab_tests solverlab)
 include(GoogleTest)
-gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60)
+# Browser* tests need Chromium (they skip without it): label `browser`, so `ctest -LE browser`
+# leaves them out. Suite* tests run the suite binary: label `suite`.
+gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Browser*:Suite*")
+gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Suite*"
+  PROPERTIES LABELS suite TIMEOUT 900)
+gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Browser*"
+  PROPERTIES LABELS "browser;suite" TIMEOUT 900)

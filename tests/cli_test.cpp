@@ -46,7 +46,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"run harmonic --solver rk4 --dt -0.1 --t-end 1", "--dt must be a positive finite"},
         BadInput{"run harmonic --solver rk4 --dt nan --t-end 1", "--dt must be a positive finite"},
         BadInput{"run harmonic --solver rk4 --dt inf --t-end 1", "--dt must be a positive finite"},
-        BadInput{"run harmonic --solver rk4 --dt 0.1 --t-end -1", "--t-end must be a finite number >= 0"},
+        BadInput{"run harmonic --solver rk4 --dt 0.1 --t-end -1", "--t-end must be a positive finite number"},
         BadInput{"run harmonic --solver rk4 --dt 0.3 --t-end 1", "--last-step=shorten"},
         BadInput{"run harmonic --solver rk4 --dt 1e-12 --t-end 1e3", "--max-steps"},
         BadInput{"run dahlquist --solver velocity-verlet --dt 0.1 --t-end 1", "needs a mechanical problem"},
