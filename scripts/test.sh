@@ -1,8 +1,70 @@
 #!/usr/bin/env bash
-# The README's second quick-start command: install what is missing, build, run every test.
+# The README's test command and CI's (.ci/run runs exactly this). Installs what is missing,
+# then, timing each stage:
+#   1. release: build, every test (ctest; the `browser` test skips without Chromium)
+#   2. asan: ASan + UBSan build (preset asan), the unit tests and `suite --quick`, which
+#      must finish with no sanitizer report (any report halts the process: exit != 0)
+#   3. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from
+#      its committed corpus fuzz/corpus/<target>/ (new inputs go to a scratch folder)
+# Locally, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip stages 2 and 3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+jobs=$(nproc)
+fuzz_seconds=${FUZZ_SECONDS:-30}
+scratch=$(mktemp -d)
+timings=()
+stage_start() { stage_name=$1; stage_t0=$SECONDS; echo "== $stage_name"; }
+stage_end() { timings+=("$(printf '%-32s %5d s' "$stage_name" $((SECONDS - stage_t0)))"); }
+report_timings() { echo "== stage times"; printf '%s\n' "${timings[@]}"; }
+trap 'report_timings; rm -rf "$scratch"' EXIT
+
+stage_start setup
 bash scripts/setup.sh
+stage_end
+
+stage_start "release build"
 cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)"
-ctest --preset release -j"$(nproc)"
+cmake --build --preset release -j"$jobs"
+stage_end
+stage_start "release tests"
+ctest --preset release -j"$jobs"
+stage_end
+
+export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+if [ "${SOLVERLAB_SKIP_SANITIZERS:-0}" != 1 ]; then
+  stage_start "asan build"
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan -j"$jobs"
+  stage_end
+  # The `suite` tests run the whole binary many times; under the sanitizers the suite runs
+  # once, below, instead.
+  stage_start "asan unit tests"
+  ctest --preset asan -j"$jobs" -LE suite
+  stage_end
+  stage_start "asan suite --quick"
+  build/asan/solverlab suite --quick --jobs "$jobs" --out "$scratch/asan-suite" 2>"$scratch/asan.err" ||
+    { cat "$scratch/asan.err"; echo "asan: suite --quick failed"; exit 1; }
+  if grep -E 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$scratch/asan.err"; then
+    echo "asan: sanitizer report in suite --quick"; exit 1
+  fi
+  stage_end
+fi
+
+if [ "${SOLVERLAB_SKIP_FUZZ:-0}" != 1 ]; then
+  stage_start "fuzz build"
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz -j"$jobs"
+  stage_end
+  for target in parse_arguments parse_csv; do
+    stage_start "fuzz $target (${fuzz_seconds} s)"
+    mkdir -p "$scratch/corpus-$target"
+    build/fuzz/fuzz/fuzz_$target -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$scratch/" -print_final_stats=1 "$scratch/corpus-$target" "fuzz/corpus/$target" \
+      2>"$scratch/fuzz-$target.log" ||
+      { tail -60 "$scratch/fuzz-$target.log"; ls "$scratch"/crash-* 2>/dev/null; echo "fuzz: $target found a bug"; exit 1; }
+    grep -E '^stat::number_of_executed_units' "$scratch/fuzz-$target.log" || true
+    stage_end
+  done
+fi
+echo "all tests passed"
