@@ -12,4 +12,4 @@ gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Browser*
 gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Suite*"
   PROPERTIES LABELS suite TIMEOUT 900)
 gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Browser*"
-  PROPERTIES LABELS "browser;suite" TIMEOUT 900)
+  PROPERTIES LABELS browser TIMEOUT 900)

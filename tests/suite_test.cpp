@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 #include "experiments/experiment.h"
@@ -89,21 +88,30 @@ TEST(SuiteQuick, EveryLinkAndImageInIndexResolves) {
   const std::string html = testing::read_file(s.dir + "/index.html");
   ASSERT_FALSE(html.empty());
   EXPECT_NE(html.find("</html>"), std::string::npos);
-  std::set<std::string> ids;
-  const std::regex id_attr(R"re(\sid="([^"]*)")re");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), id_attr); it != std::sregex_iterator(); ++it)
-    ids.insert((*it)[1]);
-  const std::regex link(R"re(\s(href|src)="([^"]*)")re");
-  int links = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it) {
-    const std::string target = (*it)[2];
-    ++links;
-    if (target.rfind("http://", 0) == 0 || target.rfind("https://", 0) == 0) continue;
-    if (target[0] == '#') {
-      EXPECT_TRUE(ids.count(target.substr(1))) << "anchor " << target;
-      continue;
+  // The values of an attribute (` name="value"`), in order; std::regex would do but
+  // draws a false -Wmaybe-uninitialized from libstdc++ 12 in sanitizer builds.
+  auto values = [&](const std::string& name) {
+    std::vector<std::string> found;
+    const std::string key = " " + name + "=\"";
+    for (size_t at = html.find(key); at != std::string::npos; at = html.find(key, at + 1)) {
+      const size_t start = at + key.size(), end = html.find('"', start);
+      found.push_back(html.substr(start, end - start));
     }
-    EXPECT_TRUE(fs::is_regular_file(s.dir + "/" + target)) << target;
+    return found;
+  };
+  std::set<std::string> ids;
+  for (const auto& id : values("id")) ids.insert(id);
+  int links = 0;
+  for (const char* attribute : {"href", "src"}) {
+    for (const auto& target : values(attribute)) {
+      ++links;
+      if (target.rfind("http://", 0) == 0 || target.rfind("https://", 0) == 0) continue;
+      if (!target.empty() && target[0] == '#') {
+        EXPECT_TRUE(ids.count(target.substr(1))) << "anchor " << target;
+        continue;
+      }
+      EXPECT_TRUE(fs::is_regular_file(s.dir + "/" + target)) << target;
+    }
   }
   EXPECT_GT(links, 0);
   EXPECT_TRUE(fs::exists(s.dir + "/report.md"));
