@@ -64,7 +64,7 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
                                  : get(t, row, "limit_above_search") == "1"
                                      ? ">= " + short_number(get(t, row, "omega_max_dt"))
                                      : short_number(get(t, row, "omega_max_dt"));
-        stable.cells[{problem, solver}] = "w dt = " + text;
+        stable.cells[{problem, solver}] = text;
       }
     }
     if (name.rfind("work-precision-", 0) == 0 && name.rfind("work-precision-time-", 0) != 0 &&
@@ -92,7 +92,8 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
                 "omega dt (harmonic only); and the f-evaluations needed to reach an error of "
                 "1e-6 in the work-precision experiment (interpolated, '<=' when the cheapest "
                 "sweep point already reached it). '-' where the experiment did not run it.";
-    t.header = {"solver", "observed order", "max energy error", "largest stable", "f-evals to 1e-6"};
+    t.header = {"solver", "observed order", "max energy error", "largest stable omega dt",
+                "f-evals to 1e-6"};
     auto cell = [](const Column& c, const std::string& p, const std::string& s) {
       auto it = c.cells.find({p, s});
       return it == c.cells.end() ? std::string("-") : it->second;
