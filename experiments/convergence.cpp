@@ -5,6 +5,7 @@
 
 #include "experiments/arguments.h"
 #include "experiments/json.h"
+#include "experiments/line_fit.h"
 #include "experiments/simulation.h"
 #include "experiments/truth.h"
 #include "problems/registry.h"
@@ -99,24 +100,16 @@ Convergence converge(const ConvergenceRequest& rq) {
       if (std::isfinite(e)) floor = std::min(floor, e);
     c.roundoff_floor = floor;
   }
-  std::vector<double> x, y;
+  LineFit fit;
   for (size_t i = 0; i < usable; ++i) {
     const double e = c.errors[i];
     if (std::isfinite(e) && e < 1e-1 && e > 100 * c.reference_error_bar && e > 0) {
-      x.push_back(std::log(c.dts[i]));
-      y.push_back(std::log(e));
+      fit.add(std::log(c.dts[i]), std::log(e));
       c.window_dt_max = c.window_dt_max ? std::max(*c.window_dt_max, c.dts[i]) : c.dts[i];
       c.window_dt_min = c.window_dt_min ? std::min(*c.window_dt_min, c.dts[i]) : c.dts[i];
     }
   }
-  if (x.size() >= 2) {
-    const double n = double(x.size());
-    double mx = 0, my = 0, sxx = 0, sxy = 0;
-    for (size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
-    for (size_t i = 0; i < x.size(); ++i)
-      sxx += (x[i] - mx) * (x[i] - mx), sxy += (x[i] - mx) * (y[i] - my);
-    c.order = sxy / sxx;
-  }
+  if (fit.count() >= 2) c.order = fit.slope();
   return c;
 }
 

@@ -1,5 +1,5 @@
-// Energy drift of one run (experiments/energy_trace.h). The online least squares repeats the
-// one private to experiments/score.cpp (its Trend), plus the per-half maxima the decision needs.
+// Energy drift of one run (experiments/energy_trace.h): the least-squares trend
+// (experiments/line_fit.h) plus the per-half maxima the decision needs.
 #include "experiments/energy_trace.h"
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 namespace solverlab {
 
 void ErrorTrend::add(double t, double e) {
-  n_ += 1, st_ += t, se_ += e, stt_ += t * t, ste_ += t * e;
+  fit_.add(t, e);
   const double a = std::abs(e);
   max_abs = std::max(max_abs, a);
   double& half = t <= t_half ? first_half_max : second_half_max;
@@ -19,10 +19,7 @@ void ErrorTrend::add(double t, double e) {
   last = e;
 }
 
-double ErrorTrend::slope() const {
-  const double d = n_ * stt_ - st_ * st_;
-  return d > 0 ? (n_ * ste_ - st_ * se_) / d : 0;
-}
+double ErrorTrend::slope() const { return fit_.slope(); }
 
 Drift classify_drift(const ErrorTrend& trend, bool failed) {
   if (failed) return Drift::failed;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/line_fit.h"
 #include "experiments/simulation.h"
 
 namespace solverlab {
@@ -18,7 +19,7 @@ struct ErrorTrend {
   double slope() const;  // least-squares slope of e against t (1/time)
 
  private:
-  double n_ = 0, st_ = 0, se_ = 0, stt_ = 0, ste_ = 0;
+  LineFit fit_;
 };
 
 // The drift class of a run:

@@ -6,6 +6,7 @@
 
 #include "experiments/csv.h"
 #include "experiments/json.h"
+#include "experiments/line_fit.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 
@@ -29,18 +30,16 @@ std::string spec_with_tolerance(const std::string& spec, std::optional<double> t
 
 namespace {
 
-// Online least squares of y against t, and the max of |y|.
+// The relative error of an invariant over a run: its trend and its largest magnitude.
 struct Trend {
-  double n = 0, st = 0, sy = 0, stt = 0, sty = 0, max_abs = 0, last = 0;
+  LineFit fit;
+  double max_abs = 0, last = 0;
   void add(double t, double y) {
-    n += 1, st += t, sy += y, stt += t * t, sty += t * y;
+    fit.add(t, y);
     max_abs = std::max(max_abs, std::abs(y));
     last = y;
   }
-  double slope() const {
-    const double d = n * stt - st * st;
-    return d > 0 ? (n * sty - st * sy) / d : 0;
-  }
+  double slope() const { return fit.slope(); }
 };
 
 std::string params_json(const Parameters& p) {
