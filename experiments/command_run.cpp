@@ -4,6 +4,7 @@
 // sets the output interval (rows at each multiple of it, by dense output or by stepping
 // to each output time; without it, a row per accepted step). The last row is the state at T.
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "experiments/arguments.h"
@@ -19,7 +20,7 @@ namespace solverlab {
 int command_run(const Args& args) {
   Arguments a(args, "run",
               {"solver", "dt", "tol", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
-              {});
+              {"force"});
   a.expect_positionals(1);
   auto problem = make_problem(a.positional(0, "PROBLEM (see `solverlab list`)"), a.all("set"));
   const std::string spec = a.required("solver");
@@ -61,6 +62,9 @@ int command_run(const Args& args) {
     throw UsageError("run: --contacts needs a problem with constraints; " + problem->name() +
                      " has none");
 
+  for (const auto& path : {a.value("out"), contacts_path})
+    if (path && *path != "-" && std::filesystem::exists(*path) && !a.has("force"))
+      throw UsageError("run: '" + *path + "' exists; pass --force to overwrite it");
   OutputFile out(a.value("out").value_or("-"));
   std::optional<OutputFile> contacts;
   if (contacts_path) contacts.emplace(*contacts_path);

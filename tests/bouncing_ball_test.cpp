@@ -159,7 +159,7 @@ TEST(BouncingBall, CliWritesContactsCsv) {
   const std::string dir = ::testing::TempDir();
   const std::string cmd = std::string(SOLVERLAB_BINARY) +
                           " run bouncing-ball --solver rk4 --dt 1e-3 --t-end 2 --set contact=event"
-                          " --out " + dir + "ball.csv --contacts " + dir + "contacts.csv";
+                          " --force --out " + dir + "ball.csv --contacts " + dir + "contacts.csv";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   std::ifstream in(dir + "contacts.csv");
   std::string header, row;

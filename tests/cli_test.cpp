@@ -82,6 +82,19 @@ TEST(CliRun, WritesHeaderEveryNthRowAndEndsExactlyAtT) {
   EXPECT_NEAR(rows.back()[3], 0.5 * rows.back()[1] * rows.back()[1] + 0.5 * rows.back()[2] * rows.back()[2], 1e-15);
 }
 
+TEST(CliRun, RefusesToOverwriteWithoutForce) {
+  const std::string path = ::testing::TempDir() + "overwrite_" + std::to_string(::getpid()) + ".csv";
+  { std::ofstream(path) << "keep me\n"; }
+  const auto refused = run_cli("run harmonic --solver rk4 --dt 0.5 --t-end 1 --out " + path);
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--force"), std::string::npos) << refused.err;
+  EXPECT_EQ(testing::read_file(path), "keep me\n");
+  const auto forced = run_cli("run harmonic --solver rk4 --dt 0.5 --t-end 1 --force --out " + path);
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_EQ(testing::read_file(path).substr(0, 13), "t,x,v,energy\n");
+  std::remove(path.c_str());
+}
+
 TEST(CliRun, NoEnergyColumnForAProblemWithoutEnergy) {
   const auto r = run_cli("run dahlquist --solver euler --dt 0.5 --t-end 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
