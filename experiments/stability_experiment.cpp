@@ -94,12 +94,13 @@ std::vector<Case> cases(const SuiteConfig& config) {
   });
   pairs.insert(after_harmonic, rope.begin(), rope.end());
   std::vector<Case> all;
-  for (const auto& [s, solver] : pairs) {
+  for (const auto& pair : pairs) {
+    const auto& [s, solver] = pair;  // named copies below: clang 14 cannot capture bindings
     Case c;
     c.id = "stability/" + s.scene.id() + "/" + solver;
     c.table = s.table;
     c.header = header;
-    c.run = [s, solver] {
+    c.run = [s = pair.first, solver = pair.second] {
       const Stability r = stability({s.scene.problem, s.scene.settings, solver, s.t_end});
       return std::vector<CsvRow>{
           {s.scene.label(), solver, solver_family(solver), csv_number(s.t_end),
