@@ -57,6 +57,17 @@ target_compile_definitions(solverlab_core PUBLIC
 add_executable(solverlab experiments/main.cpp)
 target_link_libraries(solverlab PRIVATE solverlab_core solverlab_warnings)
 
+# One-definition-rule check: every object also carries GCC's LTO bytecode (fat objects, so
+# the tests still link normally), and the solverlab binary is linked with LTO, where GCC
+# compares every type's definitions across translation units; -Werror=odr makes a type
+# defined twice with different members (as EnergyTrace once was) a build error.
+option(SOLVERLAB_ODR_CHECK "Link solverlab with -flto -Werror=odr (GCC)" OFF)
+if(SOLVERLAB_ODR_CHECK AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(solverlab_core PRIVATE -flto=auto -ffat-lto-objects)
+  target_compile_options(solverlab PRIVATE -flto=auto -ffat-lto-objects)
+  target_link_options(solverlab PRIVATE -flto=auto -Werror=odr)
+endif()
+
 enable_testing()
 add_subdirectory(tests)
 option(SOLVERLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)

@@ -35,7 +35,7 @@ TEST(ClaimHelpers, EnergyGrowthHasTheRightSignAndSize) {
 // last tenth's mean minus the first's) below minus its in-tenth spread; a pure
 // oscillation has no trend and its full swing as amplitude.
 TEST(ClaimHelpers, EnergyDriftSeparatesLossFromOscillation) {
-  EnergyTrace loss, wave;
+  EnergySeries loss, wave;
   for (int i = 0; i < 1000; ++i) {
     loss.t.push_back(i), loss.rel.push_back(-i / 999.0);
     wave.t.push_back(i), wave.rel.push_back(1e-3 * std::sin(2 * M_PI * i / 20.0));

@@ -33,7 +33,7 @@ Claim ab2_order_claim() {
     const OrderFit k = fitted_order("kepler", {}, "ab2", log_space(5e-4, 2e-2, 6), 2 * M_PI);
     const double dt = 0.1, t_end = 1000;
     auto p = make_problem("harmonic");
-    const EnergyTrace t = energy_trace(*p, "ab2", dt, t_end, 100);
+    const EnergySeries t = energy_series(*p, "ab2", dt, t_end, 100);
     const double measured = std::log1p(t.final_rel) / double(t.steps);
     const double theory = std::log1p(std::pow(dt, 4) / 2);
     add_series(o, "ab2", t.t, t.rel);

@@ -13,13 +13,13 @@ namespace solverlab {
 // Every run takes a whole number of steps: dt is rounded to T/round(T/dt).
 static double whole(double dt, double t_end) { return t_end / std::max(1.0, std::round(t_end / dt)); }
 
-EnergyTrace energy_trace(const Problem& problem, const std::string& solver, double dt,
+EnergySeries energy_series(const Problem& problem, const std::string& solver, double dt,
                          double t_end, long every) {
   auto s = make_solver(solver);
   check_fits(*s, problem);
   const State s0 = problem.initial_state();
   const double e0 = problem.energy(s0), scale = problem.energy_scale(s0);
-  EnergyTrace trace;
+  EnergySeries trace;
   const RunResult r = simulate(problem, *s, RunOptions{whole(dt, t_end), t_end}, [&](long step, double t, const State& x) {
     const double rel = (problem.energy(x) - e0) / scale;
     trace.max_abs_rel = std::max(trace.max_abs_rel, std::abs(rel));
@@ -35,7 +35,7 @@ EnergyTrace energy_trace(const Problem& problem, const std::string& solver, doub
 double energy_growth(const std::string& problem, const std::vector<std::string>& settings,
                      const std::string& solver, double dt, double t_end) {
   auto p = make_problem(problem, settings);
-  const EnergyTrace trace = energy_trace(*p, solver, dt, t_end, 1L << 40);
+  const EnergySeries trace = energy_series(*p, solver, dt, t_end, 1L << 40);
   return trace.failed ? NAN : trace.final_rel;
 }
 
@@ -44,13 +44,13 @@ double energy_factor_per_step(const std::string& problem, const std::vector<std:
   auto p = make_problem(problem, settings);
   const State s0 = p->initial_state();
   const double e0 = p->energy(s0);
-  const EnergyTrace trace = energy_trace(*p, solver, dt, t_end, 1L << 40);
+  const EnergySeries trace = energy_series(*p, solver, dt, t_end, 1L << 40);
   if (trace.failed || trace.steps == 0) return NAN;
   const double e_end = e0 + trace.final_rel * p->energy_scale(s0);
   return std::pow(e_end / e0, 1.0 / double(trace.steps));
 }
 
-EnergyDrift energy_drift(const EnergyTrace& trace) {
+EnergyDrift energy_drift(const EnergySeries& trace) {
   const size_t n = trace.rel.size(), tenth = std::max<size_t>(1, n / 10);
   EnergyDrift d;
   if (n == 0) return d;

@@ -16,7 +16,7 @@
 namespace solverlab {
 
 // The relative energy error (E(t) - E0) / E_scale of one run, sampled every `every` steps.
-struct EnergyTrace {
+struct EnergySeries {
   std::vector<double> t, rel;  // rel: signed relative energy error
   bool failed = false;         // the run blew up or a step failed
   double final_rel = 0;        // at t_end (or at the failure)
@@ -24,7 +24,7 @@ struct EnergyTrace {
   double max_rel = 0;          // the largest signed value over every step (gain)
   long steps = 0;
 };
-EnergyTrace energy_trace(const Problem& problem, const std::string& solver, double dt,
+EnergySeries energy_series(const Problem& problem, const std::string& solver, double dt,
                          double t_end, long every = 1);
 // The signed relative energy change at t_end: > 0 the run gained energy, < 0 it lost it.
 double energy_growth(const std::string& problem, const std::vector<std::string>& settings,
@@ -39,7 +39,7 @@ double energy_factor_per_step(const std::string& problem, const std::vector<std:
 struct EnergyDrift {
   double trend = 0, amplitude = 0;
 };
-EnergyDrift energy_drift(const EnergyTrace& trace);
+EnergyDrift energy_drift(const EnergySeries& trace);
 
 // Global error at t_end (max norm, against the truth) for each dt, and the order fitted
 // by converge() (NaN when no asymptotic window was found).

@@ -33,7 +33,7 @@ Claim euler_adds_energy_claim() {
     bool all_gain = true;
     for (Run r : {Run{"harmonic", 0.01, 10}, Run{"kepler", 1e-3, 2 * M_PI}, Run{"spring-pendulum", 1e-3, 5}}) {
       auto p = make_problem(r.problem);
-      const EnergyTrace t = energy_trace(*p, "euler", r.dt, r.t_end, long(r.t_end / r.dt / 100));
+      const EnergySeries t = energy_series(*p, "euler", r.dt, r.t_end, long(r.t_end / r.dt / 100));
       std::string name = r.problem;
       o.evidence.push_back({name.append(" energy change"), t.failed ? NAN : t.final_rel});
       all_gain = all_gain && !t.failed && t.final_rel > 1e-4;

@@ -41,7 +41,7 @@ Claim euler_blows_up_claim() {
     Observation o;
     const double dt = 0.2, t_end = 2000;
     auto p = make_problem("harmonic");
-    const EnergyTrace euler = energy_trace(*p, "euler", dt, t_end, 5);
+    const EnergySeries euler = energy_series(*p, "euler", dt, t_end, 5);
     const bool blew = euler.failed || euler.max_rel > 1e6;
     o.evidence.push_back({"euler max energy change", euler.max_rel});
     for (size_t i = 0; i < euler.t.size(); ++i)
@@ -49,12 +49,12 @@ Claim euler_blows_up_claim() {
     bool bounded = true, growing = true;
     for (const char* s : {"rk4", "velocity-verlet", "position-verlet", "symplectic-euler",
                           "implicit-euler", "implicit-midpoint", "backwind-euler:iterations=5"}) {
-      const EnergyTrace t = energy_trace(*p, s, dt, t_end, 1L << 40);
+      const EnergySeries t = energy_series(*p, s, dt, t_end, 1L << 40);
       o.evidence.push_back({std::string(s) + " max energy change", t.max_rel});
       bounded = bounded && !t.failed && t.max_rel < 0.25;
     }
     for (const char* s : {"midpoint", "backwind-euler:iterations=1", "ab2"}) {
-      const EnergyTrace t = energy_trace(*p, s, dt, t_end, 250);
+      const EnergySeries t = energy_series(*p, s, dt, t_end, 250);
       const double half = t.rel[t.rel.size() / 2];
       o.evidence.push_back({std::string(s) + " energy change at T", t.final_rel});
       growing = growing && !t.failed && t.final_rel > half && half > 0;

@@ -36,7 +36,7 @@ Claim midpoint_gains_energy_claim() {
       const double e_mid = global_error(name, {}, "midpoint", r.dt, r.t_end);
       const double e_euler = global_error(name, {}, "euler", r.dt, r.t_end);
       auto p = make_problem(name);
-      const EnergyTrace t = energy_trace(*p, "midpoint", r.dt, r.t_end, long(r.t_end / r.dt / 100));
+      const EnergySeries t = energy_series(*p, "midpoint", r.dt, r.t_end, long(r.t_end / r.dt / 100));
       add_series(o, name, t.t, t.rel);
       o.evidence.push_back({name + " midpoint error", e_mid});
       o.evidence.push_back({name + " euler error", e_euler});

@@ -46,7 +46,7 @@ Claim verlet_ghost_friction_claim() {
     bool control = false;
     for (const auto& r : runs) {
       auto p = make_problem(r.problem, r.settings);
-      const EnergyTrace t = energy_trace(*p, "velocity-verlet", r.dt, r.t_end, long(r.t_end / r.dt / 400));
+      const EnergySeries t = energy_series(*p, "velocity-verlet", r.dt, r.t_end, long(r.t_end / r.dt / 400));
       const EnergyDrift d = energy_drift(t);
       long below = 0;
       for (double e : t.rel) below += e < 0;
