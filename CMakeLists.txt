@@ -8,6 +8,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, when installed, caches compiled objects (scripts/test.sh's quick-start walk builds
+# a fresh clone a second time); it changes no flag and no result.
+option(SOLVERLAB_USE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(CCACHE_PROGRAM ccache)
+if(SOLVERLAB_USE_CCACHE AND CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 # Every dependency comes from Debian's packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -41,18 +49,21 @@ target_include_directories(solverlab_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(solverlab_core
   PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
   PRIVATE solverlab_warnings)
-# What produced a report: the commit (at configure time) and the flags.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE SOLVERLAB_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SOLVERLAB_GIT_COMMIT)
-  set(SOLVERLAB_GIT_COMMIT "unknown")
-endif()
+# What produced a report, in two generated headers that only reports/build_info.cpp
+# includes (so neither a re-configure nor a commit rebuilds anything else): the version,
+# build type and flags at configure time, and the commit at every build.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SOLVERLAB_BUILD_TYPE_UPPER)
-target_compile_definitions(solverlab_core PUBLIC
-  SOLVERLAB_VERSION="${PROJECT_VERSION}"
-  SOLVERLAB_GIT_COMMIT="${SOLVERLAB_GIT_COMMIT}"
-  SOLVERLAB_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
-  SOLVERLAB_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SOLVERLAB_BUILD_TYPE_UPPER}}")
+set(SOLVERLAB_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SOLVERLAB_BUILD_TYPE_UPPER}}")
+string(STRIP "${SOLVERLAB_CXX_FLAGS}" SOLVERLAB_CXX_FLAGS)
+configure_file(reports/build_config.h.in ${CMAKE_BINARY_DIR}/generated/build_config.h @ONLY)
+add_custom_target(solverlab_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/build_commit.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_commit.h
+  COMMENT "Recording the commit being built")
+add_dependencies(solverlab_core solverlab_build_commit)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/reports/build_info.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated)
 
 add_executable(solverlab experiments/main.cpp)
 target_link_libraries(solverlab PRIVATE solverlab_core solverlab_warnings)

@@ -65,6 +65,10 @@ void Arguments::expect_positionals(size_t count) const {
 std::optional<std::string> Arguments::value(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
+  // A single-valued option given twice is a mistake to report, not "the last one wins".
+  if (it->second.size() > 1)
+    throw UsageError(command_ + ": --" + name + " given " + std::to_string(it->second.size()) +
+                     " times ('" + it->second[0] + "', '" + it->second[1] + "'); it takes one value");
   return it->second.back();
 }
 

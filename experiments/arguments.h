@@ -21,7 +21,8 @@ class Arguments {
   void expect_positionals(size_t count) const;
 
   bool has(const std::string& name) const { return values_.count(name) > 0; }
-  std::optional<std::string> value(const std::string& name) const;  // the last one given
+  // The one value given; a UsageError when the option was given more than once.
+  std::optional<std::string> value(const std::string& name) const;
   std::vector<std::string> all(const std::string& name) const;     // every one, in order
   std::string required(const std::string& name) const;
 

@@ -11,7 +11,7 @@
 namespace solverlab {
 
 int command_converge(const Args& args) {
-  Arguments a(args, "converge", {"solver", "dts", "dt-range", "t-end", "set", "format"}, {});
+  Arguments a(args, "converge", {"solver", "dts", "dt-range", "t-end", "set", "format", "max-steps"}, {});
   a.expect_positionals(1);
   const std::string format = a.value("format").value_or("text");
   if (format != "json" && format != "text")
@@ -21,6 +21,7 @@ int command_converge(const Args& args) {
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
   rq.t_end = a.number("t-end");
+  rq.max_steps = a.integer("max-steps", rq.max_steps, 1);
   if (a.has("dts") == a.has("dt-range")) throw UsageError("converge: give one of --dts, --dt-range");
   rq.dts = a.has("dts") ? parse_number_list(*a.value("dts"), "dts")
                         : parse_dt_range(*a.value("dt-range"));

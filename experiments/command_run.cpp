@@ -4,7 +4,6 @@
 // sets the output interval (rows at each multiple of it, by dense output or by stepping
 // to each output time; without it, a row per accepted step). The last row is the state at T.
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 
 #include "experiments/arguments.h"
@@ -29,7 +28,7 @@ int command_run(const Args& args) {
   if (auto tol = a.optional_number("tol")) {
     if (!adaptive)
       throw UsageError("run: --tol is for the adaptive references (odeint-dopri5, odeint-rkf78, "
-                       "gsl-rk8pd, ...); " + solver->name() + " is fixed-step: give --dt");
+                       "gsl-rk8pd, ...); " + solver->name() + " is fixed-step: give --dt H, not --tol");
     if (!(*tol > 0) || !std::isfinite(*tol))
       throw UsageError("run: --tol must be a finite number > 0, got " + format_number(*tol));
     const std::string t = format_number(*tol);
@@ -40,16 +39,12 @@ int command_run(const Args& args) {
 
   RunOptions options;
   if (!adaptive && !a.has("dt"))
-    throw UsageError("run: " + solver->name() + " is fixed-step and needs --dt (the step); "
+    throw UsageError("run: " + solver->name() + " is fixed-step: give --dt H (the step); "
                      "--tol is only for the adaptive references");
   options.dt = a.has("dt") ? a.number("dt") : 0;
   options.t_end = a.number("t-end");
   options.max_steps = a.integer("max-steps", options.max_steps, 1);
-  if (auto last = a.value("last-step")) {
-    if (*last != "shorten" && *last != "exact")
-      throw UsageError("run: --last-step='" + *last + "' is not valid; valid: exact, shorten");
-    options.shorten_last_step = *last == "shorten";
-  }
+  options.shorten_last_step = a.choice("last-step", {"exact", "shorten"}) == "shorten";
   if (adaptive && options.dt != 0) {  // the output interval: checked like a step
     RunOptions interval = options;
     interval.shorten_last_step = true;
@@ -62,9 +57,9 @@ int command_run(const Args& args) {
     throw UsageError("run: --contacts needs a problem with constraints; " + problem->name() +
                      " has none");
 
-  for (const auto& path : {a.value("out"), contacts_path})
-    if (path && *path != "-" && std::filesystem::exists(*path) && !a.has("force"))
-      throw UsageError("run: '" + *path + "' exists; pass --force to overwrite it");
+  std::vector<std::string> names = {"--out"}, paths = {a.value("out").value_or("-")};
+  if (contacts_path) names.push_back("--contacts"), paths.push_back(*contacts_path);
+  check_outputs("run", names, paths, a.has("force"));
   OutputFile out(a.value("out").value_or("-"));
   std::optional<OutputFile> contacts;
   if (contacts_path) contacts.emplace(*contacts_path);

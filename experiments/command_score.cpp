@@ -1,5 +1,5 @@
 // `solverlab score PROBLEM --solver SPEC (--dt H | --tol TOL) --t-end T [--set k=v]...
-//  [--repeat N] [--format json|csv] [--max-steps N]`
+//  [--repeat N] [--format json|csv] [--max-steps N] [--last-step=shorten]`
 // One JSON object per line per run (JSON Lines), or CSV with a header. --solver, --dt
 // and --tol may be repeated: every combination is one run. Fields: experiments/score.h.
 #include <iostream>
@@ -12,7 +12,7 @@ namespace solverlab {
 
 int command_score(const Args& args) {
   Arguments a(args, "score",
-              {"solver", "dt", "tol", "t-end", "set", "repeat", "format", "max-steps"}, {});
+              {"solver", "dt", "tol", "t-end", "set", "repeat", "format", "max-steps", "last-step"}, {});
   a.expect_positionals(1);
   const std::string format = a.choice("format", {"json", "csv"});
   if (a.all("solver").empty()) throw UsageError("score: --solver is required");
@@ -41,6 +41,7 @@ int command_score(const Args& args) {
         r.t_end = a.number("t-end");
         r.repeat = int(a.integer("repeat", 1, 1));
         r.max_steps = a.integer("max-steps", r.max_steps, 1);
+        r.shorten_last_step = a.choice("last-step", {"exact", "shorten"}) == "shorten";
         validate(r);
         requests.push_back(r);
       }

@@ -96,15 +96,17 @@ int command_report(const Args& args) {
   for (const auto& p : a.positionals()) o.from.push_back(p);
   if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
   o.out = a.value("out").value_or("");
-  // Rebuilding a suite folder's own report is what `report` is for; writing over another
-  // folder's report or suite result needs --force.
-  if (!o.out.empty() && !a.has("force")) {
+  // Writing over an existing report needs --force, like any other overwrite, also when it
+  // is the source folder's own report (`report --from X`, `report --from X --out X`); so
+  // does writing into another suite's folder.
+  if (!a.has("force")) {
+    const std::string out = o.out.empty() ? o.from[0] : o.out;
     std::error_code ec;
     bool is_source = false;
-    for (const auto& from : o.from) is_source = is_source || fs::equivalent(from, o.out, ec);
+    for (const auto& from : o.from) is_source = is_source || fs::equivalent(from, out, ec);
     for (const char* name : {"index.html", "report.md", "suite.manifest"})
-      if (!is_source && fs::exists(o.out / fs::path(name)))
-        throw UsageError("report: '" + o.out + "' already holds " + name +
+      if ((!is_source || std::string(name) != "suite.manifest") && fs::exists(out / fs::path(name)))
+        throw UsageError("report: '" + out + "' already holds " + name +
                          "; pass --force to overwrite it");
   }
   const int code = build_report(o);

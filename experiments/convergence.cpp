@@ -59,8 +59,8 @@ void validate(const ConvergenceRequest& rq) {
     throw UsageError("--t-end must be a positive finite number");
   if (rq.dts.size() < 2) throw UsageError("converge needs at least 2 step sizes");
   // Each dt as given (before rounding to whole steps, which would turn 0 or -1 into T).
-  for (double dt : rq.dts) step_count(RunOptions{dt, rq.t_end, RunOptions{}.max_steps, true});
-  for (double dt : whole_steps(rq.dts, rq.t_end)) step_count(RunOptions{dt, rq.t_end});
+  for (double dt : rq.dts) step_count(RunOptions{dt, rq.t_end, rq.max_steps, true});
+  for (double dt : whole_steps(rq.dts, rq.t_end)) step_count(RunOptions{dt, rq.t_end, rq.max_steps});
 }
 
 Convergence converge(const ConvergenceRequest& rq) {
@@ -76,7 +76,7 @@ Convergence converge(const ConvergenceRequest& rq) {
   c.dts = whole_steps(rq.dts, rq.t_end);
   for (double dt : c.dts) {
     auto solver = make_solver(rq.solver);
-    const RunResult r = simulate(*problem, *solver, RunOptions{dt, rq.t_end});
+    const RunResult r = simulate(*problem, *solver, RunOptions{dt, rq.t_end, rq.max_steps});
     c.errors.push_back(r.failed ? NAN : (r.final_state - truth.state).lpNorm<Eigen::Infinity>());
     c.failures.push_back(r.failed ? r.failure : "");
     c.f_evals.push_back(r.f_evals);

@@ -19,6 +19,7 @@ struct ConvergenceRequest {
   std::string solver;
   std::vector<double> dts;  // any order; each is rounded to a whole number of steps of T
   double t_end = 0;
+  long max_steps = 1000000000;  // the step budget of each run (RunOptions::max_steps)
 };
 
 struct Convergence {

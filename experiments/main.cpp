@@ -26,16 +26,19 @@ const Command commands[] = {
     {"describe", solverlab::command_describe,
      "describe PROBLEM [--set k=v]...  parameters, defaults, ranges, state layout, invariants"},
     {"run", solverlab::command_run,
-     "run PROBLEM --solver SPEC --dt H --t-end T [--set k=v]... [--every N] [--out FILE]\n"
-     "    [--last-step=shorten] [--max-steps N] [--contacts FILE]   trajectory as CSV"},
+     "run PROBLEM --solver SPEC (--dt H | --tol TOL) --t-end T [--set k=v]... [--every N]\n"
+     "    [--out FILE|-] [--contacts FILE] [--force] [--last-step=shorten] [--max-steps N]\n"
+     "    trajectory as CSV"},
     {"score", solverlab::command_score,
      "score PROBLEM --solver SPEC (--dt H | --tol TOL) --t-end T [--set k=v]... [--repeat N]\n"
-     "    [--format json|csv]     error, energy, cost and stability of one run, as JSON"},
+     "    [--format json|csv] [--last-step=shorten] [--max-steps N]\n"
+     "    error, energy, cost and stability of one run, as JSON"},
     {"converge", solverlab::command_converge,
-     "converge PROBLEM --solver SPEC (--dts LIST | --dt-range LO:HI:N) --t-end T\n"
-     "    [--format text|json]    global error against dt and the fitted order"},
+     "converge PROBLEM --solver SPEC (--dts LIST | --dt-range LO:HI:N) --t-end T [--set k=v]...\n"
+     "    [--format text|json] [--max-steps N]   global error against dt and the fitted order"},
     {"stability", solverlab::command_stability,
-     "stability PROBLEM --solver SPEC --t-end T [--format text|json]   largest stable dt"},
+     "stability PROBLEM --solver SPEC --t-end T [--set k=v]... [--format text|json]\n"
+     "    largest stable dt"},
     {"suite", solverlab::command_suite,
      "suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]\n"
      "    every experiment, its data, figures and report"},

@@ -16,9 +16,9 @@ std::string spec_with_tolerance(const std::string& spec, std::optional<double> t
   auto solver = make_solver(spec);
   if (!solver->is_adaptive()) {
     if (tol)
-      throw UsageError(solver->name() + " is a fixed-step solver: give --dt, not --tol "
+      throw UsageError(solver->name() + " is a fixed-step solver: give --dt H, not --tol "
                        "(--tol is for adaptive references such as odeint-dopri5)");
-    if (!(dt > 0)) throw UsageError(solver->name() + " is a fixed-step solver: --dt H is required");
+    if (!(dt > 0)) throw UsageError(solver->name() + " is a fixed-step solver: give --dt H (the step)");
     return spec;
   }
   if (!tol) return spec;
@@ -67,6 +67,7 @@ static RunOptions run_options(const ScoreRequest& rq) {
   options.dt = rq.dt;  // for adaptive references, the output interval (0: none)
   options.t_end = rq.t_end;
   options.max_steps = rq.max_steps;
+  options.shorten_last_step = rq.shorten_last_step;
   options.max_rel_energy_error = score_energy_blow_up;
   return options;
 }

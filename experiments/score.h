@@ -34,6 +34,7 @@ struct ScoreRequest {
   double t_end = 0;
   int repeat = 1;
   long max_steps = RunOptions{}.max_steps;
+  bool shorten_last_step = false;  // --last-step=shorten: T need not be a whole number of steps
 };
 
 inline constexpr double score_energy_blow_up = 1e6;

@@ -19,7 +19,8 @@ long step_count(const RunOptions& o) {
   const double ratio = o.t_end / o.dt;
   if (ratio > double(o.max_steps))
     throw UsageError("t_end/dt = " + format_number(ratio) + " steps exceeds the step budget of " +
-                     std::to_string(o.max_steps) + "; raise it with --max-steps");
+                     std::to_string(o.max_steps) + "; raise it with --max-steps=" +
+                     std::to_string(long(std::ceil(ratio))));
   const double whole = std::round(ratio);
   if (std::abs(ratio - whole) <= 1e-9 * std::max(1.0, ratio)) return long(whole);
   if (!o.shorten_last_step)

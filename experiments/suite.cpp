@@ -13,6 +13,7 @@
 
 #include "experiments/output_file.h"
 #include "problems/parameters.h"
+#include "reports/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
 
 namespace solverlab {
 
@@ -153,7 +154,7 @@ class Progress {
 int run_suite(const SuiteOptions& o) {
   const auto all = list_cases(o.config, o.only);
   Manifest manifest;
-  manifest.version = SOLVERLAB_VERSION;
+  manifest.version = solverlab_version();
   manifest.quick = o.config.quick;
   manifest.only = o.only;
   manifest.shard_index = o.shard_index;

@@ -2,6 +2,9 @@
 
 #include <gsl/gsl_version.h>
 
+#include "build_commit.h"  // generated: SOLVERLAB_GIT_COMMIT
+#include "build_config.h"  // generated: SOLVERLAB_VERSION, SOLVERLAB_BUILD_TYPE, SOLVERLAB_CXX_FLAGS
+
 #include <Eigen/Core>
 #include <boost/version.hpp>
 #include <chrono>
@@ -17,6 +20,8 @@ static std::string cpu_model() {
     if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
   return "unknown";
 }
+
+std::string solverlab_version() { return SOLVERLAB_VERSION; }
 
 BuildInfo build_info(bool quick) {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());

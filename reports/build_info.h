@@ -11,5 +11,6 @@ struct BuildInfo {
 };
 
 BuildInfo build_info(bool quick);
+std::string solverlab_version();  // e.g. "0.1.0"
 
 }  // namespace solverlab

@@ -5,9 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/suite}
-bash scripts/setup.sh
+bash scripts/setup.sh run
 cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)"
+cmake --build --preset release -j"$(nproc)" --target solverlab
 build/release/solverlab list
 build/release/solverlab suite ${2:-} --out "$out" --force
 echo "open $out/index.html (or read $out/report.md)"

@@ -1,12 +1,19 @@
 #!/usr/bin/env bash
 # The README's test command and CI's (.ci/run runs exactly this). Installs what is missing,
 # then, timing each stage:
-#   1. release: build, every test (ctest; the `browser` test skips without Chromium)
-#   2. asan: ASan + UBSan build (preset asan), the unit tests and `suite --quick`, which
-#      must finish with no sanitizer report (any report halts the process: exit != 0)
-#   3. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from
+#   1. release: build (solverlab linked with -flto -Werror=odr: a type defined twice with
+#      different members fails the build), every test (ctest; `browser` skips without Chromium)
+#   2. the quick start as a newcomer walks it: a fresh clone of this repository, the
+#      README's first command in its quick form `bash scripts/main.sh out/quick --quick`,
+#      with its default relative output; fails unless it exits 0, every figure script
+#      (.gp) has its PNG and SVG and index.html says no figure was "not drawn"
+#   3. asan: a Debug build with -D_GLIBCXX_ASSERTIONS (bounds-checked standard containers)
+#      and ASan + UBSan (preset asan), the unit tests and `suite --quick`, which must finish
+#      with no sanitizer report or assertion (any halts the process: exit != 0)
+#   4. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from
 #      its committed corpus fuzz/corpus/<target>/ (new inputs go to a scratch folder)
-# Locally, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip stages 2 and 3.
+# Locally, SOLVERLAB_SKIP_WALK=1, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip
+# stages 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -19,13 +26,22 @@ report_timings() { echo "== stage times"; printf '%s\n' "${timings[@]}"; }
 trap 'report_timings; rm -rf "$scratch"' EXIT
 
 stage_start setup
-bash scripts/setup.sh
+bash scripts/setup.sh test
 stage_end
 
+# ccache (from the test profile) lets the quick-start walk's fresh clone reuse this
+# build's objects: paths under each tree's root are hashed relative to it.
+export CCACHE_BASEDIR="$PWD"
 stage_start "release build"
 cmake --preset release >/dev/null
 cmake --build --preset release -j"$jobs"
 stage_end
+
+if [ "${SOLVERLAB_SKIP_WALK:-0}" != 1 ]; then
+  stage_start "quick start walk (fresh clone)"
+  bash scripts/quickstart_walk.sh "$scratch/walk"
+  stage_end
+fi
 stage_start "release tests"
 ctest --preset release -j"$jobs"
 stage_end

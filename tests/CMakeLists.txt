@@ -3,7 +3,7 @@ file(GLOB SOLVERLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/allocation_counter.cpp)
 target_link_libraries(solverlab_tests PRIVATE solverlab_core solverlab_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>"
-  SOLVERLAB_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/suite_cache")
+  SOLVERLAB_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/suite_cache" SOLVERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(solverlab_tests solverlab)
 include(GoogleTest)
 # Browser* tests need Chromium (they skip without it): label `browser`, so `ctest -LE browser`

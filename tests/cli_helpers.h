@@ -1,10 +1,16 @@
-// Running the solverlab binary from a test: exit code, stdout and stderr.
+// Running the solverlab binary from a test as a user does: from a working folder, with
+// relative paths. Each test process starts in a new empty folder of its own under the test
+// temp dir (removed when the process ends), so a path such as "out/x" in a test means what
+// it means to a user typing it, and any path interpreted twice shows up as a failure.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -23,13 +29,27 @@ inline std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-// `arguments` is passed to the shell as written (quote where needed).
-inline CliResult run_cli(const std::string& arguments) {
+// The process's working folder, entered before any test runs (see above).
+inline const std::string& work_dir() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "solverlab_work_" + std::to_string(::getpid());
+    std::filesystem::remove_all(d);
+    std::filesystem::create_directories(d);
+    if (::chdir(d.c_str()) != 0) std::abort();
+    std::atexit([] { std::error_code ec; std::filesystem::remove_all(work_dir(), ec); });
+    return d;
+  }();
+  return dir;
+}
+inline const bool entered_work_dir = !work_dir().empty();
+
+// `arguments` is passed to the shell as written (quote where needed); the binary runs in
+// `cwd` ("" for the process's working folder).
+inline CliResult run_cli_in(const std::string& cwd, const std::string& arguments) {
   static int counter = 0;
-  const std::string base = ::testing::TempDir() + "solverlab_cli_" + std::to_string(::getpid()) +
-                           "_" + std::to_string(counter++);
-  const std::string command = std::string(SOLVERLAB_BINARY) + " " + arguments + " >" + base +
-                              ".out 2>" + base + ".err";
+  const std::string base = work_dir() + "/cli_" + std::to_string(counter++);
+  const std::string command = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + std::string(SOLVERLAB_BINARY) +
+                              " " + arguments + " >" + base + ".out 2>" + base + ".err";
   const int status = std::system(command.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -39,5 +59,7 @@ inline CliResult run_cli(const std::string& arguments) {
   std::remove((base + ".err").c_str());
   return r;
 }
+
+inline CliResult run_cli(const std::string& arguments) { return run_cli_in("", arguments); }
 
 }  // namespace solverlab::testing

@@ -83,6 +83,7 @@ TEST(CliRun, WritesHeaderEveryNthRowAndEndsExactlyAtT) {
 }
 
 TEST(CliRun, RefusesToOverwriteWithoutForce) {
+  // The one absolute --out path of the CLI tests (the others are relative, as users type them).
   const std::string path = ::testing::TempDir() + "overwrite_" + std::to_string(::getpid()) + ".csv";
   { std::ofstream(path) << "keep me\n"; }
   const auto refused = run_cli("run harmonic --solver rk4 --dt 0.5 --t-end 1 --out " + path);
@@ -103,7 +104,7 @@ TEST(CliRun, NoEnergyColumnForAProblemWithoutEnergy) {
 
 TEST(CliRun, BlowUpIsARecordedResultNotACrash) {
   // Euler on omega = 10 at dt = 0.5 multiplies the energy by 1 + 25 = 26 per step.
-  const std::string path = ::testing::TempDir() + "blowup_" + std::to_string(::getpid()) + ".csv";
+  const std::string path = "blowup.csv";  // relative, in the test's working folder
   const auto r = run_cli("run harmonic --solver euler --dt 0.5 --t-end 400 --set omega=10 --out " + path);
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("blow-up"), std::string::npos) << r.err;

@@ -31,7 +31,7 @@ struct SuiteOutput {
 
 // Runs the binary with PATH set to `path` (e.g. without gnuplot, or with a fake one).
 inline CliResult run_with_path(const std::string& path, const std::string& arguments) {
-  const std::string base = ::testing::TempDir() + "solverlab_path_" + std::to_string(::getpid());
+  const std::string base = work_dir() + "/path_run";
   const std::string command = "PATH='" + path + "' " + SOLVERLAB_BINARY + " " + arguments + " >" +
                               base + ".out 2>" + base + ".err";
   const int status = std::system(command.c_str());
@@ -42,9 +42,10 @@ inline CliResult run_with_path(const std::string& path, const std::string& argum
   return r;
 }
 
-// A new empty folder under the test temp dir.
+// A new empty folder in the process's working folder, named by a relative path, as a user
+// would name it.
 inline std::string fresh_dir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "solverlab_" + name + "_" + std::to_string(::getpid());
+  const std::string dir = "out/" + name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -64,14 +65,14 @@ inline SuiteOutput cached_suite(const std::string& name, const std::string& args
   const std::string stamp = std::to_string(st.st_size) + " " + std::to_string(st.st_mtim.tv_sec) +
                             "." + std::to_string(st.st_mtim.tv_nsec) + " " + args + "\n";
   SuiteOutput r;
-  r.dir = cache + "/" + name;
+  r.dir = cache + "/" + name;  // read by absolute path; written by the suite as a relative one
   const std::string stamp_file = cache + "/" + name + ".stamp";
   if (read_file(stamp_file) == stamp) {
     r.exit_code = std::stoi(read_file(stamp_file + ".code"));
     r.err = read_file(stamp_file + ".err");
   } else {
     fs::remove_all(r.dir);
-    const CliResult c = run_cli("suite " + args + " --out " + r.dir);
+    const CliResult c = run_cli_in(cache, "suite " + args + " --out " + name);
     r.exit_code = c.exit_code;
     r.err = c.err;
     std::ofstream(stamp_file + ".code") << r.exit_code;

@@ -44,6 +44,16 @@ TEST(SuiteQuick, FinishesWithExitCodeZero) {
   EXPECT_EQ(s.exit_code, 0) << s.err;
 }
 
+// The suite ran as a user runs it (a relative --out from its working folder): any figure
+// not drawn shows here with gnuplot's own message.
+TEST(SuiteQuick, IndexReportsNoFigureNotDrawn) {
+  const auto& s = quick_suite();
+  const std::string html = testing::read_file(s.dir + "/index.html");
+  ASSERT_FALSE(html.empty());
+  const auto at = html.find("not drawn");
+  EXPECT_EQ(at, std::string::npos) << html.substr(at == std::string::npos ? 0 : at, 600) << "\n" << s.err;
+}
+
 TEST(SuiteQuick, DrawsEveryFigureAsARealPngAndAWellFormedSvg) {
   const auto& s = quick_suite();
   int figures = 0;
