@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "experiments/csv.h"
+#include "support/csv.h"
 #include "reports/gnuplot.h"
 #include "reports/performance.h"
 

@@ -1,5 +1,5 @@
 // One fixed step of Boost.Odeint's rosenbrock4<double> (no step-size controller), for the
-// implicit pair of solverlab_bench: odeint's implicit_euler is unusable (REFERENCES.md:
+// implicit pair of solverlab_bench: odeint's implicit_euler is unusable (docs/library-traps.md:
 // it can hang and exit(0)), so backward Euler is paired with rosenbrock4, the library's
 // stiff stepper. Compiled as C++17 (uBLAS in Boost 1.74, as solvers/references/
 // odeint_rosenbrock4.cpp), hence this plain interface.

@@ -1,5 +1,5 @@
 # Run at every build (cmake -P): writes OUT with the commit being built, rewriting it only
-# when it changed, so a new commit recompiles one file (reports/build_info.cpp) and the
+# when it changed, so a new commit recompiles one file (support/build_info.cpp) and the
 # commit a report names is never stale. "-dirty" marks uncommitted changes.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${SRC}
   OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE failed)

@@ -7,7 +7,7 @@
 // contracts, i.e. while |1 + z| < 2 (z = h lambda); backwind-midpoint is order 2 for every k
 // and contracts while |1 - P(z)/2| < 1, P = 1 - z + z^2/2.
 // (a) Global error at T against k at three dt: harmonic (omega = 1) T = 10, dt = 0.1, 0.03,
-//     0.01; kepler (e = 0.6) one orbit, dt = 0.01, 0.003, 0.001 (experiments/convergence.h
+//     0.01; kepler (e = 0.6) one orbit, dt = 0.01, 0.003, 0.001 (experiments/metrics/convergence.h
 //     measures it against the exact solution).
 // (b) The stability interval that starts at the origin along the negative real and the
 //     imaginary axis against k, measured from one step on dahlquist (stability_functions.h:
@@ -18,9 +18,9 @@
 #include <cstdio>
 
 #include "experiments/case_helpers.h"
-#include "experiments/convergence.h"
-#include "experiments/stability_functions.h"
-#include "problems/parameters.h"
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/stability_functions.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

@@ -20,6 +20,7 @@
 #include "experiments/case_helpers.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

@@ -1,7 +1,7 @@
 #include "experiments/case_helpers.h"
 
-#include "problems/parameters.h"
 #include "solvers/registry.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -1,6 +1,6 @@
 // convergence — global error at a fixed horizon T against dt, log-log, per problem,
 // for every fixed-step solver (hand-written and library), with the order fitted by
-// least squares over the asymptotic window (experiments/convergence.h: errors above
+// least squares over the asymptotic window (experiments/metrics/convergence.h: errors above
 // 100x the reference error bar, below 1e-1, and above the round-off takeover).
 // Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
 // rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "experiments/case_helpers.h"
-#include "experiments/convergence.h"
+#include "experiments/metrics/convergence.h"
 #include "problems/registry.h"
 
 namespace solverlab {

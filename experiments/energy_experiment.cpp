@@ -7,7 +7,7 @@
 // a blow-up (|s| above 1e12 (1 + |s0|), relative energy error above 1e6, a failed step): its
 // curve ends there and the table says why and when.
 // The drift class of each run (GAIN / LOSS / BOUNDED / FAILED) is decided over every step by
-// classify_drift() (experiments/energy_trace.h): bounded when max |e| over (T/2, T] is at
+// classify_drift() (experiments/metrics/energy_trace.h): bounded when max |e| over (T/2, T] is at
 // most 1.5 x max |e| over [0, T/2] (a linear drift gives exactly 2) and max |e| < 0.1, or when
 // max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the least-squares slope of e
 // against t. Geometric integration predicts BOUNDED for the symplectic
@@ -29,7 +29,7 @@
 // euler on kepler does not blow up: it gains energy until the orbit is unbound (final error
 // +1.09) and the moon escapes; implicit-euler loses it until the moon falls in and Newton
 // fails at t = 4.4; euler and AB2 blow up on rope-chain, euler on spring-pendulum.
-#include "experiments/energy_trace.h"
+#include "experiments/metrics/energy_trace.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/csv.h"
+#include "support/csv.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

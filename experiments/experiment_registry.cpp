@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "problems/parameters.h"
 
 namespace solverlab {
 
@@ -14,6 +13,7 @@ const std::vector<Experiment>& experiment_registry() {
   static const std::vector<Experiment> entries = {
 #define SOLVERLAB_EXPERIMENT(function) function(),
 #include "experiments/experiment_list.inc"
+#include "support/names.h"
 #undef SOLVERLAB_EXPERIMENT
   };
   return entries;

@@ -2,8 +2,9 @@
 
 #include <cmath>
 
-#include "problems/parameters.h"
 #include "solvers/adaptive_solver.h"
+#include "support/errors.h"
+#include "support/format.h"
 
 namespace solverlab {
 

@@ -12,6 +12,7 @@
 
 #include "problems/problem.h"
 #include "solvers/solver.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -1,4 +1,4 @@
-// stability — the largest stable dt of every fixed-step solver (experiments/stability.h:
+// stability — the largest stable dt of every fixed-step solver (experiments/metrics/stability.h:
 // unstable when the state is non-finite, |s|_inf > 1e6 (1 + |s0|_inf), the relative energy
 // error exceeds 1, or a step fails; halving from dt_max = 8/omega_max, then bisection to
 // 0.5 %; the search is repeated at 4T and a limit that falls below 0.8x there is
@@ -19,8 +19,7 @@
 #include <cstdio>
 
 #include "experiments/case_helpers.h"
-#include "experiments/stability.h"
-#include "problems/parameters.h"
+#include "experiments/metrics/stability.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 
@@ -267,7 +266,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 
 Experiment stability_experiment() {
   return {"stability", "Stability: the largest stable step",
-          "Largest stable dt of every fixed-step solver (experiments/stability.h: blow-up by 1e6, "
+          "Largest stable dt of every fixed-step solver (experiments/metrics/stability.h: blow-up by 1e6, "
           "energy error above 1, or a failed step; bisection to 0.5 %, repeated at 4T to flag "
           "horizon-dependent limits) on harmonic (T=50), on rope-chain against its highest "
           "frequency (n = 4..32, K = 1e2, 1e4, T = 50 periods of the highest mode), and on dahlquist along the negative real "

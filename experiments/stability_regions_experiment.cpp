@@ -1,6 +1,6 @@
 // stability-regions — the region |R(z)| <= 1 of every one-step solver (one-step, fixed-step,
 // not mechanical; hand-written and library), MEASURED from the code: one step of the solver
-// on dahlquist with lambda = z, h = 1, y0 = 1 returns R(z) (experiments/stability_functions.h).
+// on dahlquist with lambda = z, h = 1, y0 = 1 returns R(z) (experiments/metrics/stability_functions.h).
 // Grid: Re z in [-6, 2] x Im z in [-4, 4], 161 x 161 points (81 x 81 with --quick). A point is
 // stable when |R| <= 1 + 1e-12; a failed step (a Newton solve at a pole) counts as unstable.
 // Overlay: the analytic curve |R(z)| = 1 by the boundary-locus method (roots of
@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "experiments/case_helpers.h"
-#include "experiments/stability_functions.h"
+#include "experiments/metrics/stability_functions.h"
 
 namespace solverlab {
 namespace {

@@ -11,9 +11,9 @@
 #include <mutex>
 #include <thread>
 
-#include "experiments/output_file.h"
-#include "problems/parameters.h"
-#include "reports/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
+#include "support/output_file.h"
+#include "support/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/experiment.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -10,7 +10,7 @@
 //     (the problem's own energy()/energy_scale()), ~500 points a run through the observer;
 //     harmonic dt = 0.02 over T = 50 (where the h/2 offset is 12x the O(T h^2/24) phase error
 //     both starts share), kepler (e = 0.6) dt = 2 pi/400 over 10 orbits;
-//   convergence: the final error against dt (converge(), experiments/convergence.h: order
+//   convergence: the final error against dt (converge(), experiments/metrics/convergence.h: order
 //     fitted over errors in [100 x truth error bar, 1e-1]) on harmonic T = 10 and kepler one
 //     orbit; 10 dts (quick: 5). Theory: extrapolate 2 everywhere; motionless 1 on harmonic
 //     from rest, no convergence on harmonic v0 = 1 and on kepler (which starts at pericentre
@@ -19,7 +19,7 @@
 
 #include <cmath>
 
-#include "experiments/score.h"
+#include "experiments/metrics/score.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 

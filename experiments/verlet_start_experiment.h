@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "experiments/case_helpers.h"
-#include "experiments/convergence.h"
+#include "experiments/metrics/convergence.h"
 #include "experiments/simulation.h"
 
 namespace solverlab {

@@ -4,7 +4,7 @@
 // rk8pd, msadams, msbdf, bsimp) over a tolerance sweep rtol = atol = 1e-3 .. 1e-12.
 // Cost: f-evaluations counted by the harness (Jacobian evaluations are listed, not added),
 // and wall time, the minimum of 3 timed repeats after one untimed warm-up (as SciML's
-// DiffEqDevTools; experiments/score.h). Error: |s(T) - truth|_inf (experiments/truth.h);
+// DiffEqDevTools; experiments/metrics/score.h). Error: |s(T) - truth|_inf (experiments/metrics/truth.h);
 // errors below 100 x the reference truth's error bar are flagged below_truth_floor.
 // A failed or blown-up run is a row with error NA and its failure text.
 // Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic T=10.
@@ -15,7 +15,7 @@
 // The wall-clock table is separate (work-precision-time-<problem>, a timing table): the
 // error/f-evaluation table is identical across runs and --jobs.
 // Report: per scene and target error (1e-2 .. 1e-8), the cheapest solver by f-evaluations
-// (experiments/work_precision.h: log-log interpolation between sweep points, no extrapolation).
+// (experiments/metrics/work_precision.h: log-log interpolation between sweep points, no extrapolation).
 #include <algorithm>
 #include <cmath>
 #include <future>
@@ -23,10 +23,11 @@
 #include <mutex>
 
 #include "experiments/case_helpers.h"
-#include "experiments/score.h"
-#include "experiments/work_precision.h"
+#include "experiments/metrics/score.h"
+#include "experiments/metrics/work_precision.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

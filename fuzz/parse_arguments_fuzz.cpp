@@ -8,10 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "experiments/arguments.h"
-#include "problems/parameters.h"
+#include "cli/arguments.h"
+#include "support/parameters.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/errors.h"
 
 using namespace solverlab;
 

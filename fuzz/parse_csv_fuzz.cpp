@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "experiments/csv.h"
-#include "problems/parameters.h"
+#include "support/csv.h"
+#include "support/errors.h"
 
 using namespace solverlab;
 

@@ -1,7 +1,7 @@
 // A problem (a scene): the course's state vector s, its dotFinder f(t, s) -> sdot, and,
 // for mechanical scenes, the applyAllForces split into positions q, velocities v and
 // accelerations a(t, q, v), with s = [q; v]. A problem knows physics and nothing about
-// solvers (DESIGN.md, "The course's vocabulary, kept in the code").
+// solvers (docs/architecture.md, "The course's vocabulary, kept in the code").
 #pragma once
 
 #include <Eigen/Dense>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "problems/parameters.h"
+#include "support/parameters.h"
 
 namespace solverlab {
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "problems/problem.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

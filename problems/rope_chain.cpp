@@ -17,6 +17,7 @@
 #include <numbers>
 
 #include "problems/problem.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {

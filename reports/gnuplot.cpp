@@ -14,8 +14,8 @@
 #include <sstream>
 #include <vector>
 
-#include "experiments/interrupt.h"
-#include "experiments/output_file.h"
+#include "support/interrupt.h"
+#include "support/output_file.h"
 
 extern char** environ;  // for posix_spawn
 
@@ -71,7 +71,7 @@ bool gnuplot_available() { return !gnuplot_path().empty(); }
 // No shell: every path reaches gnuplot (or chdir) exactly once, as given, so a relative
 // folder, a space or a quote in a name means what it says. Not std::system either: that
 // ignores SIGINT in the caller while the child runs, and the child would inherit the signal
-// mask of experiments/interrupt.h; here it gets the default mask, so Ctrl-C stops both.
+// mask of support/interrupt.h; here it gets the default mask, so Ctrl-C stops both.
 static int run_gnuplot(const std::string& program, const std::string& dir,
                        const std::vector<std::string>& args, int log_fd, std::string& why) {
   posix_spawn_file_actions_t actions;

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "experiments/csv.h"
-#include "problems/parameters.h"
+#include "support/csv.h"
+#include "support/format.h"
 
 namespace solverlab {
 

@@ -8,13 +8,13 @@
 #include <set>
 #include <sstream>
 
-#include "experiments/output_file.h"
+#include "support/output_file.h"
 #include "experiments/suite.h"
-#include "problems/parameters.h"
-#include "reports/build_info.h"
+#include "support/build_info.h"
 #include "reports/gnuplot.h"
 #include "reports/performance.h"
 #include "reports/summary.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -6,6 +6,7 @@
 
 #include <string>
 #include <vector>
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -5,8 +5,8 @@
 #include <map>
 #include <string>
 
-#include "experiments/work_precision.h"
-#include "problems/parameters.h"
+#include "experiments/metrics/work_precision.h"
+#include "support/format.h"
 
 namespace solverlab {
 

@@ -12,6 +12,8 @@ const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> entries = {
 #define SOLVERLAB_SOLVER(function) function(),
 #include "solvers/solver_list.inc"
+#include "support/errors.h"
+#include "support/names.h"
 #undef SOLVERLAB_SOLVER
   };
   return entries;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "solvers/solver.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "problems/parameters.h"
+#include "support/parameters.h"
 #include "solvers/system.h"
 
 namespace solverlab {

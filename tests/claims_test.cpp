@@ -12,6 +12,7 @@
 #include "experiments/claims/claim_helpers.h"
 #include "experiments/claims/claims_report.h"
 #include "tests/cli_helpers.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "experiments/energy_trace.h"
+#include "experiments/metrics/energy_trace.h"
 #include "problems/registry.h"
 
 namespace solverlab {

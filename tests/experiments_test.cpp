@@ -4,10 +4,10 @@
 #include <cmath>
 #include <map>
 
-#include "experiments/convergence.h"
-#include "experiments/score.h"
-#include "experiments/stability.h"
-#include "problems/parameters.h"
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/score.h"
+#include "experiments/metrics/stability.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {

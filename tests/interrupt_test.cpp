@@ -15,8 +15,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "experiments/csv.h"
-#include "experiments/interrupt.h"
+#include "support/csv.h"
+#include "support/interrupt.h"
 #include "tests/suite_helpers.h"
 
 namespace solverlab {

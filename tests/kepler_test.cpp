@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "problems/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

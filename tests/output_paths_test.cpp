@@ -16,9 +16,9 @@
 #include <regex>
 #include <string>
 
-#include "experiments/output_file.h"
-#include "problems/parameters.h"
+#include "support/output_file.h"
 #include "tests/suite_helpers.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {

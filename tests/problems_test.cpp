@@ -10,6 +10,7 @@
 
 #include "problems/registry.h"
 #include "tests/allocation_counter.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {

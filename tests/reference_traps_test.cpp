@@ -1,4 +1,4 @@
-// One test per trap of /work/shared/REFERENCES.md that applies to the references, with
+// One test per trap of docs/library-traps.md that applies to the references, with
 // expected values from theory or exact solutions, plus contact location for adaptive
 // references on a test-only ball (exact bounce times known).
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "solvers/adaptive_solver.h"
 #include "solvers/references/gsl_adapter.h"
 #include "solvers/references/odeint_adapter.h"
+#include "support/errors.h"
 
 namespace solverlab {
 namespace {
@@ -53,7 +54,7 @@ TEST(ReferenceTraps, GslRk4IsRk4AtHalfStepAndCosts11) {
   EXPECT_LE((gsl.final_state - hand.final_state).lpNorm<Eigen::Infinity>(), 1e-14);
   EXPECT_EQ(gsl.f_evals, 11 * gsl.steps);
   EXPECT_EQ(make_solver("gsl-rk4")->f_evals_per_step(), 11);
-  // Through the driver the cost is 12 per step (REFERENCES.md): evolve evaluates
+  // Through the driver the cost is 12 per step (docs/library-traps.md): evolve evaluates
   // dydt_in = f(t, y) before every step and rk4 does not reuse a dydt_out.
   System sys(*problem);
   GslSystem g(sys, true);

@@ -18,7 +18,7 @@ using testing::fitted_order;
 class FixedStepReference : public ::testing::TestWithParam<std::string> {};
 
 // Global error at t = 1 over 5 halvings of dt; the fitted slope must equal the declared
-// order within 0.15, both ways (DESIGN.md: two-sided order tests).
+// order within 0.15, both ways (docs/architecture.md: two-sided order tests).
 TEST_P(FixedStepReference, ShowsDeclaredOrderOnHarmonic) {
   auto problem = make_problem("harmonic");
   auto solver = make_solver(GetParam());

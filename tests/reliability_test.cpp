@@ -9,9 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/csv.h"
-#include "experiments/interrupt.h"
-#include "problems/parameters.h"
+#include "support/csv.h"
+#include "support/interrupt.h"
 #include "tests/cli_helpers.h"
 #include "tests/suite_helpers.h"
 
@@ -182,7 +181,7 @@ TEST(Folders, ReportNamesAMissingCaseFileAndATruncatedManifest) {
   const std::string manifest = testing::read_file(dir + "/suite.manifest");
   std::ofstream(dir + "/suite.manifest", std::ios::trunc)
       << manifest.substr(0, manifest.rfind('\n', manifest.size() - 2) + 1);
-  expect_refused(run_cli("report --from " + dir), "suite.manifest: truncated");
+  expect_refused(run_cli("report --from " + dir + " --force"), "suite.manifest: truncated");
 }
 
 TEST(Folders, ReportRefusesToOverwriteAnotherFoldersReportWithoutForce) {

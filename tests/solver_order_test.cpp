@@ -1,6 +1,6 @@
 // Every registered fixed-step solver is the method it claims to be: the order observed
 // from a log-log fit of the global error at t = 1 over four step sizes equals its
-// declared order within 0.15 -- two-sided, unlike odeint's own order tests (DESIGN.md).
+// declared order within 0.15 -- two-sided, unlike odeint's own order tests (docs/architecture.md).
 // Parameterised over the registry: a new solver is tested by registering it.
 #include <gtest/gtest.h>
 

@@ -10,6 +10,7 @@
 #include <map>
 
 #include "tests/test_problems.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -53,7 +54,7 @@ const std::map<std::string, StabilityFunction>& formulas() {
       {"implicit-euler", [](cplx z) { return 1.0 / (1.0 - z); }},
       {"implicit-midpoint", implicit_midpoint},
       // References: odeint's steppers are the textbook methods; GSL's rk4, rk2imp and
-      // rk4imp return two half steps (step doubling, REFERENCES.md).
+      // rk4imp return two half steps (step doubling, docs/library-traps.md).
       {"odeint-euler", [](cplx z) { return taylor(z, 1); }},
       {"odeint-rk4", [](cplx z) { return taylor(z, 4); }},
       {"gsl-rk4", [](cplx z) { return std::pow(taylor(z / 2.0, 4), 2); }},

@@ -1,4 +1,4 @@
-// The analytic stability functions (experiments/stability_functions.h) against one step
+// The analytic stability functions (experiments/metrics/stability_functions.h) against one step
 // of the code, both ways: the curve |R| = 1 computed from each formula must be |R| = 1 for
 // the code's measured R too; and the measured region map of the stability-regions
 // experiment must classify points whose |R| the test computes from the methods' textbook
@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "experiments/stability_functions.h"
+#include "experiments/metrics/stability_functions.h"
 #include "tests/suite_case.h"
 
 namespace solverlab {

@@ -1,5 +1,5 @@
 // The step loop of every hand-written solver performs no heap allocation after the
-// first step (DESIGN.md: every temporary lives in a workspace sized once), on every
+// first step (docs/architecture.md: every temporary lives in a workspace sized once), on every
 // registered problem it fits. Counted with a counting global operator new.
 #include <gtest/gtest.h>
 

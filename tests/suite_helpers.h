@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/csv.h"
+#include "support/csv.h"
 #include "experiments/experiment.h"
 #include "tests/cli_helpers.h"
 

@@ -11,7 +11,7 @@
 #include <set>
 
 #include "experiments/experiment.h"
-#include "experiments/interrupt.h"
+#include "support/interrupt.h"
 #include "experiments/suite.h"
 #include "reports/report.h"
 #include "tests/suite_helpers.h"

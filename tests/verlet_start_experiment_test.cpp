@@ -13,6 +13,7 @@
 
 #include "experiments/verlet_start_experiment.h"
 #include "problems/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

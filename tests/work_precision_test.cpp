@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "experiments/work_precision.h"
+#include "experiments/metrics/work_precision.h"
 
 namespace solverlab {
 namespace {

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
-#include "experiments/stability.h"
+#include "experiments/metrics/stability.h"
 
 namespace solverlab {
 

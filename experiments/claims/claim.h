@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <vector>
+#include "support/errors.h"
 
 namespace solverlab {
 

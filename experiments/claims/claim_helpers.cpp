@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "experiments/convergence.h"
-#include "experiments/truth.h"
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/truth.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 

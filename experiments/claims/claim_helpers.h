@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "experiments/claims/claim.h"
-#include "experiments/csv.h"
+#include "support/csv.h"
 #include "experiments/simulation.h"
 #include "problems/problem.h"
 #include "problems/registry.h"

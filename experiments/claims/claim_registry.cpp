@@ -3,8 +3,7 @@
 #include <mutex>
 
 #include "experiments/claims/claim.h"
-#include "experiments/csv.h"
-#include "problems/parameters.h"
+#include "support/csv.h"
 
 namespace solverlab {
 
@@ -16,6 +15,7 @@ const std::vector<Claim>& claim_registry() {
   static const std::vector<Claim> entries = {
 #define SOLVERLAB_CLAIM(function) function(),
 #include "experiments/claims/claim_list.inc"
+#include "support/errors.h"
 #undef SOLVERLAB_CLAIM
   };
   return entries;

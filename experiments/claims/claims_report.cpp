@@ -2,8 +2,8 @@
 
 #include <sstream>
 
-#include "experiments/json.h"
-#include "problems/parameters.h"
+#include "support/json.h"
+#include "support/format.h"
 
 namespace solverlab {
 

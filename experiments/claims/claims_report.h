@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "experiments/claims/claim.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

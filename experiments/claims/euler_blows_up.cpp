@@ -36,7 +36,7 @@ Claim euler_blows_up_claim() {
   c.plot = {"time t (time units)", "max relative energy change so far (log scale)", false, true,
             "Energy growth on the oscillator at dt = 0.2: Euler's energy explodes within a few "
             "hundred steps; midpoint and ab2 creep upward without bound; the bounded methods "
-            "never exceed their start (not drawn: their change stays at or below 0)."};
+            "never exceed their start (absent from the log axis: their change stays at or below 0)."};
   c.decide = [](const ClaimContext&) {
     Observation o;
     const double dt = 0.2, t_end = 2000;

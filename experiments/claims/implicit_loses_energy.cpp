@@ -16,7 +16,7 @@
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
-#include "experiments/stability.h"
+#include "experiments/metrics/stability.h"
 
 namespace solverlab {
 Claim implicit_loses_energy_claim() {

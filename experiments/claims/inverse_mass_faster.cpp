@@ -14,6 +14,7 @@
 #include <map>
 
 #include "experiments/claims/claim_helpers.h"
+#include "support/errors.h"
 
 namespace solverlab {
 

@@ -1,6 +1,6 @@
 // Glue between the harness's System and GSL odeiv2 (GSL manual, "Ordinary Differential
 // Equations"): a gsl_odeiv2_system whose function and Jacobian callbacks go through
-// System::f and System::jacobian (GSL counts nothing: REFERENCES.md), a driver owner,
+// System::f and System::jacobian (GSL counts nothing: docs/library-traps.md), a driver owner,
 // and error code -> reason text. Constructing an adapter turns GSL's aborting error
 // handler off (gsl_set_error_handler_off), so every code reaches us and is checked.
 #pragma once

@@ -1,7 +1,7 @@
 // gsl-rkf45, gsl-rk8pd, gsl-msadams, gsl-msbdf, gsl-bsimp -- GSL odeiv2 adaptive
 // references through a driver, gsl_odeiv2_driver_alloc_y_new(sys, T, 1e-6, atol, rtol)
 // (GSL manual, "Driver"): error criterion atol + rtol |y_i|, no derivative term,
-// reject above 1.1 (REFERENCES.md: not odeint's criterion).
+// reject above 1.1 (docs/library-traps.md: not odeint's criterion).
 //   rkf45   Runge-Kutta-Fehlberg 4(5): order 5 is not propagated, declared 4; 6 f/step.
 //   rk8pd   Prince-Dormand 8(7): order 8; 13 f per attempted step.
 //   msadams variable-order (1..12) Adams, functional iteration; declared 12 (max).
@@ -12,12 +12,13 @@
 // driver's own step/control/evolve per step -- what driver_apply loops over. Every
 // return code is checked and becomes the failure (gsl_reason); the driver's nmax is
 // max_steps. After a bounce gsl_odeiv2_driver_reset clears the Nordsieck history of
-// msadams/msbdf (REFERENCES.md). Jacobians via System::jacobian (analytic when the
+// msadams/msbdf (docs/library-traps.md). Jacobians via System::jacobian (analytic when the
 // problem has one), row-major; df/dt per time_derivative.h (option autonomous).
 #include <optional>
 
 #include "solvers/references/gsl_adapter.h"
 #include "solvers/references/stepped_adaptive.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

@@ -2,7 +2,7 @@
 // gsl_odeiv2_step_apply(s, t, h, y, yerr, NULL, NULL, sys) per step (GSL manual,
 // "Stepping Functions"); never gsl_odeiv2_driver_apply_fixed_step, which fails with
 // GSL_FAILURE when the local error estimate exceeds the driver's tolerance
-// (REFERENCES.md). All three use step doubling: a step of h returns two half steps.
+// (docs/library-traps.md). All three use step doubling: a step of h returns two half steps.
 //   gsl-rk4    classical RK4 at h/2, twice, plus a full step for the error estimate:
 //              order 4, 11 f-evaluations per step with dydt_in = dydt_out = NULL
 //              (1 + 3 full step, 3 + 1 + 3 half steps); 12 through the driver, which
@@ -11,7 +11,7 @@
 //   gsl-rk4imp Gauss-Legendre 2-stage at h/2, twice: order 4, symplectic.
 // The *imp steppers solve their stages by modified Newton with the Jacobian callback
 // (System::jacobian) and take the Newton tolerance from a driver's control
-// (REFERENCES.md), here gsl_odeiv2_driver_alloc_y_new(..., newton_tol, newton_tol):
+// (docs/library-traps.md), here gsl_odeiv2_driver_alloc_y_new(..., newton_tol, newton_tol):
 // f-evaluations per step vary (-1). A failed step_apply becomes the step's failure
 // with the code's name; GSL's error handler is off (GslSystem).
 #include <optional>

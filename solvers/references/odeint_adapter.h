@@ -1,5 +1,5 @@
 // Glue between the harness's System and Boost.Odeint. odeint copies systems, steppers and
-// observers by value (REFERENCES.md, "Everything is passed by value"), so the wrappers
+// observers by value (docs/library-traps.md, "Everything is passed by value"), so the wrappers
 // hold a pointer to the System, whose counters are the only ones (the library counts
 // nothing), and are passed with std::ref anyway so that their buffers are not copied.
 #pragma once
@@ -13,6 +13,7 @@
 
 #include "solvers/references/odeint_include.h"
 #include "solvers/solver.h"
+#include "support/format.h"
 
 namespace solverlab::odeint_glue {
 
@@ -33,7 +34,7 @@ struct Acceleration {
 };
 
 // A fixed-step explicit odeint stepper driven by our own loop over do_step (never
-// integrate_const, which drops the last step for large t1: REFERENCES.md).
+// integrate_const, which drops the last step for large t1: docs/library-traps.md).
 template <class Stepper>
 class Explicit final : public Solver {
  public:

@@ -2,7 +2,7 @@
 // order and step-size control (Hairer, Norsett & Wanner I, II.9), steps clipped to each
 // output time. Variable order (declared 8: odeint's m_k_max is 8 columns, up to order
 // 16); f-evaluations per step vary with the chosen order. Error criterion: odeint's
-// default_error_checker (a_x = 1, a_dxdt = 1; REFERENCES.md). Reconstructed after a
+// default_error_checker (a_x = 1, a_dxdt = 1; docs/library-traps.md). Reconstructed after a
 // bounce (its extrapolation and order history are stale).
 // Source: odeint docs, "Controlled steppers" (bulirsch_stoer).
 #include "solvers/references/odeint_controlled.h"

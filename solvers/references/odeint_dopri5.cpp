@@ -3,13 +3,14 @@
 // extension), driven one try_step at a time by solvers/references/stepped_adaptive.
 // Order 5. 6 f-evaluations per attempted step (7 stages, the last reused: FSAL), plus 1
 // at each (re)start. Error criterion: odeint's default_error_checker, err_i / (atol +
-// rtol (|x_i| + h |dxdt_i|)) with max norm, rejecting above 1 (REFERENCES.md: the
+// rtol (|x_i| + h |dxdt_i|)) with max norm, rejecting above 1 (docs/library-traps.md: the
 // derivative term is in; GSL's *_y_new has none).
 // Output times and contacts are located on the dense output (bisection on calc_state);
-// the FSAL derivative is re-evaluated after every restart (REFERENCES.md, FSAL trap).
+// the FSAL derivative is re-evaluated after every restart (docs/library-traps.md, FSAL trap).
 // Source: odeint docs, "Controlled steppers", "Dense output steppers".
 #include "solvers/references/odeint_adapter.h"
 #include "solvers/references/stepped_adaptive.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

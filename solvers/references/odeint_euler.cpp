@@ -1,7 +1,7 @@
 // odeint-euler -- boost::numeric::odeint::euler<State>, do_step in our own loop.
 //   s2 = s1 + h f(t, s1).  Order 1, 1 f-evaluation per step (counted through System).
 // Source: odeint docs, "Stepper overview" (euler); Hairer, Norsett & Wanner I, II.1.
-// Traps handled (REFERENCES.md): no integrate_const; std::ref system, counts in System.
+// Traps handled (docs/library-traps.md): no integrate_const; std::ref system, counts in System.
 #include "solvers/references/odeint_adapter.h"
 
 namespace solverlab {

@@ -1,5 +1,5 @@
 // Boost.Odeint 1.74 with Eigen state and uBLAS (rosenbrock4), included in the one order
-// that compiles (REFERENCES.md: odeint.hpp first, then external/eigen/eigen.hpp), as a
+// that compiles (docs/library-traps.md: odeint.hpp first, then external/eigen/eigen.hpp), as a
 // system header so that the library's own warnings do not count against ours.
 #pragma once
 #pragma GCC system_header

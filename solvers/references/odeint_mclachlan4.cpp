@@ -2,7 +2,7 @@
 // McLachlan's 6-stage symmetric composition (SIAM J. Sci. Comput. 16 (1995) 151) on
 // the pair (q, p) with p = v (unit mass) and a force function of q only.
 // Order 4, 6 acceleration evaluations per step (one per stage, counted through System).
-// Traps handled (REFERENCES.md): symplectic steppers assume an autonomous system with
+// Traps handled (docs/library-traps.md): symplectic steppers assume an autonomous system with
 // position-only forces: problems with forces_depend_on_velocity() are refused
 // (check_fits and step), and the force is evaluated at the step's start time t with
 // v = 0, exact only for autonomous scenes. No state is kept between steps.

@@ -1,7 +1,7 @@
 // odeint-rk4 -- boost::numeric::odeint::runge_kutta4<State> (classical RK4), do_step in
 // our own loop. Order 4, exactly 4 f-evaluations per step (counted through System).
 // Source: odeint docs, "Stepper overview" (runge_kutta4). Same update as solvers/rk4.cpp.
-// Traps handled (REFERENCES.md): no integrate_const; std::ref system, counts in System.
+// Traps handled (docs/library-traps.md): no integrate_const; std::ref system, counts in System.
 #include "solvers/references/odeint_adapter.h"
 
 namespace solverlab {

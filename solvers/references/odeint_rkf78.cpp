@@ -2,7 +2,7 @@
 // 1968), steps clipped to each output time. Order 8 (odeint propagates the 8th-order
 // solution; error from the embedded 7th). 13 f-evaluations per attempted step (not
 // FSAL). Error criterion: odeint's default_error_checker (a_x = 1, a_dxdt = 1, max norm,
-// reject above 1; REFERENCES.md). Smooth non-stiff truth: run at 1e-13.
+// reject above 1; docs/library-traps.md). Smooth non-stiff truth: run at 1e-13.
 // Source: odeint docs, "Controlled steppers".
 #include "solvers/references/odeint_controlled.h"
 

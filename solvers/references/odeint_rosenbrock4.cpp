@@ -1,10 +1,10 @@
 // odeint-rosenbrock4 -- rosenbrock4_controller<rosenbrock4<double>> (Shampine's
 // L-stable 4(3) Rosenbrock method, as in Hairer & Wanner II, IV.7), for stiff problems.
-// State and Jacobian are boost::numeric::ublas vector/matrix (REFERENCES.md), copied
+// State and Jacobian are boost::numeric::ublas vector/matrix (docs/library-traps.md), copied
 // from/to Eigen at each call. Order 4. Per attempted step: 1 Jacobian (System::jacobian:
 // analytic when the problem has one) + 1 LU + 6 f-evaluations (5 stages + the initial
 // derivative), plus 2 f for df/dt unless autonomous=true (solvers/references/
-// time_derivative.h). Not implicit_euler: it can hang and exit(0) (REFERENCES.md).
+// time_derivative.h). Not implicit_euler: it can hang and exit(0) (docs/library-traps.md).
 // Error criterion: odeint's default (atol + rtol |x|, max norm, reject above 1).
 // Source: odeint docs, "Stiff systems".
 #include <optional>

@@ -1,7 +1,7 @@
 // odeint-velocity-verlet -- boost::numeric::odeint::velocity_verlet<State> on the pair
 // (q, v), system acc(q, v, a, t) -> System::acceleration (mechanical problems only).
 //   q2 = q1 + h v1 + h^2/2 a1;  a2 = a(t + h, q2, v1);  v2 = v1 + h/2 (a1 + a2)
-// Declared order 2, not the library's order() == 1 (REFERENCES.md); with velocity-
+// Declared order 2, not the library's order() == 1 (docs/library-traps.md); with velocity-
 // dependent forces a2 uses the old velocity v1 and the method drops to first order.
 // 1 acceleration evaluation per step (cached a2 reused; the first step after a reset
 // evaluates a1 as well). reset() clears the cache (velocity_verlet::reset()).

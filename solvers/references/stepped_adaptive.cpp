@@ -1,4 +1,5 @@
 #include "solvers/references/stepped_adaptive.h"
+#include "support/format.h"
 
 #include <cmath>
 

@@ -4,9 +4,9 @@
 // into an AdaptiveOutcome failure, and handles constraints generically against the
 // Problem interface: after a step that ends past a boundary (boundary_distance < 0) it
 // bisects for the crossing time -- on the dense output when there is one (the odeint
-// pattern of REFERENCES.md, "No event location"), else by re-integrating from the last
+// pattern of docs/library-traps.md, "No event location"), else by re-integrating from the last
 // good point -- applies do_constraints there and restarts the library (its history,
-// FSAL derivative or Nordsieck vector is stale: REFERENCES.md).
+// FSAL derivative or Nordsieck vector is stale: docs/library-traps.md).
 #pragma once
 
 #include <string>

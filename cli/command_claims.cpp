@@ -1,0 +1,34 @@
+// `solverlab claims [--only ID,...] [--format text|json|markdown] [--bench-results FILE]`:
+// runs the course's claims (experiments/claims/), prints for each its expected and
+// observed verdict and the figures that decided it; exit 0 when every observed verdict
+// is the expected one, 1 otherwise (a timing claim without --bench-results is NOT
+// DECIDED, which is no failure), 2 on bad input.
+#include <fstream>
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "experiments/claims/claims_report.h"
+#include "cli/commands.h"
+#include "support/errors.h"
+
+namespace solverlab {
+
+int command_claims(const Args& args) {
+  Arguments a(args, "claims", {"only", "format", "bench-results"}, {});
+  a.expect_positionals(0);
+  const std::string format = a.value("format").value_or("text");
+  if (format != "text" && format != "json" && format != "markdown")
+    throw UsageError("claims: --format='" + format + "' is not valid; valid: text, json, markdown");
+  ClaimContext context;
+  context.bench_results = a.value("bench-results");
+  if (context.bench_results && !std::ifstream(*context.bench_results))
+    throw UsageError("claims: cannot read --bench-results '" + *context.bench_results + "'");
+  const auto selected = select_claims(a.value("only").value_or(""));
+  const auto results = run_claims(selected, context);
+  std::cout << (format == "json" ? claims_json(results) + "\n"
+                : format == "markdown" ? claims_markdown(results)
+                                       : claims_text(results));
+  return claims_exit_code(results);
+}
+
+}  // namespace solverlab

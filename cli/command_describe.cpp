@@ -1,0 +1,52 @@
+// `solverlab describe PROBLEM`: what a problem is, every parameter with its default,
+// range and unit, its state layout and its invariants.
+#include <iomanip>
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "problems/registry.h"
+
+namespace solverlab {
+
+int command_describe(const Args& args) {
+  Arguments a(args, "describe", {"set"}, {});
+  a.expect_positionals(1);
+  const std::string name = a.positional(0, "PROBLEM (see `solverlab list`)");
+  const ProblemEntry& entry = find_problem(name);
+  auto problem = make_problem(name, a.all("set"));
+  const Parameters defaults = entry.parameters();
+
+  std::cout << problem->name() << ": " << entry.summary << "\n\n";
+  if (!problem->notes().empty()) std::cout << problem->notes() << "\n\n";
+  std::cout << "parameters (--set name=value):\n";
+  for (size_t i = 0; i < defaults.all().size(); ++i) {
+    const Parameter& d = defaults.all()[i];
+    const Parameter& p = problem->parameters().all()[i];
+    std::cout << "  " << std::left << std::setw(16) << d.name << " = " << std::setw(10) << p.text()
+              << " default " << std::setw(8) << d.text() << " valid " << std::setw(18) << d.range()
+              << " " << (d.unit.empty() ? "" : "[" + d.unit + "] ") << d.help << "\n";
+  }
+  const auto names = problem->component_names();
+  std::cout << "\nstate (" << problem->dim() << " components):";
+  const size_t shown = std::min<size_t>(names.size(), 12);
+  for (size_t i = 0; i < shown; ++i) std::cout << " " << names[i];
+  if (shown < names.size()) std::cout << " ... " << names.back();
+  std::cout << "\n";
+  if (problem->position_count() > 0)
+    std::cout << "mechanical: s = [q; v], " << problem->position_count()
+              << " positions (Verlet-type solvers apply)"
+              << (problem->forces_depend_on_velocity() ? "; forces depend on velocity" : "")
+              << "\n";
+  std::cout << "invariants: " << (problem->has_energy() ? "energy" : "(none)");
+  for (const auto& inv : problem->invariant_names()) std::cout << ", " << inv;
+  std::cout << "\nexact solution: " << (problem->has_exact() ? "yes" : "no")
+            << "\njacobian: "
+            << (problem->has_jacobian() ? (problem->jacobian_is_sparse() ? "analytic, sparse"
+                                                                         : "analytic")
+                                        : "finite differences")
+            << "\nconstraints: " << (problem->has_constraints() ? "yes" : "none") << "\n";
+  return 0;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,40 @@
+// `solverlab list`: every problem and every solver, one per line, so scripts can
+// read it (columns separated by two or more spaces).
+#include <iomanip>
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+
+int command_list(const Args& args) {
+  Arguments a(args, "list", {}, {});
+  a.expect_positionals(0);
+  std::cout << "problems:\n";
+  for (const auto& p : problem_registry())
+    std::cout << "  " << std::left << std::setw(22) << p.name << "  " << p.summary << "\n";
+  std::cout << "solvers (name, family, order, f-evaluations per step, options):\n";
+  for (const auto& e : solver_registry()) {
+    const Parameters defaults = e.options();
+    auto solver = e.make(defaults);
+    const int evals = solver->f_evals_per_step();
+    std::string options;
+    for (const auto& o : defaults.all())
+      options += (options.empty() ? "" : ",") + o.name + "=" + o.text();
+    std::cout << "  " << std::left << std::setw(22) << e.name << "  " << std::setw(12) << e.family
+              << "  order=" << solver->order()
+              << "  f/step="
+              << (solver->is_adaptive() ? std::string("adaptive")
+                  : evals < 0           ? std::string("newton")
+                                        : std::to_string(evals))
+              << (solver->needs_mechanical() ? "  mechanical-only" : "")
+              << (solver->needs_position_only_forces() ? "  position-only-forces" : "")
+              << (options.empty() ? "" : "  options:" + options) << "  " << e.summary << "\n";
+  }
+  return 0;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,110 @@
+// `solverlab run`: one solver on one problem, the trajectory as CSV with header
+// t,<state component names>[,energy], a row every N steps plus t=0 and the last step.
+// Adaptive references take --tol TOL (rtol = atol = TOL) in place of --dt; --dt then only
+// sets the output interval (rows at each multiple of it, by dense output or by stepping
+// to each output time; without it, a row per accepted step). The last row is the state at T.
+#include <cmath>
+#include <iostream>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "support/csv.h"
+#include "support/output_file.h"
+#include "experiments/simulation.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/errors.h"
+#include "support/format.h"
+
+namespace solverlab {
+
+int command_run(const Args& args) {
+  Arguments a(args, "run",
+              {"solver", "dt", "tol", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
+              {"force"});
+  a.expect_positionals(1);
+  auto problem = make_problem(a.positional(0, "PROBLEM (see `solverlab list`)"), a.all("set"));
+  const std::string spec = a.required("solver");
+  auto solver = make_solver(spec);
+  const bool adaptive = solver->is_adaptive();
+  if (auto tol = a.optional_number("tol")) {
+    if (!adaptive)
+      throw UsageError("run: --tol is for the adaptive references (odeint-dopri5, odeint-rkf78, "
+                       "gsl-rk8pd, ...); " + solver->name() + " is fixed-step: give --dt H, not --tol");
+    if (!(*tol > 0) || !std::isfinite(*tol))
+      throw UsageError("run: --tol must be a finite number > 0, got " + format_number(*tol));
+    const std::string t = format_number(*tol);
+    solver = make_solver(spec + (spec.find(':') == std::string::npos ? ":" : ",") + "rtol=" + t +
+                         ",atol=" + t);
+  }
+  check_fits(*solver, *problem);
+
+  RunOptions options;
+  if (!adaptive && !a.has("dt"))
+    throw UsageError("run: " + solver->name() + " is fixed-step: give --dt H (the step); "
+                     "--tol is only for the adaptive references");
+  options.dt = a.has("dt") ? a.number("dt") : 0;
+  options.t_end = a.number("t-end");
+  options.max_steps = a.integer("max-steps", options.max_steps, 1);
+  options.shorten_last_step = a.choice("last-step", {"exact", "shorten"}) == "shorten";
+  if (adaptive && options.dt != 0) {  // the output interval: checked like a step
+    RunOptions interval = options;
+    interval.shorten_last_step = true;
+    step_count(interval);
+  }
+  const long n = adaptive ? -1 : step_count(options);
+  const long every = a.integer("every", 1, 1);
+  const auto contacts_path = a.value("contacts");
+  if (contacts_path && !problem->has_constraints())
+    throw UsageError("run: --contacts needs a problem with constraints; " + problem->name() +
+                     " has none");
+
+  std::vector<std::string> names = {"--out"}, paths = {a.value("out").value_or("-")};
+  if (contacts_path) names.push_back("--contacts"), paths.push_back(*contacts_path);
+  check_outputs("run", names, paths, a.has("force"));
+  OutputFile out(a.value("out").value_or("-"));
+  std::optional<OutputFile> contacts;
+  if (contacts_path) contacts.emplace(*contacts_path);
+
+  std::ostream& csv = out.stream();
+  csv.precision(17);
+  csv << "t";
+  for (const auto& c : problem->component_names()) csv << "," << c;
+  if (problem->has_energy()) csv << ",energy";
+  csv << "\n";
+  auto write_row = [&](double t, const State& s) {
+    csv << format_number(t);  // csv_number: a non-finite value is written NA, never nan
+    for (double x : s) csv << "," << csv_number(x);
+    if (problem->has_energy()) csv << "," << csv_number(problem->energy(s));
+    csv << "\n";
+  };
+  double last_written = -1;  // the time of the last row
+  RunResult result = simulate(*problem, *solver, options, [&](long i, double t, const State& s) {
+    if (i % every == 0 || i == n || (adaptive && t >= options.t_end)) {
+      write_row(t, s);
+      last_written = t;
+    }
+  });
+  if (result.failed && last_written != result.t_final) write_row(result.t_final, result.final_state);
+  out.commit();
+
+  if (contacts) {
+    std::ostream& c = contacts->stream();
+    c << "t,kind,x,y,vx,vy\n";
+    for (const auto& e : result.contacts) {
+      c << format_number(e.t) << "," << e.kind;
+      for (int k = 0; k < 4; ++k) c << "," << format_number(e.after[k]);
+      c << "\n";
+    }
+    contacts->commit();
+  }
+  if (result.failed) {
+    std::cerr << "solverlab: run stopped at t=" << format_number(result.failure_time) << ": "
+              << result.failure << " (the CSV ends at the last finite state, t="
+              << format_number(result.t_final) << ")\n";
+    return exit_numerical_failure;
+  }
+  return 0;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,72 @@
+// Energy drift of one run: the measurement and the decision of the energy experiment
+// (experiments/energy_experiment.cpp), apart so that tests/energy_experiment_test.cpp can check
+// them against theory.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "support/line_fit.h"
+#include "experiments/simulation.h"
+
+namespace solverlab {
+
+// Running statistics of a signed relative error e(t) (e.g. (E - E0)/E_scale), fed every step.
+struct ErrorTrend {
+  double t_half = 0;  // steps with t <= t_half are the run's first half
+  double first_half_max = 0, second_half_max = 0, max_abs = 0, last = 0;
+  void add(double t, double e);
+  double slope() const;  // least-squares slope of e against t (1/time)
+
+ private:
+  LineFit fit_;
+};
+
+// The drift class of a run:
+//   failed   the run stopped early (blow-up, Newton failure): the curve ends there;
+//   bounded  max |e| over the whole run <= roundoff_level, or
+//            max |e| < lost_level and max |e| over t in (T/2, T] <= bounded_growth_ratio x
+//            max |e| over [0, T/2];
+//   gain     otherwise, when the least-squares slope of e against t is > 0;
+//   loss     otherwise (slope <= 0).
+// The ratio is 1.5, not 2: an error growing linearly in t gives exactly 2 and must not count
+// as bounded; an oscillation of fixed amplitude gives ~1, a random walk of round-off sqrt 2.
+// lost_level: an error of 10% of the energy scale is no longer a perturbation of the motion;
+// a run that got there lost the invariant even if its error then stops growing (an escaped
+// orbit's energy freezes, a damped rope runs out of energy to lose).
+enum class Drift { gain, loss, bounded, failed };
+inline constexpr double bounded_growth_ratio = 1.5;
+inline constexpr double lost_level = 0.1;
+// Round-off and solver tolerances accumulated over 10^5-10^6 steps (n eps ~ 4e-11 for 4e5
+// steps): below this no drift can be told from arithmetic.
+inline constexpr double roundoff_level = 1e-10;
+Drift classify_drift(const ErrorTrend& trend, bool failed);
+std::string drift_name(Drift d);  // "GAIN", "LOSS", "BOUNDED", "FAILED"
+
+// One recorded point of a run: the signed relative errors at that step and their envelope
+// (max |e| over the steps since the previous recorded point).
+struct EnergySample {
+  long step = 0;
+  double t = 0;
+  double energy_error = 0, energy_envelope = 0;
+  double momentum_error = 0, momentum_envelope = 0;  // NaN without angular momentum
+};
+
+struct EnergyTrace {
+  std::vector<EnergySample> samples;  // the last one is the run's last finite step
+  ErrorTrend energy, momentum;        // over every step
+  bool has_momentum = false;
+  RunResult run;
+};
+
+// The step indices 1..n recorded: about `count` log-spaced, always including n.
+std::vector<long> log_spaced_steps(long n, int count);
+
+// Runs one fixed-step solver on the problem for t_end with step dt, stopping at a blow-up
+// (state bound as in simulate(), relative energy error above 1e6), and records about
+// `samples` points. Energies and invariants come from the problem's own energy(),
+// energy_scale() and invariant("angular_momentum") (relative to |L0|).
+EnergyTrace trace_energy(const Problem& problem, const std::string& solver, double dt,
+                         double t_end, int samples);
+
+}  // namespace solverlab

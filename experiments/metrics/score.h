@@ -1,0 +1,72 @@
+// One scored run (`solverlab score`): error against the truth at T, energy behaviour
+// over every step, cost (steps, f and Jacobian evaluations, wall time) and stability.
+//
+//   final_error            |s(T) - truth|_inf
+//   position_error         the same over positions only (mechanical problems)
+//   scd                    -log10 of the largest relative component error at T (the IVP
+//                          Test Set's measure); a component whose true value is below
+//                          1e-6 |truth|_inf is measured relative to that floor instead
+//   max_rel_energy_error   max over every step of |E - E0| / E_scale (E_scale = |E0|
+//                          unless the problem declares another, problem.h)
+//   energy_drift_rate      least-squares slope of (E - E0) / E_scale against t
+//   angular_momentum_error max over every step of |L - L0| / |L0| (problems that have L)
+//   stable                 false when the run blew up (non-finite state, |s|_inf above
+//                          1e12 (1 + |s0|_inf), or relative energy error above 1e6) or
+//                          failed (Newton, a library error); blow_up_time says when
+//   wall_seconds_*         of N timed repeats (no observer) after one untimed warm-up
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/simulation.h"
+#include "experiments/metrics/truth.h"
+#include "support/errors.h"
+
+namespace solverlab {
+
+struct ScoreRequest {
+  std::string problem;
+  std::vector<std::string> settings;  // --set k=v
+  std::string solver;                 // spec
+  double dt = 0;                      // fixed-step solvers; output interval for adaptive
+  std::optional<double> tol;          // adaptive references
+  double t_end = 0;
+  int repeat = 1;
+  long max_steps = RunOptions{}.max_steps;
+  bool shorten_last_step = false;  // --last-step=shorten: T need not be a whole number of steps
+};
+
+inline constexpr double score_energy_blow_up = 1e6;
+
+struct Score {
+  std::string problem, params_json, solver;
+  std::optional<double> dt, tol;
+  double t_end = 0;
+  long steps = 0, rhs_evals = 0, jac_evals = 0;
+  std::string truth;
+  double reference_error_bar = 0;
+  bool truth_sufficient = true;
+  std::optional<double> final_error, position_error, scd;
+  std::optional<double> max_rel_energy_error, final_rel_energy_error, energy_drift_rate;
+  std::optional<double> angular_momentum_error;
+  bool stable = true;
+  std::optional<std::string> failure;
+  std::optional<double> blow_up_time;
+  double wall_seconds_median = 0, wall_seconds_min = 0;
+};
+
+// Throws UsageError for anything wrong with the request, before any work.
+void validate(const ScoreRequest& request);
+Score score(const ScoreRequest& request);  // validates first
+
+std::string score_json(const Score& s);
+std::string score_csv_header();
+std::string score_csv_row(const Score& s);
+
+// The solver spec with tolerances applied (--tol for adaptive references); throws
+// UsageError for --tol on a fixed-step solver or a missing --dt on one.
+std::string spec_with_tolerance(const std::string& spec, std::optional<double> tol, double dt);
+
+}  // namespace solverlab

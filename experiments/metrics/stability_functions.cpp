@@ -1,0 +1,174 @@
+#include "experiments/metrics/stability_functions.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+
+namespace solverlab {
+
+Complex Polynomial::operator()(Complex z) const {
+  Complex sum = 0;
+  for (auto it = c.rbegin(); it != c.rend(); ++it) sum = sum * z + *it;
+  return sum;
+}
+
+Polynomial operator+(const Polynomial& a, const Polynomial& b) {
+  Polynomial r{std::vector<double>(std::max(a.c.size(), b.c.size()), 0.0)};
+  for (size_t i = 0; i < a.c.size(); ++i) r.c[i] += a.c[i];
+  for (size_t i = 0; i < b.c.size(); ++i) r.c[i] += b.c[i];
+  return r;
+}
+
+Polynomial operator*(const Polynomial& a, const Polynomial& b) {
+  Polynomial r{std::vector<double>(a.c.size() + b.c.size() - 1, 0.0)};
+  for (size_t i = 0; i < a.c.size(); ++i)
+    for (size_t j = 0; j < b.c.size(); ++j) r.c[i + j] += a.c[i] * b.c[j];
+  return r;
+}
+
+Polynomial operator*(double s, const Polynomial& a) {
+  Polynomial r = a;
+  for (double& x : r.c) x *= s;
+  return r;
+}
+
+Polynomial scaled_argument(const Polynomial& a, double s) {
+  Polynomial r = a;
+  double power = 1;
+  for (double& x : r.c) x *= power, power *= s;
+  return r;
+}
+
+Polynomial taylor_exp(int degree) {
+  Polynomial r{{1.0}};
+  for (int k = 1; k <= degree; ++k) r.c.push_back(r.c.back() / k);
+  return r;
+}
+
+RationalFunction square(const RationalFunction& r) { return {r.p * r.p, r.q * r.q}; }
+
+namespace {
+
+RationalFunction polynomial(Polynomial p) { return {std::move(p), {{1.0}}}; }
+RationalFunction half_step_twice(const RationalFunction& r) {  // GSL's step doubling
+  return square({scaled_argument(r.p, 0.5), scaled_argument(r.q, 0.5)});
+}
+// solvers/implicit_midpoint.cpp: s2 = s1 + h f((s1 + s2)/2).
+const RationalFunction implicit_midpoint = {{{1.0, 0.5}}, {{1.0, -0.5}}};
+// Two-stage Gauss-Legendre (GSL rk4imp), the (2,2) Pade approximant of e^z.
+const RationalFunction gauss2 = {{{1.0, 0.5, 1.0 / 12}}, {{1.0, -0.5, 1.0 / 12}}};
+
+}  // namespace
+
+std::optional<RationalFunction> known_stability_function(const std::string& spec) {
+  const auto solver = make_solver(spec);
+  const std::string& name = solver->name();
+  // solvers/euler.cpp, midpoint.cpp, rk3.cpp, rk4.cpp; solvers/references/odeint_euler.cpp,
+  // odeint_rk4.cpp (the textbook steppers): the Taylor polynomials of e^z.
+  if (name == "euler" || name == "odeint-euler") return polynomial(taylor_exp(1));
+  if (name == "midpoint") return polynomial(taylor_exp(2));
+  if (name == "rk3") return polynomial(taylor_exp(3));
+  if (name == "rk4" || name == "odeint-rk4") return polynomial(taylor_exp(4));
+  // solvers/implicit_euler.cpp: s2 = s1 + h f(s2).
+  if (name == "implicit-euler") return RationalFunction{{{1.0}}, {{1.0, -1.0}}};
+  if (name == "implicit-midpoint") return implicit_midpoint;
+  // solvers/backwind_euler.cpp: R0 = 1 + z, R_{j+1} = 1/2 + (1 + z) R_j / 2.
+  if (name == "backwind-euler") {
+    Polynomial r{{1.0, 1.0}};
+    for (long j = 0; j < solver->options().get_integer("iterations"); ++j)
+      r = Polynomial{{0.5}} + 0.5 * (Polynomial{{1.0, 1.0}} * r);
+    return polynomial(r);
+  }
+  // solvers/backwind_midpoint.cpp: R0 = 1 + z + z^2/2, R_{j+1} = R_j - (B R_j - 1)/2 with
+  // B = 1 - z + z^2/2 the backward midpoint step, i.e. R_{j+1} = (1 - B/2) R_j + 1/2.
+  if (name == "backwind-midpoint") {
+    Polynomial r = taylor_exp(2);
+    const Polynomial contraction{{0.5, 0.5, -0.25}};  // 1 - B/2
+    for (long j = 0; j < solver->options().get_integer("iterations"); ++j)
+      r = contraction * r + Polynomial{{0.5}};
+    return polynomial(r);
+  }
+  // solvers/references/gsl_fixed_step.cpp: GSL's rk4, rk2imp and rk4imp return two half
+  // steps (step doubling, docs/library-traps.md).
+  if (name == "gsl-rk4") return half_step_twice(polynomial(taylor_exp(4)));
+  if (name == "gsl-rk2imp") return half_step_twice(implicit_midpoint);
+  if (name == "gsl-rk4imp") return half_step_twice(gauss2);
+  return std::nullopt;
+}
+
+std::vector<Complex> unit_modulus_curve(const RationalFunction& r, int thetas, const Box& box) {
+  std::vector<Complex> points;
+  const size_t n = std::max(r.p.c.size(), r.q.c.size());
+  for (int k = 0; k < thetas; ++k) {
+    const Complex w = std::polar(1.0, 2 * std::numbers::pi * k / thetas);
+    std::vector<Complex> a(n, 0.0);  // P - w Q
+    for (size_t i = 0; i < r.p.c.size(); ++i) a[i] += r.p.c[i];
+    for (size_t i = 0; i < r.q.c.size(); ++i) a[i] -= w * r.q.c[i];
+    double largest = 0;
+    for (const Complex& x : a) largest = std::max(largest, std::abs(x));
+    // A vanishing leading coefficient is a root at infinity (e.g. implicit midpoint at w = -1).
+    while (a.size() > 1 && std::abs(a.back()) <= 1e-13 * largest) a.pop_back();
+    const int degree = int(a.size()) - 1;
+    if (degree < 1) continue;
+    Eigen::MatrixXcd companion = Eigen::MatrixXcd::Zero(degree, degree);
+    for (int i = 1; i < degree; ++i) companion(i, i - 1) = 1;
+    for (int i = 0; i < degree; ++i) companion(i, degree - 1) = -a[i] / a[degree];
+    const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> roots(companion, false);
+    for (Complex z : roots.eigenvalues()) {
+      for (int it = 0; it < 3; ++it) {  // Newton on P - w Q: the eigenvalues are not exact
+        Complex f = 0, df = 0;
+        for (int i = degree; i >= 0; --i) df = df * z + f, f = f * z + a[i];
+        if (std::abs(df) == 0) break;
+        z -= f / df;
+      }
+      if (std::isfinite(z.real()) && std::isfinite(z.imag()) && box.contains(z)) points.push_back(z);
+    }
+  }
+  return points;
+}
+
+std::optional<Complex> one_step_factor(const std::string& spec, Complex z) {
+  auto problem = make_problem("dahlquist", {"lambda_re=" + format_number(z.real()),
+                                            "lambda_im=" + format_number(z.imag()), "y0=1"});
+  auto solver = make_solver(spec);
+  System sys(*problem);
+  State s1 = problem->initial_state(), s2 = s1;
+  solver->reset(sys, 0, s1, 1.0);
+  if (!solver->step(sys, 0, s1, 1.0, s2).ok) return std::nullopt;
+  const Complex r(s2[0], s2[1]);
+  if (!std::isfinite(r.real()) || !std::isfinite(r.imag())) return std::nullopt;
+  return r;
+}
+
+std::vector<std::string> one_step_solvers() {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry()) {
+    auto s = make_solver(e.name);
+    if (s->is_one_step() && !s->needs_mechanical() && !s->is_adaptive()) names.push_back(e.name);
+  }
+  return names;
+}
+
+double stability_extent(const std::string& spec, Complex direction, double r_max, double resolution) {
+  const auto stable = [&](double s) {
+    const auto r = one_step_factor(spec, s * direction);
+    return r && std::abs(*r) <= 1 + 1e-12;
+  };
+  const int points = int(std::ceil(r_max / resolution));
+  for (int j = 1; j <= points; ++j) {
+    const double s = std::min(j * resolution, r_max);
+    if (stable(s)) continue;
+    if (j == 1) return 0;
+    double lo = (j - 1) * resolution, hi = s;
+    while (hi - lo > 1e-6) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  }
+  return r_max;
+}
+
+}  // namespace solverlab

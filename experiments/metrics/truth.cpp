@@ -1,0 +1,64 @@
+#include "experiments/metrics/truth.h"
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "experiments/simulation.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+
+namespace solverlab {
+
+namespace {
+
+// One tight adaptive reference run to t_end; on failure `note` says why.
+State reference_state(const Problem& problem, const std::string& name, double t_end,
+                      std::string& note) {
+  auto solver = make_solver(name + ":rtol=" + format_number(truth_tolerance) +
+                            ",atol=" + format_number(truth_tolerance));
+  RunOptions options;
+  options.t_end = t_end;  // dt = 0: no output rows, only the state at t_end
+  const RunResult r = simulate(problem, *solver, options);
+  if (r.failed) note += name + " failed: " + r.failure + "; ";
+  return r.final_state;
+}
+
+Truth compute(const Problem& problem, double t_end) {
+  Truth truth;
+  if (problem.has_exact()) {
+    truth.kind = "exact";
+    problem.exact(t_end, truth.state);
+    return truth;
+  }
+  truth.kind = "reference";
+  truth.state = reference_state(problem, "odeint-rkf78", t_end, truth.note);
+  const State check = reference_state(problem, "gsl-rk8pd", t_end, truth.note);
+  truth.error_bar = (truth.state - check).lpNorm<Eigen::Infinity>();
+  const double scale = std::max(1.0, truth.state.lpNorm<Eigen::Infinity>());
+  if (!truth.note.empty() || !(truth.error_bar <= truth_max_relative_bar * scale)) {
+    truth.sufficient = false;
+    truth.note += "reference error bar " + format_number(truth.error_bar) + " exceeds " +
+                  format_number(truth_max_relative_bar) + " x max(1, |s|_inf)";
+  }
+  return truth;
+}
+
+}  // namespace
+
+const Truth& truth_at(const Problem& problem, double t_end) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<Truth>> cache;
+  const std::string key =
+      problem.name() + "|" + problem.parameters().echo() + "|" + format_number(t_end);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return *it->second;
+  }
+  auto truth = std::make_unique<Truth>(compute(problem, t_end));  // outside the lock
+  std::lock_guard<std::mutex> lock(mutex);
+  auto [it, inserted] = cache.emplace(key, std::move(truth));
+  return *it->second;
+}
+
+}  // namespace solverlab

@@ -1,0 +1,30 @@
+// What every error is measured against (issue 4, docs/library-traps.md "Which reference for
+// which job"):
+//   exact:     the problem's exact solution, error bar 0;
+//   reference: odeint-rkf78 at rtol = atol = 1e-13, cross-checked against gsl-rk8pd at
+//              the same tolerance; their largest component difference is the error bar.
+// A bar above 1e-9 relative to the state's max norm makes the truth insufficient: the
+// experiments then say so instead of plotting a false floor. Each truth is computed once
+// per process for a (problem, parameters, horizon) and reused.
+#pragma once
+
+#include <string>
+
+#include "problems/problem.h"
+
+namespace solverlab {
+
+struct Truth {
+  std::string kind;  // "exact" or "reference"
+  State state;       // at t_end
+  double error_bar = 0;
+  bool sufficient = true;
+  std::string note;  // why it is insufficient, when it is
+};
+
+inline constexpr double truth_tolerance = 1e-13;
+inline constexpr double truth_max_relative_bar = 1e-9;
+
+const Truth& truth_at(const Problem& problem, double t_end);
+
+}  // namespace solverlab

@@ -1,0 +1,37 @@
+// Names a user types: looking one up in a registry (with a "did you mean" for a typo) and
+// splitting a comma-separated list of them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "support/errors.h"
+
+namespace solverlab {
+
+// "a,b,c" -> {"a", "b", "c"}; "" -> {""} (the caller decides whether empty names are valid).
+std::vector<std::string> split_list(const std::string& text, char separator = ',');
+
+// The names among `candidates` closest to `name` by edit distance (insertions, deletions,
+// substitutions and swaps of neighbours), when close enough to be a typo: at most a third
+// of the name's length, and at least 1. Also a name that starts with `name`.
+std::vector<std::string> close_names(const std::string& name, const std::vector<std::string>& candidates);
+// " did you mean 'kepler'?" (or "'a' or 'b'"), or "" when nothing is close.
+std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
+
+// The entry named `name` in a registry (problems, solvers, experiments: anything with a
+// `name`); throws UsageError "unknown <what> 'name'; did you mean 'x'? valid: a, b, c".
+template <class Entry>
+const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& name,
+                          const std::string& what) {
+  std::vector<std::string> names;
+  for (const auto& e : entries) {
+    if (e.name == name) return e;
+    names.push_back(e.name);
+  }
+  std::string valid;
+  for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  throw UsageError("unknown " + what + " '" + name + "';" + did_you_mean(name, names) + " valid: " + valid);
+}
+
+}  // namespace solverlab
