@@ -1,5 +1,6 @@
 #include "cli/arguments.h"
 #include "support/errors.h"
+#include "support/format.h"
 
 #include <algorithm>
 #include <charconv>
@@ -83,18 +84,9 @@ std::string Arguments::required(const std::string& name) const {
   return *v;
 }
 
-static std::optional<double> parse(const std::string& text) {
-  double x;
-  const char* first = text.data();
-  if (!text.empty() && *first == '+') ++first;
-  auto [end, ec] = std::from_chars(first, text.data() + text.size(), x);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
-  return x;
-}
-
 double Arguments::number(const std::string& name) const {
   const std::string text = required(name);
-  auto x = parse(text);
+  auto x = parse_number(text);
   if (!x) throw UsageError(command_ + ": --" + name + "='" + text + "' is not a number");
   return *x;
 }

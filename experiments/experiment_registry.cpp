@@ -1,4 +1,5 @@
 #include "experiments/experiment.h"
+#include "support/names.h"
 
 #include <algorithm>
 
@@ -13,7 +14,6 @@ const std::vector<Experiment>& experiment_registry() {
   static const std::vector<Experiment> entries = {
 #define SOLVERLAB_EXPERIMENT(function) function(),
 #include "experiments/experiment_list.inc"
-#include "support/names.h"
 #undef SOLVERLAB_EXPERIMENT
   };
   return entries;

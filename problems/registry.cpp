@@ -1,4 +1,5 @@
 #include "problems/registry.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -10,7 +11,6 @@ const std::vector<ProblemEntry>& problem_registry() {
   static const std::vector<ProblemEntry> entries = {
 #define SOLVERLAB_PROBLEM(function) function(),
 #include "problems/problem_list.inc"
-#include "support/names.h"
 #undef SOLVERLAB_PROBLEM
   };
   return entries;

@@ -1,4 +1,6 @@
 #include "solvers/registry.h"
+#include "support/errors.h"
+#include "support/names.h"
 
 #include "solvers/adaptive_solver.h"
 
@@ -12,8 +14,6 @@ const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> entries = {
 #define SOLVERLAB_SOLVER(function) function(),
 #include "solvers/solver_list.inc"
-#include "support/errors.h"
-#include "support/names.h"
 #undef SOLVERLAB_SOLVER
   };
   return entries;

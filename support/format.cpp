@@ -1,5 +1,7 @@
 #include "support/format.h"
 
+#include "support/errors.h"
+
 #include <charconv>
 #include <cmath>
 
@@ -11,6 +13,21 @@ std::string format_number(double x) {
   char buffer[64];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, end);
+}
+
+std::optional<double> parse_number(const std::string& text) {
+  double x;
+  const char* first = text.data();
+  if (!text.empty() && *first == '+') ++first;
+  auto [end, ec] = std::from_chars(first, text.data() + text.size(), x);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return x;
+}
+
+double parse_number_or_throw(const std::string& text, const std::string& option) {
+  const auto x = parse_number(text);
+  if (!x) throw UsageError("--" + option + "='" + text + "' is not a number");
+  return *x;
 }
 
 }  // namespace solverlab

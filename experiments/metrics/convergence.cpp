@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cli/arguments.h"
 #include "support/json.h"
 #include "support/line_fit.h"
 #include "experiments/simulation.h"
@@ -11,20 +10,14 @@
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/errors.h"
+#include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& what) {
   std::vector<double> values;
-  size_t start = 0;
-  while (start <= text.size()) {
-    const auto comma = text.find(',', start);
-    const std::string item = text.substr(start, comma - start);
-    Arguments one({"--" + what, item}, what, {what}, {});
-    values.push_back(one.number(what));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  for (const auto& item : split_list(text)) values.push_back(parse_number_or_throw(item, what));
   return values;
 }
 
