@@ -1,4 +1,4 @@
-// One test per trap of /work/shared/REFERENCES.md that applies to the references, with
+// One test per trap of docs/library-traps.md that applies to the references, with
 // expected values from theory or exact solutions, plus contact location for adaptive
 // references on a test-only ball (exact bounce times known).
 #include <gtest/gtest.h>
