@@ -46,6 +46,9 @@ class Problem {
   virtual int position_count() const { return 0; }
   virtual void acceleration(double t, ConstVector q, ConstVector v, Vector a) const;
   virtual bool forces_depend_on_velocity() const { return false; }
+  // An external, time-dependent force (forced-oscillator): f depends on t, so the energy
+  // is not conserved and a solver must pass every stage its own time.
+  virtual bool forces_depend_on_time() const { return false; }
 
   // Energy (the CSV column) and further invariants, by name.
   virtual bool has_energy() const { return false; }

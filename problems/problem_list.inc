@@ -2,6 +2,7 @@
 // `ProblemEntry function();`. The order here is the order of `solverlab list`.
 SOLVERLAB_PROBLEM(harmonic_problem)
 SOLVERLAB_PROBLEM(dahlquist_problem)
+SOLVERLAB_PROBLEM(forced_oscillator_problem)
 SOLVERLAB_PROBLEM(kepler_problem)
 SOLVERLAB_PROBLEM(spring_pendulum_problem)
 SOLVERLAB_PROBLEM(rope_chain_problem)

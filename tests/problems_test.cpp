@@ -148,10 +148,13 @@ TEST_P(ProblemFacts, EnergyAndInvariantsAreConservedByF) {
   for (int trial = 0; trial < 5; ++trial) {
     const State s = random_state(rng);
     const double rate = rate_of_change(*problem, s, [&](const State& x) { return problem->energy(x); });
-    if (problem->forces_depend_on_velocity())
+    if (problem->forces_depend_on_time()) {
+      // An external force does work of either sign; tests/physics_test.cpp checks its power.
+    } else if (problem->forces_depend_on_velocity()) {
       EXPECT_LT(rate, 1e-7) << "damping/drag must not create energy";
-    else
+    } else {
       EXPECT_NEAR(rate, 0, 1e-7) << "trial " << trial;
+    }
     for (int k = 0; k < int(problem->invariant_names().size()); ++k)
       EXPECT_NEAR(rate_of_change(*problem, s, [&](const State& x) { return problem->invariant(k, x); }),
                   0, 1e-7)
@@ -225,7 +228,11 @@ INSTANTIATE_TEST_SUITE_P(
                     Bad{"bouncing-ball", "height=-1", "height"},
                     Bad{"bouncing-ball", "half_width=0", "half_width"},
                     Bad{"bouncing-ball", "drag=-1", "drag"},
-                    Bad{"bouncing-ball", "contact=sometimes", "contact"}),
+                    Bad{"bouncing-ball", "contact=sometimes", "contact"},
+                    Bad{"forced-oscillator", "omega=0", "omega"},
+                    Bad{"forced-oscillator", "forcing_omega=-1", "forcing_omega"},
+                    Bad{"forced-oscillator", "forcing_omega=1", "forcing_omega"},
+                    Bad{"forced-oscillator", "forcing_omega=1.0000001", "forcing_omega"}),
     [](const ::testing::TestParamInfo<Bad>& info) { return "case" + std::to_string(info.index); });
 
 TEST(BadParameters, EdgesOfTheRangesAreAccepted) {
@@ -235,6 +242,11 @@ TEST(BadParameters, EdgesOfTheRangesAreAccepted) {
   EXPECT_NO_THROW(make_problem("bouncing-ball", {"restitution=1", "height=0"}));
   EXPECT_NO_THROW(make_problem("rope-chain", {"masses=1"}));
   EXPECT_THROW(make_problem("rope-chain", {"masses=1", "pin_both_ends=true"}), UsageError);
+  // Resonance is refused only within 1e-6 omega of it (forced_oscillator.cpp says why).
+  EXPECT_NO_THROW(make_problem("forced-oscillator", {"forcing_omega=1.00001"}));
+  EXPECT_NO_THROW(make_problem("forced-oscillator", {"forcing_omega=0"}));
+  EXPECT_THROW(make_problem("forced-oscillator", {"omega=2", "forcing_omega=2.000001"}),
+               UsageError);
 }
 
 // The CLI refuses them before running anything: exit code 2, no output file.
