@@ -1,7 +1,10 @@
 // Every registered fixed-step solver is the method it claims to be: the order observed
 // from a log-log fit of the global error at t = 1 over four step sizes equals its
 // declared order within 0.15 -- two-sided, unlike odeint's own order tests (DESIGN.md).
-// Parameterised over the registry: a new solver is tested by registering it.
+// Parameterised over the registry: a new solver is tested by registering it. Each solver
+// runs on two scenes it fits: harmonic and forced-oscillator (mechanical, the second one
+// time-dependent, so a stage evaluated at the wrong time loses the order), and the
+// non-mechanical ones also on dahlquist.
 #include <gtest/gtest.h>
 
 #include "tests/test_problems.h"
@@ -46,8 +49,12 @@ class SolverOrder : public ::testing::TestWithParam<std::string> {
 };
 
 class OnHarmonic : public SolverOrder {};
+class OnForcedOscillator : public SolverOrder {};
 class OnDahlquist : public SolverOrder {};
 TEST_P(OnHarmonic, MeasuredOrderIsDeclaredOrder) { check({"harmonic", {}}); }
+// At its defaults: driven at 1.7 times its natural frequency, from rest (v0 = 0, which
+// position-verlet:start=motionless's declared order 1 assumes).
+TEST_P(OnForcedOscillator, MeasuredOrderIsDeclaredOrder) { check({"forced-oscillator", {}}); }
 // A complex lambda with both a decaying and an oscillating part.
 TEST_P(OnDahlquist, MeasuredOrderIsDeclaredOrder) {
   check({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}});
@@ -60,6 +67,8 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, OnHarmonic, ::testing::ValuesIn(specs(true)), test_name);
+INSTANTIATE_TEST_SUITE_P(Registry, OnForcedOscillator, ::testing::ValuesIn(specs(true)),
+                         test_name);
 INSTANTIATE_TEST_SUITE_P(Registry, OnDahlquist, ::testing::ValuesIn(specs(false)), test_name);
 
 // The course's iterative backwind Euler with one iteration is Heun's method -- order 2,

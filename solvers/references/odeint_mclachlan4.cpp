@@ -4,8 +4,11 @@
 // Order 4, 6 acceleration evaluations per step (one per stage, counted through System).
 // Traps handled (REFERENCES.md): symplectic steppers assume an autonomous system with
 // position-only forces: problems with forces_depend_on_velocity() are refused
-// (check_fits and step), and the force is evaluated at the step's start time t with
-// v = 0, exact only for autonomous scenes. No state is kept between steps.
+// (check_fits and step), and the force function gets no time. So time rides along as one
+// more coordinate, q[n] = t with momentum p[n] = 1 and force 0: the stepper's own drifts
+// q += a_l h p then carry it to each stage's time t + (a_1 + ... + a_l) h, which is the
+// force's time (forced-oscillator; evaluating at the step's start t would make it first
+// order there). The force is evaluated with v = 0. No state is kept between steps.
 // Source: odeint docs, "Symplectic solvers".
 #include "solvers/references/odeint_adapter.h"
 
@@ -14,11 +17,16 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
-struct Force {  // dp/dt = a(q), the form odeint's single-function symplectic system takes
+// dp/dt = a(t, q), the form odeint's single-function symplectic system takes, on q and p
+// extended by the time coordinate (last component).
+struct Force {
   System* sys = nullptr;
-  double t = 0;
   const State* zero = nullptr;
-  void operator()(const State& q, State& dpdt) const { sys->acceleration(t, q, *zero, dpdt); }
+  void operator()(const State& q, State& dpdt) const {
+    const Eigen::Index n = q.size() - 1;
+    sys->acceleration(q[n], q.head(n), *zero, dpdt.head(n));
+    dpdt[n] = 0;
+  }
 };
 
 class OdeintMcLachlan4 final : public Solver {
@@ -29,8 +37,8 @@ class OdeintMcLachlan4 final : public Solver {
   bool needs_position_only_forces() const override { return true; }
   void reset(System& sys, double, const State&, double) override {
     const int n = sys.position_count();
-    x_.first.resize(n);
-    x_.second.resize(n);
+    x_.first.resize(n + 1);
+    x_.second.resize(n + 1);
     zero_ = State::Zero(n);
   }
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
@@ -38,12 +46,14 @@ class OdeintMcLachlan4 final : public Solver {
       return StepResult::fail(name() + " needs position-only forces; " + sys.problem().name() +
                               " has velocity-dependent ones");
     const int n = sys.position_count();
-    force_ = {&sys, t, &zero_};
-    x_.first = s1.head(n);
-    x_.second = s1.tail(n);
+    force_ = {&sys, &zero_};
+    x_.first.head(n) = s1.head(n);
+    x_.first[n] = t;
+    x_.second.head(n) = s1.tail(n);
+    x_.second[n] = 1;
     stepper_.do_step(std::ref(force_), x_, t, h);
-    s2.head(n) = x_.first;
-    s2.tail(n) = x_.second;
+    s2.head(n) = x_.first.head(n);
+    s2.tail(n) = x_.second.head(n);
     return {};
   }
 
