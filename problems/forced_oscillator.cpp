@@ -16,6 +16,8 @@
 #include <cmath>
 
 #include "problems/problem.h"
+#include "support/errors.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {

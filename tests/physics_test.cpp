@@ -15,6 +15,7 @@
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
