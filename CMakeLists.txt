@@ -12,6 +12,9 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL 2.7 REQUIRED)
+# SUNDIALS CVODE (Debian libsundials-dev 6.4): the cvode-bdf and cvode-adams references.
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunmatrixband
+  sunlinsoldense sunlinsolband sunnonlinsolnewton sunnonlinsolfixedpoint)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)  # optional: benchmarks/ is built when it is installed
 find_program(GNUPLOT_EXECUTABLE gnuplot)
@@ -39,7 +42,9 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenb
   PROPERTIES COMPILE_OPTIONS "-std=c++17")
 target_include_directories(solverlab_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(solverlab_core
-  PUBLIC Eigen3::Eigen Boost::headers GSL::gsl
+  PUBLIC Eigen3::Eigen Boost::headers GSL::gsl SUNDIALS::cvode SUNDIALS::nvecserial
+    SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixband SUNDIALS::sunlinsoldense
+    SUNDIALS::sunlinsolband SUNDIALS::sunnonlinsolnewton SUNDIALS::sunnonlinsolfixedpoint
   PRIVATE solverlab_warnings)
 # What produced a report: the commit (at configure time) and the flags.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

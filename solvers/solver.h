@@ -57,7 +57,7 @@ class Solver {
 struct SolverEntry {
   std::string name;
   std::string summary;
-  std::string family;  // "hand-written", "odeint", "gsl"
+  std::string family;  // "hand-written", "odeint", "gsl", "sundials"
   std::function<Parameters()> options;
   std::function<std::unique_ptr<Solver>(const Parameters&)> make;
 };

@@ -20,7 +20,7 @@ inline bool has_problem(const std::string& name) {
 inline std::vector<std::string> references(bool adaptive) {
   std::vector<std::string> names;
   for (const auto& e : solver_registry())
-    if ((e.family == "odeint" || e.family == "gsl") && make_solver(e.name)->is_adaptive() == adaptive)
+    if ((e.family == "odeint" || e.family == "gsl" || e.family == "sundials") && make_solver(e.name)->is_adaptive() == adaptive)
       names.push_back(e.name);
   return names;
 }

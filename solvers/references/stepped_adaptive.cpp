@@ -69,6 +69,7 @@ AdaptiveOutcome SteppedAdaptive::integrate(System& sys, double t0, State& s, dou
       // Bisect for the crossing; keep the state just past it, where do_constraints acts.
       double inside = t_prev, outside = t;
       std::string err;
+      if (stopped_at_root()) inside = outside, probe = s;  // located to the library's tolerance
       for (int i = 0; i < 200 && err.empty() &&
                       outside - inside > 1e-14 * std::max(1.0, std::abs(outside));
            ++i) {
@@ -76,7 +77,7 @@ AdaptiveOutcome SteppedAdaptive::integrate(System& sys, double t0, State& s, dou
         err = state_at(mid, t_prev, s_prev, probe);
         (problem.boundary_distance(probe) < 0 ? outside : inside) = mid;
       }
-      if (err.empty()) err = state_at(outside, t_prev, s_prev, probe);
+      if (err.empty() && inside < outside) err = state_at(outside, t_prev, s_prev, probe);
       if (!err.empty()) {
         t = t_prev, s = s_prev;
         fail("locating a contact: " + err);

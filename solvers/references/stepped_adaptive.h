@@ -5,8 +5,9 @@
 // Problem interface: after a step that ends past a boundary (boundary_distance < 0) it
 // bisects for the crossing time -- on the dense output when there is one (the odeint
 // pattern of REFERENCES.md, "No event location"), else by re-integrating from the last
-// good point -- applies do_constraints there and restarts the library (its history,
-// FSAL derivative or Nordsieck vector is stale: REFERENCES.md).
+// good point; not at all when the library stopped at a root it located itself (CVODE) --
+// applies do_constraints there and restarts the library (its history, FSAL derivative or
+// Nordsieck vector is stale: REFERENCES.md).
 #pragma once
 
 #include <string>
@@ -39,6 +40,9 @@ class SteppedAdaptive : public AdaptiveSolver {
   virtual bool has_dense_output() const { return false; }
   // The state at tau inside the last step (dense output only).
   virtual void dense_state(double, State&) {}
+  // The last advance stopped at a boundary crossing the library located itself (CVODE's
+  // root-finding): the loop bounces there instead of bisecting.
+  virtual bool stopped_at_root() const { return false; }
 
  private:
   // State at tau in (t_prev, t]: dense output, or re-integration from (t_prev, s_prev).
