@@ -28,6 +28,12 @@
 // unusable) and GSL rk1imp. Implicit pairs run on kepler and rope-chain n = 10, 100 only:
 // the libraries' Jacobians and LU are dense (n = 1000 is a 4000 x 4000 LU per step, tens of
 // seconds); implicit-euler alone (sparse LU) also runs at n = 1000, 10000.
+// Stiff steps at scale (issue 17): step/implicit-euler, step/implicit-midpoint (fixed h, as
+// above) and step/cvode-bdf (banded LU) on rope-chain n = 10^3, 10^4, 10^5. CVODE chooses
+// its own h and order, so step/cvode-bdf is its average step: each iteration is one
+// CV_ONE_STEP call continuing the same integration (rtol = atol = 1e-6, after 20 warm-up
+// steps), with its Jacobians and factorisations (every <= 20 steps) spread over the
+// steps; f_per_step counts CVODE's f and, through System, nothing is missed.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -39,6 +45,7 @@
 
 #include "benchmarks/rosenbrock4_step.h"
 #include "problems/registry.h"
+#include "solvers/references/cvode.h"
 #include "solvers/references/gsl_adapter.h"
 #include "solvers/registry.h"
 
@@ -179,6 +186,33 @@ void register_rosenbrock4(const Scene& sc) {
       ->MinTime(min_time(sc));
 }
 
+// CVODE's average step: one CV_ONE_STEP per iteration (see the header comment).
+void register_cvode_bdf(const Scene& sc) {
+  benchmark::RegisterBenchmark(name("step", "cvode-bdf", "sundials", sc).c_str(),
+                               [=](benchmark::State& st) {
+                                 auto p = sc.make();
+                                 System sys(*p);
+                                 auto solver = make_solver("cvode-bdf:rtol=1e-6,atol=1e-6");
+                                 auto& cvode = static_cast<CvodeSolver&>(*solver);
+                                 State s = sc.start(*p);
+                                 double t = 0;
+                                 long accepted = 0, rejected = 0;
+                                 cvode.begin(sys);
+                                 cvode.restart(t, s);
+                                 bool ok = true;
+                                 for (int i = 0; i < 20 && ok; ++i)
+                                   ok = cvode.advance(1e9, true, t, s, accepted, rejected).empty();
+                                 accepted = 0;
+                                 time_steps(st, sys, [&] {
+                                   ok = ok && cvode.advance(1e9, true, t, s, accepted, rejected).empty();
+                                   benchmark::DoNotOptimize(s.data());
+                                   return ok;
+                                 });
+                               })
+      ->Unit(benchmark::kMicrosecond)
+      ->MinTime(min_time(sc));
+}
+
 void register_f(const Scene& sc) {
   benchmark::RegisterBenchmark(name("f", "-", "-", sc).c_str(),
                                [=](benchmark::State& st) {
@@ -295,10 +329,12 @@ void register_all() {
     register_rosenbrock4(sc);
     register_gsl("rk1imp", gsl_odeiv2_step_rk1imp, sc);
   }
-  for (long n : {1000L, 10000L}) {
+  for (long n : {1000L, 10000L, 100000L}) {
     const Scene sc{"rope-chain", n};
     if (n == 10000) register_f(sc), register_triad(sc);
     register_solver("implicit-euler", "hand-written", "implicit-euler", sc);
+    register_solver("implicit-midpoint", "hand-written", "implicit-midpoint", sc);
+    register_cvode_bdf(sc);
   }
   for (long n : kRopeSizes) register_inverse_mass<false>(n), register_inverse_mass<true>(n);
 }

@@ -64,8 +64,13 @@ class AdaptiveReference : public ::testing::TestWithParam<std::string> {};
 // 10 tol per period on harmonic (measured at 1e-8 over 10 periods: 120 and 174 tol per
 // period, same with driver_apply to output times): their local criterion is per step and
 // their global error accumulates; they get 1000 and must still converge with tol.
+// CVODE's BDF and Adams likewise (same measurement: 49 and 73 tol per period; their WRMS
+// local test is also an average over the components, not a max).
 double allowance(const std::string& name) {
-  return name == "gsl-msadams" || name == "gsl-msbdf" ? 1000 : 10;
+  return name == "gsl-msadams" || name == "gsl-msbdf" || name == "cvode-bdf" ||
+                 name == "cvode-adams"
+             ? 1000
+             : 10;
 }
 
 // Harmonic over 10 periods at tol = rtol = atol: final error <= 10 tol per period.

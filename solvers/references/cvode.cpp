@@ -117,7 +117,8 @@ int CvodeSolver::root(double, N_Vector y, double* g, void* self) {
 
 void CvodeSolver::error_handler(int code, const char*, const char* function, char* msg,
                                 void* self) {
-  if (code < 0) static_cast<CvodeSolver*>(self)->last_error_ = std::string(function) + ": " + msg;
+  auto& me = *static_cast<CvodeSolver*>(self);
+  (code < 0 ? me.last_error_ : me.last_warning_) = std::string(function) + ": " + msg;
 }
 
 std::string CvodeSolver::flag_text(int flag) const {
@@ -225,7 +226,8 @@ std::string CvodeSolver::advance(double t_limit, bool one_step, double& t, State
   CVodeGetNumSteps(mem_, &nst0);
   CVodeGetNumErrTestFails(mem_, &netf0);
   CVodeGetNumNonlinSolvConvFails(mem_, &nncf0);
-  last_error_.clear();
+  last_error_.clear(), last_warning_.clear();
+  const double t_before = t;
   double tret = t;
   const int flag = CVode(mem_, t_limit, y_, &tret, one_step ? CV_ONE_STEP : CV_NORMAL);
   CVodeGetNumSteps(mem_, &nst1);
@@ -238,6 +240,12 @@ std::string CvodeSolver::advance(double t_limit, bool one_step, double& t, State
   s = x_;
   t = tret;
   if (flag < 0) return flag_text(flag) + " at t=" + format_number(tret);
+  // Steps below round-off (t + h == t) are only warnings to CVODE, which would repeat them
+  // for ever: no progress is a failure here.
+  if (!(tret > t_before))
+    return "no progress: the step size fell below round-off of t (" +
+           (last_warning_.empty() ? std::string("t + h == t") : last_warning_) +
+           ") at t=" + format_number(tret);
   at_root_ = flag == CV_ROOT_RETURN;
   return "";
 }

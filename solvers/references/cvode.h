@@ -78,7 +78,7 @@ class CvodeSolver final : public SteppedAdaptive {
   State x_, dx_;                    // f's argument and result in the problem's ordering
   Eigen::MatrixXd dense_J_;
   Eigen::SparseMatrix<double> sparse_J_;
-  std::string linear_solver_, last_error_, setup_error_;
+  std::string linear_solver_, last_error_, last_warning_, setup_error_;
   CvodeStatistics done_;  // counters of the segments before the last ReInit
 };
 
