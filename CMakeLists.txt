@@ -20,6 +20,9 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(GSL 2.7 REQUIRED)
+# SUNDIALS CVODE (Debian libsundials-dev 6.4): the cvode-bdf and cvode-adams references.
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunmatrixband
+  sunlinsoldense sunlinsolband sunnonlinsolnewton sunnonlinsolfixedpoint)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)  # optional: benchmarks/ is built when it is installed
 find_program(GNUPLOT_EXECUTABLE gnuplot)
@@ -59,6 +62,9 @@ solverlab_layer(support SOURCES support/*.cpp)
 target_link_libraries(solverlab_support PUBLIC Eigen3::Eigen Boost::headers GSL::gsl)
 solverlab_layer(problems SOURCES problems/*.cpp BELOW solverlab_support)
 solverlab_layer(solvers SOURCES solvers/*.cpp solvers/references/*.cpp BELOW solverlab_problems)
+target_link_libraries(solverlab_solvers PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
+  SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixband SUNDIALS::sunlinsoldense
+  SUNDIALS::sunlinsolband SUNDIALS::sunnonlinsolnewton SUNDIALS::sunnonlinsolfixedpoint)
 solverlab_layer(experiments SOURCES experiments/*.cpp experiments/metrics/*.cpp experiments/claims/*.cpp
                 BELOW solverlab_solvers)
 solverlab_layer(reports SOURCES reports/*.cpp BELOW solverlab_experiments)
