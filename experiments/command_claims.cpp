@@ -1,12 +1,15 @@
-// `solverlab claims [--only ID,...] [--format text|json|markdown] [--bench-results FILE]`:
+// `solverlab claims [--only ID,...] [--format text|json|markdown] [--bench-results FILE]
+//  [--substitute OLD=NEW]...`:
 // runs the course's claims (experiments/claims/), prints for each its expected and
 // observed verdict and the figures that decided it; exit 0 when every observed verdict
 // is the expected one, 1 otherwise (a timing claim without --bench-results is NOT
-// DECIDED, which is no failure), 2 on bad input.
+// DECIDED, which is no failure), 2 on bad input. --substitute (with --only) reruns a claim
+// with one of its solvers replaced: a counterexample run, with no expectation to meet.
 #include <fstream>
 #include <iostream>
 
 #include "experiments/arguments.h"
+#include "experiments/claims/bench_json.h"
 #include "experiments/claims/claims_report.h"
 #include "experiments/commands.h"
 #include "problems/parameters.h"
@@ -14,7 +17,7 @@
 namespace solverlab {
 
 int command_claims(const Args& args) {
-  Arguments a(args, "claims", {"only", "format", "bench-results"}, {});
+  Arguments a(args, "claims", {"only", "format", "bench-results", "substitute"}, {});
   a.expect_positionals(0);
   const std::string format = a.value("format").value_or("text");
   if (format != "text" && format != "json" && format != "markdown")
@@ -23,7 +26,10 @@ int command_claims(const Args& args) {
   context.bench_results = a.value("bench-results");
   if (context.bench_results && !std::ifstream(*context.bench_results))
     throw UsageError("claims: cannot read --bench-results '" + *context.bench_results + "'");
+  if (context.bench_results) read_benchmark_json(*context.bench_results);  // malformed: exit 2 now
   const auto selected = select_claims(a.value("only").value_or(""));
+  // Checked before any claim runs.
+  context.substitutions = parse_substitutions(a.all("substitute"), a.has("only") ? selected : std::vector<const Claim*>{});
   const auto results = run_claims(selected, context);
   std::cout << (format == "json" ? claims_json(results) + "\n"
                 : format == "markdown" ? claims_markdown(results)

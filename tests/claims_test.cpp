@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <complex>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -66,6 +67,54 @@ TEST(ClaimHelpers, BounceRecordOfAnExactBounce) {
   EXPECT_EQ(b.floor_contacts, 1);
   EXPECT_NEAR(b.first_contact_time, std::sqrt(2 / 9.81), 2e-4);
   EXPECT_NEAR(b.apex_after_first, 0.64, 0.64 * 0.005);
+}
+
+// A sweep's verdict: unanimous cases give their verdict, a split gives DEPENDS, and one
+// undecided case leaves the whole undecided (it must not be outvoted).
+TEST(ClaimHelpers, CombineCases) {
+  using V = Verdict;
+  auto make = [](std::vector<V> vs) {
+    std::vector<ClaimCase> cs;
+    for (V v : vs) cs.push_back({"c" + std::to_string(cs.size()), "x", 0, v});
+    return cs;
+  };
+  EXPECT_EQ(combine_cases(make({V::confirmed, V::confirmed})), V::confirmed);
+  EXPECT_EQ(combine_cases(make({V::refuted, V::refuted})), V::refuted);
+  EXPECT_EQ(combine_cases(make({V::confirmed, V::refuted})), V::depends);
+  EXPECT_EQ(combine_cases(make({V::confirmed, V::not_decided})), V::not_decided);
+  EXPECT_EQ(combine_cases({}), V::not_decided);
+  EXPECT_EQ(cases_with(make({V::confirmed, V::refuted, V::confirmed}), V::confirmed), "c0 and c2");
+}
+
+// Substitution reaches solvers by full spec or by name, and leaves the others alone.
+TEST(ClaimHelpers, ContextSubstitutesByNameOrSpec) {
+  ClaimContext ctx;
+  ctx.substitutions = {{"backwind-euler", "rk4"}, {"euler", "midpoint"}};
+  EXPECT_EQ(ctx.solver("backwind-euler:iterations=5"), "rk4");
+  EXPECT_EQ(ctx.solver("euler"), "midpoint");
+  EXPECT_EQ(ctx.solver("implicit-euler"), "implicit-euler");
+  EXPECT_NE(ClaimContext{}.key(), ctx.key());  // the cache tells them apart
+}
+
+// The iterative backwind method on the oscillator is the linear map R_k(i h),
+// R_0 = 1 + z, R_{k+1} = 1/2 + (1 + z) R_k / 2: from x0 = 1, v0 = 0 its error at T is
+// R_k^N - e^(i T) (x: real part, v: minus the imaginary part). The measured global error
+// (max norm) is that, and it decides where backwind-first-iteration's error stops
+// growing with k: monotone at omega h = 0.2, not at 0.5.
+TEST(ClaimHelpers, BackwindErrorsAreTheStabilityFunctionsPower) {
+  auto theory = [](double h, int k) {
+    const std::complex<double> z(0, h);
+    std::complex<double> r = 1.0 + z;
+    for (int i = 0; i < k; ++i) r = 0.5 + (1.0 + z) * r / 2.0;
+    const std::complex<double> d = std::pow(r, std::lround(10 / h)) - std::exp(std::complex<double>(0, 10));
+    return std::max(std::abs(d.real()), std::abs(d.imag()));
+  };
+  for (double h : {0.2, 0.5})
+    for (int k : {1, 2, 5, 10})
+      EXPECT_NEAR(global_error("harmonic", {}, "backwind-euler:iterations=" + std::to_string(k), h, 10),
+                  theory(h, k), 1e-9) << h << " " << k;
+  EXPECT_LT(theory(0.2, 5), theory(0.2, 10));
+  EXPECT_GT(theory(0.5, 5), theory(0.5, 10));
 }
 
 TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
@@ -137,30 +186,80 @@ TEST(ClaimsReport, JsonHasTheRequiredKeys) {
   const std::string json = claims_json(results);
   EXPECT_EQ(json.front(), '[');
   EXPECT_EQ(json.back(), ']');
-  for (const char* key : {"id", "slide", "quote", "statement", "expected", "observed", "evidence"})
+  for (const char* key : {"id", "slide", "quote", "statement", "expected", "observed", "evidence", "cases"})
     EXPECT_NE(json.find(std::string("\"").append(key).append("\":")), std::string::npos) << key;
   EXPECT_NE(json.find("\"euler-tiny-steps\""), std::string::npos);
 }
 
-// The timing claim reads Google Benchmark CSV: pairs by name, InverseMass against Mass.
+// A Google Benchmark JSON file as solverlab_bench writes it: a context preamble, then per
+// benchmark one row per repetition and the aggregates (which the claim must ignore).
+static std::string bench_json(const std::vector<std::pair<std::string, std::vector<double>>>& runs) {
+  std::string s = "{\n  \"context\": {\"date\": \"x\", \"num_cpus\": 2, \"caches\": [{\"type\": \"Data\", \"size\": 32768}],"
+                  " \"library_build_type\": \"release\"},\n  \"benchmarks\": [";
+  bool first = true;
+  for (const auto& [name, times] : runs) {
+    for (size_t i = 0; i < times.size(); ++i) {
+      s += std::string(first ? "" : ",") + "\n    {\"name\": \"" + name + "\", \"run_name\": \"" + name +
+           "\", \"run_type\": \"iteration\", \"repetitions\": " + std::to_string(times.size()) +
+           ", \"repetition_index\": " + std::to_string(i) + ", \"iterations\": 1000, \"real_time\": " +
+           std::to_string(times[i]) + ", \"cpu_time\": " + std::to_string(times[i]) + ", \"time_unit\": \"us\"}";
+      first = false;
+    }
+    // An aggregate far off: it must not count.
+    s += ",\n    {\"name\": \"" + name + "_median\", \"run_name\": \"" + name +
+         "\", \"run_type\": \"aggregate\", \"aggregate_name\": \"median\", \"real_time\": 1e9, \"cpu_time\": 1e9, \"time_unit\": \"us\"}";
+  }
+  return s + "\n  ]\n}\n";
+}
+
+// The timing claim: medians over repetitions, paired by size, with a 3 % margin.
 TEST(ClaimsReport, BenchResultsDecideTheTimingClaim) {
-  const std::string path = ::testing::TempDir() + "claims_bench_" + std::to_string(::getpid()) + ".csv";
-  std::ofstream(path) << "name,iterations,real_time,cpu_time,time_unit,bytes_per_second,items_per_second,"
-                         "label,error_occurred,error_message\n"
-                         "\"BM_RopeChainF_Mass/16\",1000,200,200,ns,,,,,\n"
-                         "\"BM_RopeChainF_InverseMass/16\",1000,150,150,ns,,,,,\n"
-                         "\"BM_RopeChainF_Mass/256\",100,4,4,us,,,,,\n"
-                         "\"BM_RopeChainF_InverseMass/256\",100,3000,3000,ns,,,,,\n";
+  const std::string path = ::testing::TempDir() + "claims_bench_" + std::to_string(::getpid()) + ".json";
   ClaimContext context;
   context.bench_results = path;
-  const Observation o = find_claim("inverse-mass-faster").decide(context);
-  EXPECT_EQ(o.verdict, Verdict::confirmed);  // ratios 0.75 and 0.75
-  ASSERT_GE(o.evidence.size(), 3u);
-  EXPECT_NEAR(o.evidence.back().value, 0.75, 1e-12);
-  std::ofstream(path) << "name,iterations,real_time,cpu_time,time_unit\n"
-                         "\"BM_X_Mass/8\",1,100,100,ns\n\"BM_X_InverseMass/8\",1,120,120,ns\n";
-  EXPECT_EQ(find_claim("inverse-mass-faster").decide(context).verdict, Verdict::refuted);
+  const Claim& claim = find_claim("inverse-mass-faster");
+  const std::string m = "inverse-mass/mass/-/rope-chain/", i = "inverse-mass/inverse/-/rope-chain/";
+  // Medians 10 and 8 (an outlier in each arm is what a median is for): ratio 0.8 < 0.97.
+  std::ofstream(path) << bench_json({{m + "10", {10, 9, 10, 11, 50}}, {i + "10", {8, 1, 8, 8, 9}},
+                                     {m + "100", {100, 100, 100}}, {i + "100", {80, 80, 80}}});
+  Observation o = claim.decide(context);
+  EXPECT_EQ(o.verdict, Verdict::confirmed) << o.detail;
+  ASSERT_EQ(o.cases.size(), 2u);
+  EXPECT_NEAR(o.cases[0].value, 0.8, 1e-9);
+  // Inside the margin (ratio 0.98) is not measurably faster: REFUTED; so is slower.
+  std::ofstream(path) << bench_json({{m + "10", {100, 100, 100}}, {i + "10", {98, 98, 98}}});
+  EXPECT_EQ(claim.decide(context).verdict, Verdict::refuted);
+  std::ofstream(path) << bench_json({{m + "10", {100, 100, 100}}, {i + "10", {96, 96, 96}},
+                                     {m + "100", {100, 100, 100}}, {i + "100", {120, 120, 120}}});
+  o = claim.decide(context);
+  EXPECT_EQ(o.verdict, Verdict::depends);  // faster at 10 (0.96), slower at 100
+  // Two repetitions are too few to take a median from.
+  std::ofstream(path) << bench_json({{m + "10", {100, 100}}, {i + "10", {50, 50}}});
+  EXPECT_EQ(claim.decide(context).verdict, Verdict::not_decided);
+  std::ofstream(path) << "name,iterations,real_time\n\"x\",1,2\n";  // CSV is not the format
+  EXPECT_THROW(claim.decide(context), UsageError);
   std::remove(path.c_str());
+}
+
+// A real solverlab_bench output (tests/data/inverse_mass_bench.json: `solverlab_bench
+// --benchmark_filter='inverse-mass/.*/rope-chain/(10|100)$' --benchmark_repetitions=5
+// --benchmark_out_format=json`) is read and decided, whatever the verdict on that machine.
+TEST(ClaimsReport, RealBenchmarkFileIsDecided) {
+  // The source tree: from this file's path as compiled (relative to the test's working
+  // directory under ctest) or, run from elsewhere, from the binary's (build/release/solverlab).
+  std::string dir = __FILE__;
+  dir.erase(dir.rfind('/'));
+  if (!std::ifstream(dir + "/data/inverse_mass_bench.json")) {
+    dir = SOLVERLAB_BINARY;
+    for (int i = 0; i < 3; ++i) dir.erase(dir.rfind('/'));
+    dir += "/tests";
+  }
+  ClaimContext context;
+  context.bench_results = dir + "/data/inverse_mass_bench.json";
+  const Observation o = find_claim("inverse-mass-faster").decide(context);
+  EXPECT_NE(o.verdict, Verdict::not_decided) << o.detail;
+  EXPECT_GE(o.cases.size(), 2u);
+  for (const auto& k : o.cases) EXPECT_NE(k.settings.find("(5 repetitions)"), std::string::npos) << k.settings;
 }
 
 // The CI run: every claim as expected within the budget, and bad input is exit 2.

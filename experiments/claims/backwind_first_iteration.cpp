@@ -1,50 +1,83 @@
 // backwind-first-iteration — in the iterative backwind method the first iteration often
 // works best, and errors can grow with more iterations.
-// Measure: global error at T of backwind-euler with k = 1, 2, 3, 5, 10 corrections, on
-// harmonic (omega=1, dt=0.05, T=10) and kepler (e=0.6, dt=1e-3, T=2 pi).
-// Threshold: CONFIRMED when on both scenes the error strictly increases with k from
-// k = 1 on (k = 1 best); REFUTED otherwise.
+// Range: harmonic (omega=1, T=10) at omega h = kOmegaH (0.02 .. 1), and kepler (e=0.3,
+// one orbit) at dt = 1e-4 and 2e-4 (small enough that a first-order method keeps the
+// orbit: at e=0.6, dt=1e-3 the k >= 2 runs lose it and would order O(1) errors).
+// Measure per case: global error at T of backwind-euler with k = 1, 2, 3, 5, 10.
+// Case: CONFIRMED when the error strictly increases with k from k = 1 on (k = 1 best);
+// REFUTED when not; NOT DECIDED when a run failed or, on kepler, an error exceeds kLost
+// (the orbit is lost: nothing to order). Claim: the common verdict, else DEPENDS: the detail names the largest omega h
+// up to which every case confirmed.
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
 
 namespace solverlab {
+namespace {
+const std::vector<double> kOmegaH = {0.02, 0.05, 0.1, 0.2, 0.5, 1};
+const std::vector<int> kIterations = {1, 2, 3, 5, 10};
+constexpr double kLost = 1;
+}  // namespace
 
 Claim backwind_first_iteration_claim() {
   Claim c;
   c.id = "backwind-first-iteration";
   c.slide = "Iterative Backwind Method";
   c.quote = "First iteration often works best; … Errors can GROW with excess iterations";
-  c.statement = "backwind-euler's global error at T increases strictly with the corrections "
-                "k = 1, 2, 3, 5, 10 on harmonic (dt=0.05, T=10) and kepler (e=0.6, dt=1e-3, T=2pi).";
+  c.statement = "backwind-euler's global error at T increases strictly with the corrections k = 1, 2, 3, "
+                "5, 10 on harmonic (T=10) at omega h = " + num_list(kOmegaH) + " and on kepler (e=0.3, T=2pi) "
+                "at dt = 1e-4, 2e-4 (kepler errors above " + num(kLost) + ", a lost orbit: not decided).";
   c.experiment = "backwind-euler runs with k = 1, 2, 3, 5, 10";
-  c.expected = Verdict::confirmed;
+  c.expected = Verdict::depends;
+  c.condition = "k = 1 is best and the error grows with every further correction at small steps "
+                "(omega h <= 0.2 on the oscillator over T = 10, and kepler at dt <= 2e-4); from omega h "
+                "~ 0.3 the error is no longer monotone in k (k = 10 below k = 5), and at omega h = 1 "
+                "k = 1 (Heun, |R|^2 = 1 + y^4/4) is the worst";
   c.reasoning = "With R_0 = 1 + z and R_{k+1} = 1/2 + (1 + z) R_k/2, R_k = 1 + z + c_k z^2 + ... "
                 "with c_k = 1 - 2^-k. The exact z^2 coefficient is 1/2 = c_1: k = 1 is Heun (order "
                 "2); for k >= 2 the local error constant |c_k - 1/2| = 1/2 - 2^-k grows with k "
-                "toward backward Euler's 1/2. The same holds for the h^2 f'f term of any f.";
+                "toward backward Euler's 1/2. The same holds for the h^2 f'f term of any f. That is a "
+                "statement about small h: on the oscillator the global error is exactly R_k(i y)^N - "
+                "e^(i T) (real and imaginary parts: x and v), which orders k = 1 < 2 < 3 < 5 < 10 up to y = "
+                "0.2 but not from y = 0.3 on (0.62 at k = 5 against 0.615 at k = 10), and at y = 1 the "
+                "Heun gain y^4/4 per step makes k = 1 worst.";
   c.plot = {"backwind corrections k per step", "global error at T, max norm", true, true,
-            "Global error of the iterative backwind method against its number of corrections. "
-            "One correction (Heun, second order) is best; more converge to backward Euler, "
-            "first order, and the error grows."};
-  c.decide = [](const ClaimContext&) {
+            "Global error of the iterative backwind method against its number of corrections, one "
+            "line per case. At small steps one correction (Heun, second order) is best and more "
+            "converge to backward Euler, first order, with a growing error; at omega h = 0.5 and 1 "
+            "the lines are no longer monotone."};
+  c.solvers = {"backwind-euler"};
+  c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    struct Run { const char* problem; double dt, t_end; };
-    bool grows = true;
-    for (Run r : {Run{"harmonic", 0.05, 10}, Run{"kepler", 1e-3, 2 * M_PI}}) {
+    struct Run { std::string problem, label; std::vector<std::string> settings; double dt, t_end; };
+    std::vector<Run> runs;
+    for (double y : kOmegaH) runs.push_back({"harmonic", "harmonic omega h=" + num(y), {}, y, 10});
+    for (double dt : {1e-4, 2e-4}) runs.push_back({"kepler", "kepler e=0.3 dt=" + num(dt), {"eccentricity=0.3"}, dt, 2 * M_PI});
+    double monotone_up_to = 0;
+    bool still = true;
+    for (const Run& r : runs) {
       double previous = 0;
-      for (int k : {1, 2, 3, 5, 10}) {
-        const double e = global_error(r.problem, {}, "backwind-euler:iterations=" + std::to_string(k),
+      bool grows = true, decided = true;
+      for (int k : kIterations) {
+        const double e = global_error(r.problem, r.settings, ctx.solver("backwind-euler:iterations=" + std::to_string(k)),
                                       r.dt, r.t_end);
-        o.evidence.push_back({std::string(r.problem) + " error k=" + std::to_string(k), e});
-        o.points.push_back({r.problem, double(k), e});
-        grows = grows && std::isfinite(e) && e > previous;
+        o.evidence.push_back({r.label + " error k=" + std::to_string(k), e});
+        o.points.push_back({r.label, double(k), e});
+        decided = decided && std::isfinite(e) && (r.problem != "kepler" || e <= kLost);
+        grows = grows && e > previous;
         previous = e;
       }
+      const Verdict v = decided ? holds_if(grows) : Verdict::not_decided;
+      o.cases.push_back({r.label, "error k=10 / error k=1", previous / o.evidence[o.evidence.size() - kIterations.size()].value, v});
+      if (r.problem == "harmonic") {
+        still = still && v == Verdict::confirmed;
+        if (still) monotone_up_to = r.dt;
+      }
     }
-    o.verdict = holds_if(grows);
-    o.detail = grows ? "k=1 best; the error grows with every further correction"
-                     : "the error did not grow monotonically with k";
+    o.verdict = combine_cases(o.cases);
+    o.detail = o.verdict == Verdict::confirmed ? "k=1 best; the error grows with every further correction in every case"
+               : "k=1 best and growing with k on the oscillator up to omega h = " + num(monotone_up_to) +
+                     "; not monotone at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

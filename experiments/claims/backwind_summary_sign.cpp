@@ -13,6 +13,9 @@
 #include "experiments/claims/claim_helpers.h"
 
 namespace solverlab {
+namespace {
+constexpr double kSecondLo = 1.8, kSecondHi = 2.2, kFirstLo = 0.8, kFirstHi = 1.2, kFactorTol = 1e-9;
+}  // namespace
 
 Claim backwind_summary_sign_claim() {
   Claim c;
@@ -21,9 +24,10 @@ Claim backwind_summary_sign_claim() {
   c.quote = "Find residue: $s_{\\text{Err}} = s_1 - s_3^{(0)}$; then … Remove half-residue: "
             "$s_2^{(1)} = s_2^{(0)} - s_{\\text{Err}}/2$.";
   c.statement = "backwind-euler:correction=summary-slide is the same method as the detailed slides' "
-                "(default): its fitted order on harmonic (T=10) and kepler (e=0.6, T=2pi) is in "
-                "[1.8, 2.2] like the default's, and its energy factor per step on harmonic (dt=0.1) "
-                "is the default's.";
+                "(default): its fitted order on harmonic (T=10) and kepler (e=0.6, T=2pi) is in [" + num(kSecondLo) +
+                ", " + num(kSecondHi) + "] like the default's (REFUTED when it is in [" + num(kFirstLo) + ", " +
+                num(kFirstHi) + "] and its energy factor per step on harmonic, dt=0.1, is 1+2(omega h)^2+(omega "
+                "h)^4/4 to " + num(kFactorTol) + ").";
   c.experiment = "convergence sweeps and an energy run of both corrections";
   c.expected = Verdict::refuted;
   c.reasoning = "Literal: s2 <- s2 - (s1 - s3)/2 with s3 = (1 - z) s2 gives s2 (3 - z)/2 - s1/2; "
@@ -36,7 +40,8 @@ Claim backwind_summary_sign_claim() {
             "The backwind correction as the detailed slides write it (+sErr/2) and as the "
             "summary slide writes it (-sErr/2), on kepler (e=0.6, one orbit). The literal "
             "summary converges with slope 1, not 2: a different, lower-order method."};
-  c.decide = [](const ClaimContext&) {
+  c.solvers = {"backwind-euler"};
+  c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Sweep { const char* problem; double lo, hi, t_end; };
     bool literal_second = true, literal_first = true, default_second = true;
@@ -47,24 +52,24 @@ Claim backwind_summary_sign_claim() {
         const bool first = std::string(solver).find("iterations=2") != std::string::npos ||
                            std::string(solver).find("summary") != std::string::npos;
         const double shift = first && std::string(s.problem) == "kepler" ? 1.0 / 250 : 1.0;
-        const OrderFit f = fitted_order(s.problem, {}, solver, log_space(s.lo * shift, s.hi * shift, 6), s.t_end);
+        const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo * shift, s.hi * shift, 6), s.t_end);
         const bool literal = std::string(solver).find("summary") != std::string::npos;
         o.evidence.push_back({std::string(s.problem) + " order " + (literal ? "summary-slide" : "detailed-slides"), f.order});
         if (std::string(s.problem) == "kepler")
           add_series(o, literal ? "summary slide, literal (-sErr/2)" : "detailed slides (+sErr/2)", f.dts, f.errors);
-        const bool second = f.order >= 1.8 && f.order <= 2.2;
-        if (literal) literal_second = literal_second && second, literal_first = literal_first && f.order >= 0.8 && f.order <= 1.2;
+        const bool second = f.order >= kSecondLo && f.order <= kSecondHi;
+        if (literal) literal_second = literal_second && second, literal_first = literal_first && f.order >= kFirstLo && f.order <= kFirstHi;
         else default_second = default_second && second;
       }
     const double h = 0.1;
     o.evidence.push_back({"summary-slide energy factor per step",
-                          energy_factor_per_step("harmonic", {}, "backwind-euler:correction=summary-slide", h, 10)});
+                          energy_factor_per_step("harmonic", {}, ctx.solver("backwind-euler:correction=summary-slide"), h, 10)});
     const double factor = o.evidence.back().value, theory = 1 + 2 * h * h + std::pow(h, 4) / 4;
     o.evidence.push_back({"theory 1+2(omega h)^2+(omega h)^4/4", theory});
     o.evidence.push_back({"detailed-slides energy factor per step",
-                          energy_factor_per_step("harmonic", {}, "backwind-euler", h, 10)});
+                          energy_factor_per_step("harmonic", {}, ctx.solver("backwind-euler"), h, 10)});
     if (default_second && literal_second) o.verdict = Verdict::confirmed;
-    else if (default_second && literal_first && std::abs(factor / theory - 1) < 1e-9) o.verdict = Verdict::refuted;
+    else if (default_second && literal_first && std::abs(factor / theory - 1) < kFactorTol) o.verdict = Verdict::refuted;
     else o.verdict = Verdict::depends;
     o.detail = o.verdict == Verdict::refuted
                    ? "ERRATUM: the literal summary is first order; the sign must be s2 + sErr/2"

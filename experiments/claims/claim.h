@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,17 +29,40 @@ struct SeriesPoint {
   double x, y;
 };
 
+// One case of a claim's sweep over its stated range: the settings it ran (e.g.
+// "height=1 dt=0.01"), the one figure its verdict was read from, and that verdict.
+struct ClaimCase {
+  std::string settings;
+  std::string measure;  // what `value` is, e.g. "bounces before sticking"
+  double value;
+  Verdict verdict;
+};
+
 struct Observation {
   Verdict verdict = Verdict::not_decided;
   std::string detail;  // one sentence: which side of the thresholds the figures fell
   std::vector<Evidence> evidence;
   std::vector<SeriesPoint> points;
+  std::vector<ClaimCase> cases;  // the sweep the verdict was combined from
 };
 
 // What a run of the claims may be given from outside.
 struct ClaimContext {
-  std::optional<std::string> bench_results;  // Google Benchmark CSV (inverse-mass-faster)
+  std::optional<std::string> bench_results;  // Google Benchmark JSON (inverse-mass-faster)
+  // Counterexamples (--substitute OLD=NEW): every solver a decision runs is asked for
+  // through solver(), so replacing one shows the decision can come out differently.
+  std::map<std::string, std::string> substitutions;
+  // `spec` itself, or its replacement when its full spec or its name (before ':') was
+  // substituted.
+  std::string solver(const std::string& spec) const;
+  std::string key() const;  // identifies the context for the observation cache
 };
+
+// The verdict of a sweep: the common verdict when every case agrees; NOT DECIDED when
+// some case is; else DEPENDS. (REFUTED-where-it-should-hold is each claim's own rule.)
+Verdict combine_cases(const std::vector<ClaimCase>& cases);
+// "a, b and c" of the settings of the cases with verdict v.
+std::string cases_with(const std::vector<ClaimCase>& cases, Verdict v);
 
 // How the report plots a claim's points (static: the suite draws figures from tables).
 struct ClaimPlot {
@@ -58,6 +82,9 @@ struct Claim {
   std::string reasoning;  // derivation or reference behind the expected verdict
   ClaimPlot plot;         // empty xlabel: no figure
   bool timing = false;    // decided by benchmark results only: NOT DECIDED is no failure
+  // The solvers (names, as in `solverlab list`) the decision runs: what --substitute may
+  // replace. Each is asked for through ClaimContext::solver().
+  std::vector<std::string> solvers;
   std::function<Observation(const ClaimContext&)> decide;
 };
 
@@ -70,8 +97,9 @@ struct ClaimResult {
   const Claim* claim;
   Observation observed;
   // A timing claim left undecided (no benchmark file) is not a failure.
+  bool substituted = false;  // a counterexample run: no expectation to meet
   bool passed() const {
-    return observed.verdict == claim->expected ||
+    return substituted || observed.verdict == claim->expected ||
            (claim->timing && observed.verdict == Verdict::not_decided);
   }
 };

@@ -103,6 +103,7 @@ BounceRecord bounce_record(const Problem& problem, const std::string& solver, do
   for (const auto& c : r.contacts) {
     if (c.kind != "floor") continue;
     if (b.floor_contacts++ == 0) b.first_contact_time = c.t;
+    b.contact_times.push_back(c.t);
   }
   if (b.floor_contacts > 0) {
     b.apex_after_first = -INFINITY;
@@ -118,10 +119,10 @@ static State one_harmonic_step(const std::string& solver, double h) {
   return simulate(*p, *s, RunOptions{h, h}).final_state;
 }
 
-double backwind_contraction(double h) {
-  const State fixed = one_harmonic_step("implicit-euler", h);
-  const double d10 = (one_harmonic_step("backwind-euler:iterations=10", h) - fixed).norm();
-  const double d20 = (one_harmonic_step("backwind-euler:iterations=20", h) - fixed).norm();
+double backwind_contraction(double h, const ClaimContext& ctx) {
+  const State fixed = one_harmonic_step(ctx.solver("implicit-euler"), h);
+  const double d10 = (one_harmonic_step(ctx.solver("backwind-euler:iterations=10"), h) - fixed).norm();
+  const double d20 = (one_harmonic_step(ctx.solver("backwind-euler:iterations=20"), h) - fixed).norm();
   return std::pow(d20 / d10, 0.1);
 }
 

@@ -61,6 +61,7 @@ std::vector<double> log_space(double lo, double hi, int n);
 struct BounceRecord {
   int floor_contacts = 0;
   double first_contact_time = 0;
+  std::vector<double> contact_times;  // of the floor contacts, in order
   double apex_after_first = 0;
   double min_y = 0;  // the deepest the ball went (negative: inside the floor)
   long steps_below_floor = 0;
@@ -72,11 +73,20 @@ BounceRecord bounce_record(const Problem& problem, const std::string& solver, do
 // The factor by which one more correction of the iterative backwind method
 // (backwind-euler) shrinks its distance to the backward-Euler answer, after one step of
 // size h on harmonic (omega = 1): (d_20/d_10)^(1/10). Theory sqrt(1 + h^2)/2.
-double backwind_contraction(double h);
+// The solvers are asked for through `ctx` (counterexamples may replace them).
+double backwind_contraction(double h, const ClaimContext& ctx = {});
 
 // Points of a named series for the claim's plot.
 void add_series(Observation& o, const std::string& series, const std::vector<double>& x,
                 const std::vector<double>& y);
+
+// Numbers as statements print them (generated from the constants the decision uses).
+inline std::string num(double x) { return csv_number(x); }
+inline std::string num_list(const std::vector<double>& xs) {
+  std::string s;
+  for (double x : xs) s += (s.empty() ? "" : ", ") + num(x);
+  return s;
+}
 
 // "CONFIRMED" when `holds`, else "REFUTED" (the common two-way decision).
 inline Verdict holds_if(bool holds) { return holds ? Verdict::confirmed : Verdict::refuted; }

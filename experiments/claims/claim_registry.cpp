@@ -40,8 +40,40 @@ std::string verdict_name(Verdict v) {
   return "?";
 }
 
+std::string ClaimContext::solver(const std::string& spec) const {
+  if (auto it = substitutions.find(spec); it != substitutions.end()) return it->second;
+  if (auto it = substitutions.find(spec.substr(0, spec.find(':'))); it != substitutions.end())
+    return it->second;
+  return spec;
+}
+
+std::string ClaimContext::key() const {
+  std::string k = bench_results.value_or("");
+  for (const auto& [from, to] : substitutions) k += "\n" + from + "=" + to;
+  return k;
+}
+
+Verdict combine_cases(const std::vector<ClaimCase>& cases) {
+  if (cases.empty()) return Verdict::not_decided;
+  for (const auto& c : cases)
+    if (c.verdict == Verdict::not_decided) return Verdict::not_decided;
+  for (const auto& c : cases)
+    if (c.verdict != cases.front().verdict) return Verdict::depends;
+  return cases.front().verdict;
+}
+
+std::string cases_with(const std::vector<ClaimCase>& cases, Verdict v) {
+  std::vector<std::string> names;
+  for (const auto& c : cases)
+    if (c.verdict == v) names.push_back(c.settings);
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return s.empty() ? "none" : s;
+}
+
 ClaimResult evaluate(const Claim& claim, const ClaimContext& context) {
-  return {&claim, claim.decide(context)};
+  return {&claim, claim.decide(context), !context.substitutions.empty()};
 }
 
 const Observation& cached_observation(const Claim& claim, const ClaimContext& context) {
@@ -50,7 +82,7 @@ const Observation& cached_observation(const Claim& claim, const ClaimContext& co
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<Observation>> cache;
   static std::map<std::string, std::unique_ptr<std::once_flag>> flags;
-  const std::string key = claim.id + "\n" + context.bench_results.value_or("");
+  const std::string key = claim.id + "\n" + context.key();
   std::once_flag* flag;
   {
     std::lock_guard lock(mutex);

@@ -1,15 +1,18 @@
 #include "experiments/claims/claims_report.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "experiments/json.h"
 #include "problems/parameters.h"
+#include "solvers/registry.h"
 
 namespace solverlab {
 
 std::vector<ClaimResult> run_claims(const std::vector<const Claim*>& claims, const ClaimContext& context) {
   std::vector<ClaimResult> results;
-  for (const Claim* c : claims) results.push_back({c, cached_observation(*c, context)});
+  for (const Claim* c : claims)
+    results.push_back({c, cached_observation(*c, context), !context.substitutions.empty()});
   return results;
 }
 
@@ -29,6 +32,34 @@ std::vector<const Claim*> select_claims(const std::string& only) {
   return selected;
 }
 
+std::map<std::string, std::string> parse_substitutions(const std::vector<std::string>& values,
+                                                       const std::vector<const Claim*>& selected) {
+  std::map<std::string, std::string> out;
+  if (values.empty()) return out;
+  if (selected.empty()) throw UsageError("claims: --substitute needs --only ID (the claim to run it on)");
+  for (const auto& v : values) {
+    const auto eq = v.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == v.size() || out.count(v.substr(0, eq)))
+      throw UsageError("claims: --substitute '" + v + "' is not OLD=NEW (once per OLD), e.g. "
+                       "--substitute euler=implicit-euler");
+    const std::string from = v.substr(0, eq), to = v.substr(eq + 1);
+    for (const Claim* c : selected) {
+      if (std::find(c->solvers.begin(), c->solvers.end(), from) != c->solvers.end()) continue;
+      std::string valid;
+      for (const auto& s : c->solvers) valid += (valid.empty() ? "" : ", ") + s;
+      throw UsageError("claims: " + c->id + " runs no solver '" + from + "'; valid: " +
+                       (valid.empty() ? "none (it runs no solver)" : valid));
+    }
+    try {
+      make_solver(to);
+    } catch (const UsageError& e) {
+      throw UsageError(std::string("claims: --substitute ") + from + "=" + to + ": " + e.what());
+    }
+    out[from] = to;
+  }
+  return out;
+}
+
 static std::string expected_text(const Claim& c) {
   std::string s = verdict_name(c.expected);
   if (!c.condition.empty()) s.append(" (").append(c.condition).append(")");
@@ -41,12 +72,17 @@ std::string claims_text(const std::vector<ClaimResult>& results) {
   for (const auto& r : results) {
     const Claim& c = *r.claim;
     failed += !r.passed();
-    out << (r.passed() ? "ok    " : "FAIL  ") << c.id << "  expected " << verdict_name(c.expected)
-        << ", observed " << verdict_name(r.observed.verdict) << "\n"
+    out << (r.substituted ? "subst " : r.passed() ? "ok    " : "FAIL  ") << c.id << "  expected "
+        << verdict_name(c.expected) << (r.substituted ? " (unsubstituted)" : "") << ", observed "
+        << verdict_name(r.observed.verdict) << "\n"
         << "      slide: " << c.slide << "\n      claim: " << c.statement << "\n";
     if (!c.condition.empty()) out << "      condition: " << c.condition << "\n";
     out << "      " << r.observed.detail << "\n";
     for (const auto& e : r.observed.evidence) out << "        " << e.name << " = " << format_number(e.value) << "\n";
+    if (!r.observed.cases.empty()) out << "      cases:\n";
+    for (const auto& k : r.observed.cases)
+      out << "        " << verdict_name(k.verdict) << "  " << k.settings << ": " << k.measure << " = "
+          << format_number(k.value) << "\n";
   }
   out << results.size() - failed << " of " << results.size() << " claims as expected\n";
   return out.str();
@@ -62,12 +98,22 @@ std::string claims_json(const std::vector<ClaimResult>& results) {
       evidence.append(json_string(e.name)).append(":").append(json_number(e.value));
     }
     evidence += "}";
+    std::string cases = "[";
+    for (const auto& k : r.observed.cases) {
+      if (cases.size() > 1) cases += ",";
+      JsonObject one;
+      one.text("settings", k.settings).text("measure", k.measure).raw("value", json_number(k.value))
+          .text("verdict", verdict_name(k.verdict));
+      cases += one.str();
+    }
+    cases += "]";
     JsonObject o;
     o.text("id", c.id).text("slide", c.slide).text("quote", c.quote).text("statement", c.statement)
         .text("experiment", c.experiment).text("expected", verdict_name(c.expected))
         .text("condition", c.condition).text("reasoning", c.reasoning)
         .text("observed", verdict_name(r.observed.verdict)).text("detail", r.observed.detail)
-        .boolean("passed", r.passed()).raw("evidence", evidence);
+        .boolean("passed", r.passed()).boolean("substituted", r.substituted)
+        .raw("evidence", evidence).raw("cases", cases);
     if (s.size() > 1) s += ",\n ";
     s += o.str();
   }

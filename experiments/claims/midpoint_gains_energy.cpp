@@ -1,56 +1,85 @@
 // midpoint-gains-energy — midpoint has less error than Euler but still gains energy.
-// Measure: global error at T of `midpoint` and `euler` at the same dt, and midpoint's
-// signed relative energy change (E(T) - E0)/|E0|, on harmonic (dt=0.05, T=20), kepler
-// (e=0.6, dt=1e-3, T=2 pi) and spring-pendulum (dt=1e-3, T=20).
-// Threshold: CONFIRMED when on every scene midpoint's error is below Euler's / 10 and
-// its energy change is > 0 (and, on harmonic, within 10 % of the theory's
-// (1 + (omega h)^4/4)^N - 1); REFUTED otherwise.
+// Range: harmonic (dt = 0.02, 0.05, 0.1, T=20), kepler (e = 0.3 and 0.6, dt ~ 1e-3 and
+// 2e-3, kOrbits orbits) and spring-pendulum (dt = 1e-3, 2e-3, T=20): 9 cases.
+// Measure per case: midpoint's global error at the scene's horizon against euler's at
+// the same dt (kepler: after one orbit), and its energy trend: on kepler the slope of
+// (E - E0)/|E0| sampled at the end of each orbit against the orbit number (the energy
+// swings within an orbit by far more than it drifts, so one sample at one time says
+// nothing: at T = pi it is below E0, at 2 pi above); on harmonic and spring-pendulum the
+// least-squares slope over every sample; on harmonic also the change at T against the
+// theory (1 + (omega h)^4/4)^N - 1 (within kTheoryTol).
+// Case: CONFIRMED when error < euler's / kErrorFactor and the trend > 0 (and the theory
+// holds on harmonic), NOT DECIDED when a run failed, REFUTED otherwise. Claim: the
+// common verdict, else DEPENDS (the cases named).
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
+#include "experiments/line_fit.h"
 
 namespace solverlab {
+namespace {
+constexpr double kErrorFactor = 10, kTheoryTol = 0.1;
+constexpr int kOrbits = 8;
+}  // namespace
 
 Claim midpoint_gains_energy_claim() {
   Claim c;
   c.id = "midpoint-gains-energy";
   c.slide = "LIST of Better-&-Better Solvers(1)";
   c.quote = "Method 2: 'Midpoint' (aka Runge-Kutta RK2) less error; still gains energy";
-  c.statement = "On harmonic (dt=0.05, T=20), kepler (e=0.6, dt=1e-3, T=2pi) and spring-pendulum "
-                "(dt=1e-3, T=20): midpoint's global error < euler's/10 at the same dt and its "
-                "energy change (E(T)-E0)/|E0| > 0; on harmonic within 10% of (1+(omega h)^4/4)^N - 1.";
-  c.experiment = "one midpoint and one euler run per scene";
+  c.statement = "On harmonic (dt=0.02, 0.05, 0.1, T=20), kepler (e=0.3, 0.6; dt~1e-3, 2e-3; " +
+                std::to_string(kOrbits) + " orbits) and spring-pendulum (dt=1e-3, 2e-3, T=20): midpoint's "
+                "global error < euler's/" + num(kErrorFactor) + " at the same dt and its energy trend > 0 "
+                "(kepler: slope of (E-E0)/|E0| over the orbit ends; else the slope over the run); on harmonic "
+                "(E(T)-E0)/E0 within " + num(100 * kTheoryTol) + "% of (1+(omega h)^4/4)^N - 1.";
+  c.experiment = "midpoint and euler runs per scene and step size";
   c.expected = Verdict::confirmed;
   c.reasoning = "Midpoint is second order (R = 1 + z + z^2/2), so its error is O(h^2) against "
                 "Euler's O(h). On the oscillator |R(i omega h)|^2 = (1 - y^2/2)^2 + y^2 = 1 + y^4/4 "
                 "(y = omega h) > 1: a gain every step, far smaller than Euler's 1 + y^2.";
   c.plot = {"time t (time units)", "relative energy change (E - E0)/|E0|", false, false,
-            "Midpoint's energy against time on the three scenes. It rises slowly but steadily "
-            "on every one: less error than Euler, still a gain."};
-  c.decide = [](const ClaimContext&) {
+            "Midpoint's energy against time on the three scenes (harmonic dt=0.05, kepler e=0.6 "
+            "dt~1e-3, spring-pendulum dt=1e-3). It rises slowly but steadily on every one: less "
+            "error than Euler, still a gain."};
+  c.solvers = {"midpoint", "euler"};
+  c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    struct Run { const char* problem; double dt, t_end; };
-    bool holds = true;
-    for (Run r : {Run{"harmonic", 0.05, 20}, Run{"kepler", 1e-3, 2 * M_PI}, Run{"spring-pendulum", 1e-3, 20}}) {
-      const std::string name = r.problem;
-      const double e_mid = global_error(name, {}, "midpoint", r.dt, r.t_end);
-      const double e_euler = global_error(name, {}, "euler", r.dt, r.t_end);
-      auto p = make_problem(name);
-      const EnergySeries t = energy_series(*p, "midpoint", r.dt, r.t_end, long(r.t_end / r.dt / 100));
-      add_series(o, name, t.t, t.rel);
-      o.evidence.push_back({name + " midpoint error", e_mid});
-      o.evidence.push_back({name + " euler error", e_euler});
-      o.evidence.push_back({name + " midpoint energy change", t.final_rel});
-      holds = holds && e_mid < e_euler / 10 && !t.failed && t.final_rel > 0;
-      if (name == "harmonic") {
-        const double y = r.dt, theory = std::pow(1 + std::pow(y, 4) / 4, double(t.steps)) - 1;
-        o.evidence.push_back({"harmonic theory energy change", theory});
-        holds = holds && std::abs(t.final_rel / theory - 1) < 0.1;
+    struct Run { std::string problem; std::vector<std::string> settings; double dt, t_end; bool plot; std::string dt_text = ""; };
+    std::vector<Run> runs;
+    for (double dt : {0.02, 0.05, 0.1}) runs.push_back({"harmonic", {}, dt, 20, dt == 0.05});
+    for (double e : {0.3, 0.6})
+      for (double dt0 : {1e-3, 2e-3}) {
+        const double dt = 2 * M_PI / std::round(2 * M_PI / dt0);  // whole steps per orbit
+        runs.push_back({"kepler", {"eccentricity=" + num(e)}, dt, 2 * M_PI, e == 0.6 && dt0 == 1e-3, num(dt0)});
       }
+    for (double dt : {1e-3, 2e-3}) runs.push_back({"spring-pendulum", {}, dt, 20, dt == 1e-3});
+    for (const Run& r : runs) {
+      const bool kepler = r.problem == "kepler";
+      const double e_mid = global_error(r.problem, r.settings, ctx.solver("midpoint"), r.dt, r.t_end);
+      const double e_euler = global_error(r.problem, r.settings, ctx.solver("euler"), r.dt, r.t_end);
+      auto p = make_problem(r.problem, r.settings);
+      const long per_orbit = std::lround(2 * M_PI / r.dt);
+      const double horizon = kepler ? kOrbits * 2 * M_PI : r.t_end;
+      const EnergySeries t = energy_series(*p, ctx.solver("midpoint"), r.dt, horizon,
+                                           kepler ? per_orbit : long(r.t_end / r.dt / 100));
+      LineFit fit;
+      for (size_t i = 0; i < t.t.size(); ++i) fit.add(kepler ? double(i) : t.t[i], t.rel[i]);
+      bool holds = e_mid < e_euler / kErrorFactor && fit.slope() > 0;
+      std::string label = r.problem + (r.settings.empty() ? "" : " " + r.settings[0]) + " dt=" + (r.dt_text.empty() ? num(r.dt) : "2pi/" + num(std::round(2 * M_PI / r.dt)));
+      if (r.problem == "harmonic") {
+        const double theory = std::pow(1 + std::pow(r.dt, 4) / 4, double(t.steps)) - 1;
+        o.evidence.push_back({label + " energy change / theory", t.final_rel / theory});
+        holds = holds && std::abs(t.final_rel / theory - 1) < kTheoryTol;
+      }
+      o.evidence.push_back({label + " midpoint error / euler error", e_mid / e_euler});
+      if (r.plot) add_series(o, r.problem, t.t, t.rel);
+      const bool failed = t.failed || !std::isfinite(e_mid) || !std::isfinite(e_euler);
+      o.cases.push_back({label, kepler ? "energy trend per orbit" : "energy trend per time unit", fit.slope(),
+                         failed ? Verdict::not_decided : holds_if(holds)});
     }
-    o.verdict = holds_if(holds);
-    o.detail = holds ? "less error than Euler and a steady energy gain on every scene"
-                     : "some scene broke the statement";
+    o.verdict = combine_cases(o.cases);
+    o.detail = o.verdict == Verdict::confirmed ? "less error than Euler and a steady energy gain in every case"
+                                               : "the statement failed in: " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

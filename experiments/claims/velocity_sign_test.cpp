@@ -6,12 +6,14 @@
 // (v_y <- -e v_y, the position is left where the step put it):
 //   with the test:    bounce when y < 0 AND v_y < 0   (the course's rule)
 //   without the test: bounce whenever y < 0
-// Run: drop from 1 m, e = 0.5, rest_speed = 0, no walls in reach (vx0 = 0), velocity-verlet,
-// dt = 0.01, T = 3 s. Measure: the apex after the first floor contact (exact e^2 h = 0.25 m)
-// and the time spent below the floor.
-// Threshold: CONFIRMED when with the test the ball comes back out (apex after the first
-// contact > e^2 h / 2; below e^2 h by the overshoot depth the velocity-only repair leaves)
-// and without it the ball never rises above the floor again (apex <= 0); REFUTED otherwise.
+// Range: drop heights kHeights (0.5 - 2 m) x step sizes kDts (0.002 - 0.02 s), e = 0.5,
+// rest_speed = 0, no walls in reach (vx0 = 0), velocity-verlet, T = 3 s: 42 cases.
+// Measure per case: the bounces (times the ball came back out of the floor) with and
+// without the test. Case: CONFIRMED when without the test the ball sticks within N
+// bounces, N = one fewer than with the test (the test bought at least one bounce);
+// REFUTED otherwise. The claim: the common verdict, else DEPENDS (the cases named). A
+// single case is not enough: whether an impact escapes depends on where in the step it
+// falls (the reasoning below), so one (height, dt) can go either way.
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
@@ -50,6 +52,17 @@ class NaiveFloor final : public Problem {
   double e_;
 };
 
+// Bounces: the times the ball came back out of the floor (y from < 0 to > 0).
+int escapes(const BounceRecord& b) {
+  int n = 0;
+  for (size_t i = 1; i < b.y.size(); ++i) n += b.y[i - 1] < 0 && b.y[i] > 0;
+  return n;
+}
+
+const std::vector<double> kHeights = {0.5, 0.75, 1, 1.25, 1.5, 2};
+const std::vector<double> kDts = {0.002, 0.003, 0.005, 0.007, 0.01, 0.014, 0.02};
+constexpr double kRestitution = 0.5, kT = 3;
+
 }  // namespace
 
 Claim velocity_sign_test_claim() {
@@ -58,41 +71,56 @@ Claim velocity_sign_test_claim() {
   c.slide = "Constraint Objects: Walls";
   c.quote = "did particle P hit the wall, AND is it moving further into the wall? if both true → "
             "reverse velocity";
-  c.statement = "bouncing-ball (h=1, e=0.5, vx0=0, rest_speed=0), velocity-only floor repair, "
-                "velocity-verlet, dt=0.01, T=3: with the sign test the apex after the first "
-                "contact is > e^2 h/2; without it the ball never rises above the floor again (apex <= 0).";
+  c.statement = "bouncing-ball (e=" + num(kRestitution) + ", vx0=0, rest_speed=0), velocity-only floor repair, "
+                "velocity-verlet, heights " + num_list(kHeights) + " m, dt " + num_list(kDts) + ", T=" + num(kT) +
+                ": without the sign test the ball sticks in the floor within N bounces, N = one fewer than it "
+                "makes with the test at the same height and dt (the test buys bounces), in every case.";
   c.experiment = "two runs of a test-only bouncing-ball wrapper that differ only in the sign test";
-  c.expected = Verdict::confirmed;
+  c.expected = Verdict::depends;
+  c.condition = "on where in the step each impact falls: without the test the ball sticks at the first "
+                "impact after which one step at the reversed speed e|v| does not lift it out (e v dt < d, "
+                "d the overshoot depth, uniform in [0, v dt) over phases: about 1 - e of the impacts), "
+                "so over heights and dts it sticks after 0 to several bounces; with the test it bounces "
+                "until the step no longer resolves the bounce. Where every impact happens to escape, "
+                "both stop after the same bounce";
   c.reasoning = "A ball that ends a step a depth d below the floor moving at v leaves it within a "
                 "step only if e v dt > d. Otherwise it is still below after one step, now moving "
                 "out; without the sign test the rule fires again and reverses it back in, and it "
                 "alternates forever, losing speed by e each time: stuck in the wall. With the test "
                 "it only fires again once gravity has turned the ball back inward.";
   c.plot = {"time t (s)", "height y (m)", false, false,
-            "The ball dropped from 1 m with a velocity-only floor repair, with and without the "
+            "The ball dropped from 1 m (dt = 0.01) with a velocity-only floor repair, with and without the "
             "velocity-sign test. With it the ball comes back out and bounces; without it, "
             "reversed twice, it stays inside the floor (y < 0). Once the bounces die out both sink "
             "slowly: a velocity-only repair never restores the position (why bouncing-ball also "
             "reflects the overshoot)."};
-  c.decide = [](const ClaimContext&) {
+  c.solvers = {"velocity-verlet"};
+  c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    const std::vector<std::string> settings = {"restitution=0.5", "vx0=0", "rest_speed=0"};
-    double apex[2];
-    double below[2];
-    for (bool test : {true, false}) {
-      NaiveFloor p(make_problem("bouncing-ball", settings), test);
-      const BounceRecord b = bounce_record(p, "velocity-verlet", 0.01, 3, 1);
-      apex[test] = b.apex_after_first;
-      below[test] = double(b.steps_below_floor) / double(b.t.size());
-      add_series(o, test ? "with the sign test" : "without the sign test", b.t, b.y);
-    }
-    o.evidence = {{"apex with test / (e^2 h)", apex[1] / 0.25}, {"apex without test (m)", apex[0]},
-                  {"fraction below floor with test", below[1]},
-                  {"fraction below floor without test", below[0]}};
-    const bool with_ok = apex[1] > 0.25 / 2;
-    const bool without_stuck = apex[0] <= 0;
-    o.verdict = holds_if(with_ok && without_stuck);
-    o.detail = without_stuck ? "without the test the ball stuck in the floor" : "the ball did not stick";
+    for (double height : kHeights)
+      for (double dt : kDts) {
+        const std::vector<std::string> settings = {"height=" + num(height), "restitution=" + num(kRestitution),
+                                                   "vx0=0", "rest_speed=0"};
+        int bounces[2];
+        for (bool test : {false, true}) {
+          NaiveFloor p(make_problem("bouncing-ball", settings), test);
+          const BounceRecord b = bounce_record(p, ctx.solver("velocity-verlet"), dt, kT, 1);
+          bounces[test] = escapes(b);
+          if (height == 1 && dt == 0.01)
+            add_series(o, test ? "with the sign test" : "without the sign test", b.t, b.y);
+        }
+        const std::string at = "height=" + num(height) + " dt=" + num(dt);
+        o.evidence.push_back({at + " bounces with the test", double(bounces[1])});
+        // The claim holds in a case when without the test the ball sticks within N =
+        // bounces[1] - 1 bounces: the test bought at least one bounce.
+        o.cases.push_back({at, "bounces without the test", double(bounces[0]), holds_if(bounces[0] < bounces[1])});
+      }
+    o.verdict = combine_cases(o.cases);
+    long bought = 0;
+    for (const auto& k : o.cases) bought += k.verdict == Verdict::confirmed;
+    o.evidence.push_back({"fraction of cases where the test bought bounces", double(bought) / double(o.cases.size())});
+    o.detail = o.verdict == Verdict::confirmed ? "without the test the ball stuck sooner in every case"
+                                               : "the test made no difference at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

@@ -8,13 +8,16 @@
 #include "experiments/claims/claim_helpers.h"
 
 namespace solverlab {
+namespace {
+constexpr double kFactor = 5;
+}  // namespace
 
 Claim verlet_start_claim() {
   Claim c;
   c.id = "verlet-start";
   c.slide = "State-Space Verlet? (6)";
   c.quote = "Easy, first, 'Motionless' answer: set s0 = s1. … Better: quadratic extrapolation, backwards:";
-  c.statement = "position-verlet's global error at T with start=extrapolate is below 1/5 of "
+  c.statement = "position-verlet's global error at T with start=extrapolate is below 1/" + num(kFactor) + " of "
                 "start=motionless's on harmonic (T=10, dt=0.1, 0.01, 0.001) and kepler (e=0.6, "
                 "T=2pi, dt=1e-2, 1e-3).";
   c.experiment = "position-verlet runs with both starts";
@@ -26,20 +29,21 @@ Claim verlet_start_claim() {
   c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
             "Position Verlet's error with the two starts, log-log. On harmonic (at rest) the "
             "motionless start costs an order; on kepler (moving) it does not converge at all."};
-  c.decide = [](const ClaimContext&) {
+  c.solvers = {"position-verlet"};
+  c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Run { const char* problem; double t_end; std::vector<double> dts; };
     bool better = true;
     for (const Run& r : {Run{"harmonic", 10, {0.1, 0.01, 0.001}}, Run{"kepler", 2 * M_PI, {1e-2, 1e-3}}})
       for (double dt : r.dts) {
-        const double ex = global_error(r.problem, {}, "position-verlet:start=extrapolate", dt, r.t_end);
-        const double mo = global_error(r.problem, {}, "position-verlet:start=motionless", dt, r.t_end);
+        const double ex = global_error(r.problem, {}, ctx.solver("position-verlet:start=extrapolate"), dt, r.t_end);
+        const double mo = global_error(r.problem, {}, ctx.solver("position-verlet:start=motionless"), dt, r.t_end);
         const std::string at = std::string(r.problem) + " dt=" + csv_number(dt);
         o.evidence.push_back({at + " extrapolate", ex});
         o.evidence.push_back({at + " motionless", mo});
         o.points.push_back({std::string(r.problem) + " extrapolate", dt, ex});
         o.points.push_back({std::string(r.problem) + " motionless", dt, mo});
-        better = better && ex < mo / 5;
+        better = better && ex < mo / kFactor;
       }
     o.verdict = holds_if(better);
     o.detail = better ? "the extrapolated start is better at every step size" : "not better everywhere";
