@@ -241,9 +241,10 @@ TEST(ClaimsReport, BenchResultsDecideTheTimingClaim) {
   std::remove(path.c_str());
 }
 
-// A real solverlab_bench output (tests/data/inverse_mass_bench.json: `solverlab_bench
-// --benchmark_filter='inverse-mass/.*/rope-chain/(10|100)$' --benchmark_repetitions=5
-// --benchmark_out_format=json`) is read and decided, whatever the verdict on that machine.
+// A real solverlab_bench output (tests/data/inverse_mass_bench.json, written by
+// `scripts/bench.sh out/bench/b.csv --benchmark_filter='inverse-mass/.*/rope-chain/(10|1000)/'`:
+// context preamble, 5 repetitions and the aggregates) is read and decided, whatever the
+// verdict on the machine that wrote it (there: CONFIRMED, ratios ~0.7).
 TEST(ClaimsReport, RealBenchmarkFileIsDecided) {
   // The source tree: from this file's path as compiled (relative to the test's working
   // directory under ctest) or, run from elsewhere, from the binary's (build/release/solverlab).

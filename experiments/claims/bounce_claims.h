@@ -23,6 +23,9 @@ struct BounceFigures {
   double apex_ratio;    // apex after the first impact / (e^2 h)
   double time_error;    // the larger error of the first two impact times, / t0 (1 if missing)
   double vx_ratio;      // vx(T) / (-e vx0)
+  // How far the course's repair after the step can raise the apex, relative (derived in
+  // velocity_verlet_bounces.cpp): dt sqrt(2 g/h) (1 + 1/e).
+  double repair_bound;
   BounceRecord record;
 };
 
@@ -37,6 +40,7 @@ inline BounceFigures bounce_figures(const std::string& solver, double dt, double
   BounceFigures f;
   f.record = bounce_record(*p, solver, dt, kBounceT, std::max(1L, std::lround(1e-2 / dt)));
   f.apex_ratio = f.record.apex_after_first / (e * e * h);
+  f.repair_bound = dt * std::sqrt(2 * p->parameters().get("gravity") / h) * (1 + 1 / e);
   const auto& ct = f.record.contact_times;
   f.time_error = ct.size() < 2 ? 1 : std::max(std::abs(ct[0] - t0), std::abs(ct[1] - t0 * (1 + 2 * e))) / t0;
   auto s = make_solver(solver);

@@ -85,7 +85,7 @@ Claim inverse_mass_faster_claim() {
       const double r = median(inv) / median(m->second);
       const bool enough = inv.size() >= kMinRepetitions && m->second.size() >= kMinRepetitions;
       const Verdict v = !enough ? Verdict::not_decided : holds_if(r < 1 - kMargin);
-      o.cases.push_back({key + " (" + std::to_string(std::min(inv.size(), m->second.size())) + " repetitions)",
+      o.cases.push_back({(key.rfind("-/", 0) == 0 ? key.substr(2) : key) + " (" + std::to_string(std::min(inv.size(), m->second.size())) + " repetitions)",
                          "median time ratio inverse / mass", r, v});
       const auto n = key.find("rope-chain/");
       o.points.push_back({"inverse / mass", n == std::string::npos ? NAN : std::atof(key.c_str() + n + 11), r});

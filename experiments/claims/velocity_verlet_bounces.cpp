@@ -1,13 +1,19 @@
 // velocity-verlet-bounces — velocity Verlet computes and responds to velocities, so
 // velocity-reversing bounces work with it. Range (bounce_claims.h): dt = 1e-3 .. 1/60 s,
 // e = 0.8 and 0.5, both contact modes.
-// The claim is about the integrator, so it is decided by contact=event runs (the bounce
-// happens at the crossing: what is left is the integrator's): a case is CONFIRMED when
-// the apex after the first impact is within kTol of e^2 h, the first two impact times
-// within kTol t0 of the exact ones and vx after the wall within kTol of -e vx0; REFUTED
-// otherwise. The same figures with contact=course are reported beside them: their extra
-// error (apex up to ~15 % high at dt = 1/60) belongs to the course's after-the-step
-// repair, which reflects the overshoot, not to velocity Verlet.
+// Both contact modes decide, each with what belongs to it:
+//   contact=event (the bounce at the crossing: what is left is the integrator's): the apex
+//   after the first impact within kTol of e^2 h, the first two impact times within kTol t0
+//   of the exact ones, vx after the wall within kTol of -e vx0.
+//   contact=course (the course's repair after the step: the ball, found a depth d below
+//   the floor a time tau <= dt after the crossing, is put at e d above it with speed
+//   e (v + g tau)): the apex is raised by the repair by at most B = dt sqrt(2g/h) (1 + 1/e)
+//   relative (2 g tau/v from the extra speed, e d/(e^2 h) with d <= v tau from the
+//   reflected depth, v = sqrt(2 g h)); a case holds when apex/(e^2 h) - 1 is in
+//   [-kTol, B + kTol] and vx after the wall within kTol of -e vx0.
+// Case: CONFIRMED when it holds, REFUTED otherwise; the claim: the common verdict, else
+// DEPENDS. (contact=event alone cannot tell the Verlets apart: the harness restarts the
+// integrator after a split step, which gives position Verlet the reversed velocity too.)
 #include <cmath>
 
 #include "experiments/claims/bounce_claims.h"
@@ -23,10 +29,11 @@ Claim velocity_verlet_bounces_claim() {
   c.slide = "State Space Verlet? (7)";
   c.quote = "computes & responds properly to velocity values s1.vel and s2.vel";
   c.statement = "bouncing-ball (h=1, vx0=0.7), velocity-verlet, dt=" + num_list(kBounceDts) + ", e=" +
-                num_list(kBounceRestitutions) + ", T=" + num(kBounceT) + ", contact=event (the integrator's "
-                "share): apex after the first impact within " + num(100 * kTol) + "% of e^2 h, the first two "
-                "impact times within " + num(100 * kTol) + "% of t0 of the exact ones, vx after the wall within " +
-                num(100 * kTol) + "% of -e vx0, in every case; contact=course reported as the repair's share.";
+                num_list(kBounceRestitutions) + ", T=" + num(kBounceT) + ": with contact=event the apex after the "
+                "first impact within " + num(100 * kTol) + "% of e^2 h, the first two impact times within " +
+                num(100 * kTol) + "% of t0 of the exact ones; with contact=course the apex at most the repair's "
+                "B = dt sqrt(2g/h)(1 + 1/e) (+-" + num(100 * kTol) + "%) above e^2 h; vx after the wall within " +
+                num(100 * kTol) + "% of -e vx0; in every case.";
   c.experiment = "bouncing-ball runs over dt and e in both contact modes";
   c.expected = Verdict::confirmed;
   c.reasoning = "Velocity Verlet carries v in the state and reads it each step (q2 = q1 + h v1 + "
@@ -41,26 +48,24 @@ Claim velocity_verlet_bounces_claim() {
   c.solvers = {"velocity-verlet"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    double worst_course = 0;
-    for (double e : kBounceRestitutions)
-      for (double dt : kBounceDts) {
-        const BounceFigures f = bounce_figures(ctx.solver("velocity-verlet"), dt, e, "event");
-        const BounceFigures course = bounce_figures(ctx.solver("velocity-verlet"), dt, e, "course");
-        if (e == 0.8 && dt == 1e-3) add_series(o, "velocity-verlet", f.record.t, f.record.y);
-        const std::string at = "e=" + num(e) + " dt=" + num(dt);
-        const bool works = std::abs(f.apex_ratio - 1) < kTol && f.time_error < kTol && std::abs(f.vx_ratio - 1) < kTol;
-        o.cases.push_back({at + " contact=event", "apex / (e^2 h)", f.apex_ratio,
-                           holds_if(works)});
-        o.evidence.push_back({at + " impact time error / t0 (event)", f.time_error});
-        o.evidence.push_back({at + " apex / (e^2 h) with contact=course (the repair's share)", course.apex_ratio});
-        worst_course = std::max(worst_course, std::abs(course.apex_ratio - 1));
-      }
+    for (const char* contact : {"event", "course"})
+      for (double e : kBounceRestitutions)
+        for (double dt : kBounceDts) {
+          const bool event = std::string(contact) == "event";
+          const BounceFigures f = bounce_figures(ctx.solver("velocity-verlet"), dt, e, contact);
+          if (e == 0.8 && dt == 1e-3 && !event) add_series(o, "velocity-verlet", f.record.t, f.record.y);
+          const std::string at = std::string("contact=") + contact + " e=" + num(e) + " dt=" + num(dt);
+          const double excess = f.apex_ratio - 1, repair = f.repair_bound;
+          const bool apex_ok = event ? std::abs(excess) < kTol : excess > -kTol && excess < repair + kTol;
+          const bool works = apex_ok && (!event || f.time_error < kTol) && std::abs(f.vx_ratio - 1) < kTol;
+          if (!event) o.evidence.push_back({at + " repair's bound B", repair});
+          else o.evidence.push_back({at + " impact time error / t0", f.time_error});
+          o.cases.push_back({at, "apex / (e^2 h)", f.apex_ratio, holds_if(works)});
+        }
     o.verdict = combine_cases(o.cases);
-    o.detail = (o.verdict == Verdict::confirmed ? "with the bounce at the crossing the ball bounces as the exact "
-                                                  "solution does in every case"
-                                                : "a bounce went wrong at " + cases_with(o.cases, Verdict::refuted)) +
-               "; contact=course's apex is off by up to " + num(std::round(1000 * worst_course) / 10) +
-               "%, the repair's share";
+    o.detail = o.verdict == Verdict::confirmed ? "the ball bounces as the exact solution does at the crossing, and "
+                                                 "within the repair's share with the course's repair, in every case"
+                                               : "a bounce went wrong at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;
