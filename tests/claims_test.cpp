@@ -84,6 +84,9 @@ TEST(ClaimHelpers, CombineCases) {
   EXPECT_EQ(combine_cases(make({V::confirmed, V::not_decided})), V::not_decided);
   EXPECT_EQ(combine_cases({}), V::not_decided);
   EXPECT_EQ(cases_with(make({V::confirmed, V::refuted, V::confirmed}), V::confirmed), "c0 and c2");
+  EXPECT_EQ(everywhere(make({V::confirmed, V::refuted})), V::refuted);  // one failure refutes
+  EXPECT_EQ(everywhere(make({V::confirmed, V::confirmed})), V::confirmed);
+  EXPECT_EQ(everywhere(make({V::confirmed, V::not_decided})), V::not_decided);
 }
 
 // Substitution reaches solvers by full spec or by name, and leaves the others alone.
@@ -268,6 +271,9 @@ TEST(ClaimsCli, EveryClaimHoldsAsExpected) {
   const auto r = testing::run_cli("claims --format json");
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("\"backwind-summary-sign\""), std::string::npos);
+  // The swept claims give their cases (velocity-sign-test: 6 heights x 7 step sizes).
+  EXPECT_NE(r.out.find("{\"settings\":\"height=0.5 dt=0.002\",\"measure\":\"bounces without the test\""),
+            std::string::npos);
   EXPECT_EQ(testing::run_cli("claims --only no-such-claim").exit_code, 2);
   EXPECT_EQ(testing::run_cli("claims --format xml").exit_code, 2);
   const auto md = testing::run_cli("claims --only euler-tiny-steps --format markdown");

@@ -61,6 +61,9 @@ struct ClaimContext {
 // The verdict of a sweep: the common verdict when every case agrees; NOT DECIDED when
 // some case is; else DEPENDS. (REFUTED-where-it-should-hold is each claim's own rule.)
 Verdict combine_cases(const std::vector<ClaimCase>& cases);
+// For a claim that must hold everywhere in its range (an order, "works"): REFUTED when
+// any case is, NOT DECIDED when any case is, else the common verdict.
+Verdict everywhere(const std::vector<ClaimCase>& cases);
 // "a, b and c" of the settings of the cases with verdict v.
 std::string cases_with(const std::vector<ClaimCase>& cases, Verdict v);
 

@@ -62,6 +62,12 @@ Verdict combine_cases(const std::vector<ClaimCase>& cases) {
   return cases.front().verdict;
 }
 
+Verdict everywhere(const std::vector<ClaimCase>& cases) {
+  for (const auto& c : cases)
+    if (c.verdict == Verdict::refuted) return Verdict::refuted;
+  return combine_cases(cases);
+}
+
 std::string cases_with(const std::vector<ClaimCase>& cases, Verdict v) {
   std::vector<std::string> names;
   for (const auto& c : cases)

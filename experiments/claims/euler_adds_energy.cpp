@@ -1,9 +1,11 @@
 // euler-adds-energy — Euler's errors add energy on the conservative scenes.
-// Measure: signed relative energy change (E(T) - E0)/|E0| of `euler` on harmonic
-// (omega=1, dt=0.01, T=10), kepler (e=0.6, dt=1e-3, one orbit T=2 pi) and spring-pendulum
-// (defaults, dt=1e-3, T=5); on harmonic also the per-step energy factor (E_N/E_0)^(1/N).
-// Threshold: CONFIRMED when the change is > +1e-4 on all three scenes and the harmonic
-// factor equals 1 + (omega h)^2 to 1e-9 relative; REFUTED otherwise.
+// Range: harmonic (omega=1, T=10) at dt = 0.01, 0.05; kepler (e=0.6, one orbit T=2 pi)
+// at dt = 1e-3, 2e-3; spring-pendulum (defaults, T=5) at dt = 1e-3, 2e-3: 6 cases.
+// Measure per case: signed relative energy change (E(T) - E0)/|E0| of `euler`; on
+// harmonic also the per-step energy factor (E_N/E_0)^(1/N).
+// Case: CONFIRMED when the change is > +kGain (and on harmonic the factor equals
+// 1 + (omega h)^2 to kFactorTol relative), NOT DECIDED when the run failed, REFUTED
+// otherwise. The claim: the common verdict, else DEPENDS.
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
@@ -18,8 +20,8 @@ Claim euler_adds_energy_claim() {
   c.id = "euler-adds-energy";
   c.slide = "Physics, Notation, and Calculus";
   c.quote = "HINT: Euler Method is an approximation, and its errors often add energy quickly!";
-  c.statement = "euler gains energy: (E(T)-E0)/|E0| > +" + num(kGain) + " on harmonic (dt=0.01, T=10), kepler "
-                "(e=0.6, dt=1e-3, T=2pi) and spring-pendulum (dt=1e-3, T=5); on harmonic the "
+  c.statement = "euler gains energy: (E(T)-E0)/|E0| > +" + num(kGain) + " on harmonic (dt=0.01, 0.05, T=10), "
+                "kepler (e=0.6, dt=1e-3, 2e-3, T=2pi) and spring-pendulum (dt=1e-3, 2e-3, T=5); on harmonic the "
                 "per-step energy factor equals 1+(omega h)^2 to " + num(kFactorTol) + ".";
   c.experiment = "energy of one euler run per scene";
   c.expected = Verdict::confirmed;
@@ -34,21 +36,24 @@ Claim euler_adds_energy_claim() {
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Run { const char* problem; double dt, t_end; };
-    bool all_gain = true;
-    for (Run r : {Run{"harmonic", 0.01, 10}, Run{"kepler", 1e-3, 2 * M_PI}, Run{"spring-pendulum", 1e-3, 5}}) {
+    for (Run r : {Run{"harmonic", 0.01, 10}, Run{"harmonic", 0.05, 10}, Run{"kepler", 1e-3, 2 * M_PI},
+                  Run{"kepler", 2e-3, 2 * M_PI}, Run{"spring-pendulum", 1e-3, 5}, Run{"spring-pendulum", 2e-3, 5}}) {
       auto p = make_problem(r.problem);
       const EnergySeries t = energy_series(*p, ctx.solver("euler"), r.dt, r.t_end, long(r.t_end / r.dt / 100));
-      std::string name = r.problem;
-      o.evidence.push_back({name.append(" energy change"), t.failed ? NAN : t.final_rel});
-      all_gain = all_gain && !t.failed && t.final_rel > kGain;
-      add_series(o, r.problem, t.t, t.rel);
+      const std::string name = std::string(r.problem) + " dt=" + num(r.dt);
+      bool holds = t.final_rel > kGain;
+      if (std::string(r.problem) == "harmonic") {
+        const double factor = energy_factor_per_step("harmonic", {}, ctx.solver("euler"), r.dt, r.t_end);
+        o.evidence.push_back({name + " factor per step / (1+(omega h)^2)", factor / (1 + r.dt * r.dt)});
+        holds = holds && std::abs(factor / (1 + r.dt * r.dt) - 1) < kFactorTol;
+      }
+      o.cases.push_back({name, "energy change", t.failed ? NAN : t.final_rel,
+                         t.failed ? Verdict::not_decided : holds_if(holds)});
+      if (r.dt < 2e-3 || r.dt == 0.01) add_series(o, r.problem, t.t, t.rel);
     }
-    const double h = 0.01, factor = energy_factor_per_step("harmonic", {}, ctx.solver("euler"), h, 10);
-    o.evidence.push_back({"harmonic factor per step", factor});
-    o.evidence.push_back({"theory 1+(omega h)^2", 1 + h * h});
-    const bool exact = std::abs(factor / (1 + h * h) - 1) < kFactorTol;
-    o.verdict = holds_if(all_gain && exact);
-    o.detail = all_gain ? "Euler gained energy on every scene" : "Euler did not gain energy on some scene";
+    o.verdict = combine_cases(o.cases);
+    o.detail = o.verdict == Verdict::confirmed ? "Euler gained energy in every case"
+                                               : "Euler did not gain energy at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

@@ -28,16 +28,15 @@ Claim runge_kutta_orders_claim() {
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Sweep { const char* problem; double lo, hi, t_end; };
-    bool orders = true;
     for (Sweep s : {Sweep{"harmonic", 1e-2, 2e-1, 10}, Sweep{"kepler", 1e-3, 2e-2, 2 * M_PI}})
       for (auto [solver, p] : {std::pair{"rk3", 3.0}, std::pair{"rk4", 4.0}}) {
         const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo, s.hi, 6), s.t_end);
         o.evidence.push_back({std::string(s.problem) + " order " + solver, f.order});
         if (std::string(s.problem) == "kepler") add_series(o, solver, f.dts, f.errors);
-        orders = orders && std::abs(f.order - p) <= kTol;
+        o.cases.push_back({std::string(s.problem) + " " + solver, "fitted order", f.order, holds_if(std::abs(f.order - p) <= kTol)});
       }
-    o.verdict = holds_if(orders);
-    o.detail = orders ? "rk3 third order, rk4 fourth order" : "an order off by more than " + num(kTol);
+    o.verdict = everywhere(o.cases);  // must hold in every case
+    o.detail = o.verdict == Verdict::confirmed ? "rk3 third order, rk4 fourth order" : "an order off by more than " + num(kTol) + " at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

@@ -11,9 +11,10 @@
 //   relative (2 g tau/v from the extra speed, e d/(e^2 h) with d <= v tau from the
 //   reflected depth, v = sqrt(2 g h)); a case holds when apex/(e^2 h) - 1 is in
 //   [-kTol, B + kTol] and vx after the wall within kTol of -e vx0.
-// Case: CONFIRMED when it holds, REFUTED otherwise; the claim: the common verdict, else
-// DEPENDS. (contact=event alone cannot tell the Verlets apart: the harness restarts the
-// integrator after a split step, which gives position Verlet the reversed velocity too.)
+// Case: CONFIRMED when it holds, REFUTED otherwise; the claim: REFUTED when any case is
+// (it must hold everywhere), else CONFIRMED. (contact=event alone cannot tell the
+// Verlets apart: the harness restarts the integrator after a split step, which gives
+// position Verlet the reversed velocity too.)
 #include <cmath>
 
 #include "experiments/claims/bounce_claims.h"
@@ -62,7 +63,7 @@ Claim velocity_verlet_bounces_claim() {
           else o.evidence.push_back({at + " impact time error / t0", f.time_error});
           o.cases.push_back({at, "apex / (e^2 h)", f.apex_ratio, holds_if(works)});
         }
-    o.verdict = combine_cases(o.cases);
+    o.verdict = everywhere(o.cases);  // must hold in every case
     o.detail = o.verdict == Verdict::confirmed ? "the ball bounces as the exact solution does at the crossing, and "
                                                  "within the repair's share with the course's repair, in every case"
                                                : "a bounce went wrong at " + cases_with(o.cases, Verdict::refuted);

@@ -1,8 +1,9 @@
 // verlet-start — starting position Verlet by backwards quadratic extrapolation is better
 // than the 'motionless' start. Measure: global error at T of position-verlet with
 // start=extrapolate and start=motionless on harmonic (starts at rest; T=10) at dt = 0.1,
-// 0.01, 0.001 and on kepler (starts moving; e=0.6, T=2 pi) at dt = 1e-2, 1e-3.
-// Threshold: CONFIRMED when extrapolate's error is below motionless's / 5 at every run.
+// 0.01, 0.001 and on kepler (starts moving; e=0.6, T=2 pi) at dt = 1e-2, 3e-3, 1e-3 (6 cases).
+// Case: CONFIRMED when extrapolate's error is below motionless's / kFactor; the claim:
+// REFUTED when any case is (it must hold everywhere), else CONFIRMED.
 #include <cmath>
 
 #include "experiments/claims/claim_helpers.h"
@@ -19,7 +20,7 @@ Claim verlet_start_claim() {
   c.quote = "Easy, first, 'Motionless' answer: set s0 = s1. … Better: quadratic extrapolation, backwards:";
   c.statement = "position-verlet's global error at T with start=extrapolate is below 1/" + num(kFactor) + " of "
                 "start=motionless's on harmonic (T=10, dt=0.1, 0.01, 0.001) and kepler (e=0.6, "
-                "T=2pi, dt=1e-2, 1e-3).";
+                "T=2pi, dt=1e-2, 3e-3, 1e-3): 6 cases.";
   c.experiment = "position-verlet runs with both starts";
   c.expected = Verdict::confirmed;
   c.reasoning = "q0 = q1 makes the implied initial velocity (q1 - q0)/h + (h/2) a1 = (h/2) a1 "
@@ -33,8 +34,7 @@ Claim verlet_start_claim() {
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Run { const char* problem; double t_end; std::vector<double> dts; };
-    bool better = true;
-    for (const Run& r : {Run{"harmonic", 10, {0.1, 0.01, 0.001}}, Run{"kepler", 2 * M_PI, {1e-2, 1e-3}}})
+    for (const Run& r : {Run{"harmonic", 10, {0.1, 0.01, 0.001}}, Run{"kepler", 2 * M_PI, {1e-2, 3e-3, 1e-3}}})
       for (double dt : r.dts) {
         const double ex = global_error(r.problem, {}, ctx.solver("position-verlet:start=extrapolate"), dt, r.t_end);
         const double mo = global_error(r.problem, {}, ctx.solver("position-verlet:start=motionless"), dt, r.t_end);
@@ -43,10 +43,12 @@ Claim verlet_start_claim() {
         o.evidence.push_back({at + " motionless", mo});
         o.points.push_back({std::string(r.problem) + " extrapolate", dt, ex});
         o.points.push_back({std::string(r.problem) + " motionless", dt, mo});
-        better = better && ex < mo / kFactor;
+        o.cases.push_back({at, "extrapolate error / motionless error", ex / mo,
+                           std::isfinite(ex) && std::isfinite(mo) ? holds_if(ex < mo / kFactor) : Verdict::not_decided});
       }
-    o.verdict = holds_if(better);
-    o.detail = better ? "the extrapolated start is better at every step size" : "not better everywhere";
+    o.verdict = everywhere(o.cases);  // must hold in every case
+    o.detail = o.verdict == Verdict::confirmed ? "the extrapolated start is better at every step size"
+                                               : "not better at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

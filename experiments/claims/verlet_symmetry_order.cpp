@@ -31,16 +31,15 @@ Claim verlet_symmetry_order_claim() {
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
     struct Sweep { const char* problem; double lo, hi, t_end; };
-    bool second = true;
     for (Sweep s : {Sweep{"harmonic", 1e-3, 1e-1, 10}, Sweep{"kepler", 5e-4, 2e-2, 2 * M_PI}})
       for (const char* solver : {"velocity-verlet", "position-verlet"}) {
         const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo, s.hi, 6), s.t_end);
         o.evidence.push_back({std::string(s.problem) + " order " + solver, f.order});
         if (std::string(s.problem) == "kepler") add_series(o, solver, f.dts, f.errors);
-        second = second && f.order >= kOrderLo && f.order <= kOrderHi;
+        o.cases.push_back({std::string(s.problem) + " " + solver, "fitted order", f.order, holds_if(f.order >= kOrderLo && f.order <= kOrderHi)});
       }
-    o.verdict = holds_if(second);
-    o.detail = second ? "both Verlet forms are second order" : "an order outside [1.8, 2.2]";
+    o.verdict = everywhere(o.cases);  // must hold in every case
+    o.detail = o.verdict == Verdict::confirmed ? "both Verlet forms are second order" : "an order outside the window at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;
