@@ -4,6 +4,9 @@
 // enough to pass anything. Each row says why the replacement must flip the verdict.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "experiments/claims/claims_report.h"
 #include "tests/cli_helpers.h"
 
@@ -42,6 +45,18 @@ TEST(ClaimCounterexample, EverySolverClaimHasOne) {
     bool found = false;
     for (const auto& k : kCounterexamples) found = found || c.id == k.id;
     EXPECT_TRUE(found) << c.id;
+  }
+}
+
+// What --substitute may replace is what the decision runs: every solver a decision asks
+// for is listed in the claim's `solvers`, and every listed one is asked for.
+TEST(ClaimCounterexample, SolverListsAreWhatTheDecisionsRun) {
+  for (const auto& c : claim_registry()) {
+    if (c.timing) continue;
+    ClaimContext context;
+    context.asked = std::make_shared<std::set<std::string>>();
+    c.decide(context);
+    EXPECT_EQ(*context.asked, std::set<std::string>(c.solvers.begin(), c.solvers.end())) << c.id;
   }
 }
 

@@ -8,7 +8,9 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +57,9 @@ struct ClaimContext {
   // `spec` itself, or its replacement when its full spec or its name (before ':') was
   // substituted.
   std::string solver(const std::string& spec) const;
+  // When set, solver() records each name (before ':') it is asked for: a test checks that
+  // a claim's `solvers` list is exactly what its decision runs.
+  std::shared_ptr<std::set<std::string>> asked;
   std::string key() const;  // identifies the context for the observation cache
 };
 

@@ -41,6 +41,7 @@ std::string verdict_name(Verdict v) {
 }
 
 std::string ClaimContext::solver(const std::string& spec) const {
+  if (asked) asked->insert(spec.substr(0, spec.find(':')));
   if (auto it = substitutions.find(spec); it != substitutions.end()) return it->second;
   if (auto it = substitutions.find(spec.substr(0, spec.find(':'))); it != substitutions.end())
     return it->second;
