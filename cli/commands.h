@@ -16,6 +16,7 @@ int command_describe(const Args& args);
 int command_run(const Args& args);
 int command_score(const Args& args);
 int command_converge(const Args& args);
+int command_cheapest(const Args& args);
 int command_stability(const Args& args);
 int command_suite(const Args& args);
 int command_report(const Args& args);

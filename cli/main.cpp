@@ -31,11 +31,16 @@ const Command commands[] = {
      "    trajectory as CSV"},
     {"score", solverlab::command_score,
      "score PROBLEM --solver SPEC (--dt H | --tol TOL) --t-end T [--set k=v]... [--repeat N]\n"
-     "    [--format json|csv] [--last-step=shorten] [--max-steps N]\n"
-     "    error, energy, cost and stability of one run, as JSON"},
+     "    [--format json|csv] [--out FILE] [--force] [--last-step=shorten] [--max-steps N]\n"
+     "    error, energy, cost and stability of each run, as JSON (--dt for fixed-step solvers,\n"
+     "    --tol for adaptive ones)"},
     {"converge", solverlab::command_converge,
      "converge PROBLEM --solver SPEC (--dts LIST | --dt-range LO:HI:N) --t-end T [--set k=v]...\n"
      "    [--format text|json] [--max-steps N]   global error against dt and the fitted order"},
+    {"cheapest", solverlab::command_cheapest,
+     "cheapest PROBLEM --target-error E --solver SPEC [--solver SPEC]... --t-end T [--set k=v]...\n"
+     "    [--metric final|energy] [--format text|json|csv] [--out FILE] [--force] [--max-steps N]\n"
+     "    [--repeat N]   per solver, the largest dt or loosest tol meeting the target, and its cost"},
     {"stability", solverlab::command_stability,
      "stability PROBLEM --solver SPEC --t-end T [--set k=v]... [--format text|json]\n"
      "    largest stable dt"},
