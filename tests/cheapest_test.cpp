@@ -70,7 +70,7 @@ TEST(Cheapest, AcceptanceAnswerMeetsAndNeighbourMissesUnderScore) {
     EXPECT_TRUE(bool_field(row, "minimal")) << row;
     EXPECT_EQ(number_field(row, "target"), target) << row;
     for (const char* key : {"steps", "rhs_evals", "jac_evals", "wall_seconds_median", "error", "next_error"})
-      EXPECT_TRUE(number_field(row, key)) << key << " in " << row;
+      ASSERT_TRUE(number_field(row, key)) << key << " in " << row;
     EXPECT_LE(*number_field(row, "error"), target) << row;
     EXPECT_GT(*number_field(row, "next_error"), target) << row;
   }
@@ -137,6 +137,7 @@ TEST(Cheapest, EulerOnHarmonicMatchesTheFirstOrderErrorFormula) {
   EXPECT_EQ(*number_field(rows[0], "steps"), n);
   EXPECT_EQ(*number_field(rows[0], "rhs_evals"), n);  // one f-evaluation per step
   EXPECT_LE(euler_harmonic_error(n, t_end), target);
+  ASSERT_TRUE(number_field(rows[0], "next_dt")) << rows[0];
   const long next = std::lround(t_end / *number_field(rows[0], "next_dt"));
   EXPECT_EQ(next, long(std::floor(n / 1.25)));
   EXPECT_GT(euler_harmonic_error(next, t_end), target);
@@ -174,6 +175,7 @@ TEST(Cheapest, EnergyMetricTargetsTheLargestRelativeEnergyError) {
   const auto row = lines(r.out).at(0);
   EXPECT_NE(row.find("\"metric\":\"max_rel_energy_error\""), std::string::npos) << row;
   ASSERT_TRUE(bool_field(row, "met")) << row;
+  ASSERT_TRUE(number_field(row, "dt") && number_field(row, "next_dt")) << row;
   const auto s = run_cli("score harmonic --solver euler --t-end 1 --dt " + exact(*number_field(row, "dt")) +
                          " --dt " + exact(*number_field(row, "next_dt")));
   ASSERT_EQ(s.exit_code, 0) << s.err;
