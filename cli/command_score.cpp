@@ -34,8 +34,15 @@ int command_score(const Args& args) {
   };
   // --dt applies to the fixed-step solvers, --tol to the adaptive ones. With adaptive
   // solvers only, --dt is their output interval (each --dt with each --tol), as before.
-  bool any_fixed = false;
-  for (const auto& solver : a.all("solver")) any_fixed = any_fixed || !make_solver(solver)->is_adaptive();
+  bool any_fixed = false, any_adaptive = false;
+  for (const auto& solver : a.all("solver")) {
+    const bool adaptive = make_solver(solver)->is_adaptive();
+    any_fixed = any_fixed || !adaptive;
+    any_adaptive = any_adaptive || adaptive;
+  }
+  if (a.has("tol") && !any_adaptive)
+    throw UsageError("score: --tol applies to the adaptive solvers (odeint-dopri5, odeint-rkf78, gsl-rk8pd, "
+                     "...) and none is given; the fixed-step ones take --dt H");
   const std::vector<std::optional<double>> no_value = {std::nullopt};
   // Every request is built and validated before the first run starts.
   std::vector<ScoreRequest> requests;

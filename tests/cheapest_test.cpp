@@ -224,7 +224,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"cheapest harmonic --target-error 1e-6 --solver rk4 --t-end 1 --metric pos", "valid: final, energy"},
         BadInput{"cheapest harmonic --target-error 1e-6 --solver rk4 --t-end 1 --format xml", "valid: text, json, csv"},
         BadInput{"cheapest dahlquist --target-error 1e-6 --solver rk4 --t-end 1 --metric energy", "valid: --metric final"},
-        BadInput{"score harmonic --solver rk4 --solver odeint-dopri5 --tol 1e-6 --t-end 1", "fixed-step solver: give --dt"}));
+        BadInput{"score harmonic --solver rk4 --solver odeint-dopri5 --tol 1e-6 --t-end 1", "fixed-step solver: give --dt"},
+        BadInput{"score harmonic --solver rk4 --dt 0.1 --tol 1e-6 --t-end 1", "--tol applies to the adaptive"}));
 
 // score and cheapest write --out through OutputFile: an existing file needs --force.
 TEST(Cheapest, ScoreAndCheapestOutNeedForceToReplace) {
