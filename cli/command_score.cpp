@@ -42,7 +42,7 @@ int command_score(const Args& args) {
   }
   if (a.has("tol") && !any_adaptive)
     throw UsageError("score: --tol applies to the adaptive solvers (odeint-dopri5, odeint-rkf78, gsl-rk8pd, "
-                     "...) and none is given; the fixed-step ones take --dt H");
+                     "...) and none is given; for the fixed-step ones give --dt H, not --tol");
   const std::vector<std::optional<double>> no_value = {std::nullopt};
   // Every request is built and validated before the first run starts.
   std::vector<ScoreRequest> requests;
