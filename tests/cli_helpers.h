@@ -31,15 +31,21 @@ inline std::string read_file(const std::string& path) {
 
 // The process's working folder, entered before any test runs (see above).
 inline const std::string& work_dir() {
-  static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "solverlab_work_" + std::to_string(::getpid());
-    std::filesystem::remove_all(d);
-    std::filesystem::create_directories(d);
-    if (::chdir(d.c_str()) != 0) std::abort();
-    std::atexit([] { std::error_code ec; std::filesystem::remove_all(work_dir(), ec); });
+  // Never freed: the exit handler that removes the folder runs after static destructors
+  // (it is registered before this variable's destructor would be), so it must not read a
+  // destroyed string (ASan caught that once).
+  static const std::string* const dir = [] {
+    auto* d = new std::string(::testing::TempDir() + "solverlab_work_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(*d);
+    std::filesystem::create_directories(*d);
+    if (::chdir(d->c_str()) != 0) std::abort();
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(*dir, ec);
+    });
     return d;
   }();
-  return dir;
+  return *dir;
 }
 inline const bool entered_work_dir = !work_dir().empty();
 
