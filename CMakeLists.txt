@@ -23,6 +23,8 @@ find_package(GSL 2.7 REQUIRED)
 # SUNDIALS CVODE (Debian libsundials-dev 6.4): the cvode-bdf and cvode-adams references.
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense sunmatrixband
   sunlinsoldense sunlinsolband sunnonlinsolnewton sunnonlinsolfixedpoint)
+# CLI11 (Debian libcli11-dev 2.1, header-only): the command line of cli/.
+find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)  # optional: benchmarks/ is built when it is installed
 find_program(GNUPLOT_EXECUTABLE gnuplot)
@@ -69,6 +71,7 @@ solverlab_layer(experiments SOURCES experiments/*.cpp experiments/metrics/*.cpp 
                 BELOW solverlab_solvers)
 solverlab_layer(reports SOURCES reports/*.cpp BELOW solverlab_experiments)
 solverlab_layer(cli SOURCES cli/*.cpp BELOW solverlab_reports)
+target_link_libraries(solverlab_cli PUBLIC CLI11::CLI11)
 # Boost 1.74's uBLAS (rosenbrock4's state and Jacobian types) calls std::allocator::construct,
 # removed in C++20: that one file is compiled as C++17 (same libstdc++ ABI).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenbrock4.cpp

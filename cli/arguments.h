@@ -1,30 +1,27 @@
-// Command-line arguments of one subcommand: positionals, --name value / --name=value
-// options, and repeatable ones (--set). Unknown options are a UsageError naming the
-// valid ones, so a typo can never be silently ignored.
+// The parsed command line of one subcommand: CLI11 has parsed it (cli/command_line.h),
+// and these are its typed reads, by option name ("dt" for --dt, "PROBLEM" for the
+// positional), in the project's words: a value that is not a number or not one of the
+// choices is a UsageError naming what is valid.
 #pragma once
 
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
-#include "support/errors.h"
+
+namespace CLI {
+class App;
+class Option;
+}  // namespace CLI
 
 namespace solverlab {
 
 class Arguments {
  public:
-  // `valued`: options that take a value; `switches`: options that take none.
-  Arguments(const std::vector<std::string>& args, const std::string& command,
-            const std::vector<std::string>& valued, const std::vector<std::string>& switches);
+  explicit Arguments(const CLI::App& command);
 
-  const std::vector<std::string>& positionals() const { return positionals_; }
-  std::string positional(size_t index, const std::string& what) const;  // throws if missing
-  void expect_positionals(size_t count) const;
-
-  bool has(const std::string& name) const { return values_.count(name) > 0; }
-  // The one value given; a UsageError when the option was given more than once.
-  std::optional<std::string> value(const std::string& name) const;
-  std::vector<std::string> all(const std::string& name) const;     // every one, in order
+  bool has(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;  // the one value given
+  std::vector<std::string> all(const std::string& name) const;      // every one, in order
   std::string required(const std::string& name) const;
 
   double number(const std::string& name) const;  // throws UsageError if not a number
@@ -34,9 +31,9 @@ class Arguments {
   std::string choice(const std::string& name, const std::vector<std::string>& valid) const;
 
  private:
+  const CLI::Option& option(const std::string& name) const;
   std::string command_;
-  std::vector<std::string> positionals_;
-  std::map<std::string, std::vector<std::string>> values_;
+  const CLI::App& app_;
 };
 
 }  // namespace solverlab

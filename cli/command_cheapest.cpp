@@ -13,20 +13,31 @@
 
 namespace solverlab {
 
-int command_cheapest(const Args& args) {
-  Arguments a(args, "cheapest",
-              {"solver", "target-error", "t-end", "set", "metric", "format", "out", "max-steps", "repeat"},
-              {"force"});
-  a.expect_positionals(1);
+void define_cheapest(CLI::App& c) {
+  add_problem(c);
+  add_required(c, "--target-error", "E", "the error to reach (> 0)");
+  add_repeatable(c, "--solver", "SPEC", "a solver, NAME[:option=value,...] (`solverlab list`)", true);
+  add_t_end(c);
+  add_settings(c);
+  add_choice(c, "--metric", {"final", "energy"},
+             "final: the error of the state at T; energy: the largest relative energy error");
+  add_choice(c, "--format", {"text", "json", "csv"}, "how the answer is written");
+  add_output(c, "the answer");
+  add_max_steps(c);
+  add_option(c, "--repeat", "N", "time the answer's run N times and report the median wall time",
+             std::to_string(CheapestRequest{}.repeat));
+  add_examples(c, {"solverlab cheapest spring-pendulum --target-error 1e-6 --solver rk4 --solver odeint-dopri5 --t-end 10",
+                   "solverlab cheapest kepler --target-error 1e-3 --metric energy --solver velocity-verlet --solver rk4 --t-end 62.83185307179586",
+                   "solverlab cheapest harmonic --target-error 1e-8 --solver rk4 --t-end 10 --format json"});
+}
+
+int command_cheapest(const Arguments& a) {
   const std::string format = a.choice("format", {"text", "json", "csv"});
   const std::string metric = a.choice("metric", {"final", "energy"});
-  if (a.all("solver").empty())
-    throw UsageError("cheapest: --solver is required (repeatable; see `solverlab list` for valid solvers)");
-  if (!a.has("target-error")) throw UsageError("cheapest: --target-error E is required (E > 0)");
   std::vector<CheapestRequest> requests;
   for (const auto& solver : a.all("solver")) {
     CheapestRequest r;
-    r.problem = a.positional(0, "PROBLEM (see `solverlab list`)");
+    r.problem = a.required("PROBLEM");
     r.settings = a.all("set");
     r.solver = solver;
     r.t_end = a.number("t-end");

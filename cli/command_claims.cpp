@@ -16,12 +16,18 @@
 
 namespace solverlab {
 
-int command_claims(const Args& args) {
-  Arguments a(args, "claims", {"only", "format", "bench-results", "substitute"}, {});
-  a.expect_positionals(0);
-  const std::string format = a.value("format").value_or("text");
-  if (format != "text" && format != "json" && format != "markdown")
-    throw UsageError("claims: --format='" + format + "' is not valid; valid: text, json, markdown");
+void define_claims(CLI::App& c) {
+  add_option(c, "--only", "ID,...", "run only these claims (comma-separated ids)");
+  add_choice(c, "--format", {"text", "json", "markdown"}, "how the verdicts are written");
+  add_option(c, "--bench-results", "FILE",
+             "Google Benchmark JSON (scripts/bench.sh writes it), to decide the timing claims");
+  add_repeatable(c, "--substitute", "OLD=NEW", "with --only: run the claim with solver OLD replaced by NEW");
+  add_examples(c, {"solverlab claims", "solverlab claims --only euler-adds-energy --format json",
+                   "solverlab claims --only euler-adds-energy --substitute euler=implicit-euler"});
+}
+
+int command_claims(const Arguments& a) {
+  const std::string format = a.choice("format", {"text", "json", "markdown"});
   ClaimContext context;
   context.bench_results = a.value("bench-results");
   if (context.bench_results && !std::ifstream(*context.bench_results))

@@ -11,14 +11,24 @@
 
 namespace solverlab {
 
-int command_converge(const Args& args) {
-  Arguments a(args, "converge", {"solver", "dts", "dt-range", "t-end", "set", "format", "max-steps"}, {});
-  a.expect_positionals(1);
-  const std::string format = a.value("format").value_or("text");
-  if (format != "json" && format != "text")
-    throw UsageError("converge: --format='" + format + "' is not valid; valid: text, json");
+void define_converge(CLI::App& c) {
+  add_problem(c);
+  add_required(c, "--solver", "SPEC", "a fixed-step solver, NAME[:option=value,...] (`solverlab list`)");
+  add_option(c, "--dts", "H1,H2,...", "the steps, a comma-separated list");
+  add_option(c, "--dt-range", "LO:HI:N", "N steps from LO to HI, evenly spaced in log dt");
+  add_t_end(c);
+  add_settings(c);
+  add_choice(c, "--format", {"text", "json"}, "how the result is written");
+  add_max_steps(c);
+  add_examples(c, {"solverlab converge harmonic --solver rk4 --dts 0.1,0.05,0.025 --t-end 10",
+                   "solverlab converge kepler --solver velocity-verlet --dt-range 1e-3:1e-1:8 --t-end 6.283185307179586",
+                   "solverlab converge spring-pendulum --solver midpoint --dt-range 1e-3:1e-2:5 --t-end 5 --format json"});
+}
+
+int command_converge(const Arguments& a) {
+  const std::string format = a.choice("format", {"text", "json"});
   ConvergenceRequest rq;
-  rq.problem = a.positional(0, "PROBLEM (see `solverlab list`)");
+  rq.problem = a.required("PROBLEM");
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
   rq.t_end = a.number("t-end");

@@ -9,10 +9,15 @@
 
 namespace solverlab {
 
-int command_describe(const Args& args) {
-  Arguments a(args, "describe", {"set"}, {});
-  a.expect_positionals(1);
-  const std::string name = a.positional(0, "PROBLEM (see `solverlab list`)");
+void define_describe(CLI::App& c) {
+  add_problem(c);
+  add_settings(c);
+  add_examples(c, {"solverlab describe kepler", "solverlab describe kepler --set eccentricity=0.9",
+                   "solverlab describe rope-chain --set masses=50"});
+}
+
+int command_describe(const Arguments& a) {
+  const std::string name = a.required("PROBLEM");
   const ProblemEntry& entry = find_problem(name);
   auto problem = make_problem(name, a.all("set"));
   const Parameters defaults = entry.parameters();

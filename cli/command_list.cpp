@@ -10,9 +10,11 @@
 
 namespace solverlab {
 
-int command_list(const Args& args) {
-  Arguments a(args, "list", {}, {});
-  a.expect_positionals(0);
+void define_list(CLI::App& c) {
+  add_examples(c, {"solverlab list", "solverlab list | grep symplectic"});
+}
+
+int command_list(const Arguments&) {
   std::cout << "problems:\n";
   for (const auto& p : problem_registry())
     std::cout << "  " << std::left << std::setw(22) << p.name << "  " << p.summary << "\n";

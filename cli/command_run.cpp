@@ -18,12 +18,26 @@
 
 namespace solverlab {
 
-int command_run(const Args& args) {
-  Arguments a(args, "run",
-              {"solver", "dt", "tol", "t-end", "set", "every", "out", "last-step", "max-steps", "contacts"},
-              {"force"});
-  a.expect_positionals(1);
-  auto problem = make_problem(a.positional(0, "PROBLEM (see `solverlab list`)"), a.all("set"));
+void define_run(CLI::App& c) {
+  add_problem(c);
+  add_required(c, "--solver", "SPEC", "a solver, NAME[:option=value,...] (`solverlab list`)");
+  add_option(c, "--dt", "H", "the step of a fixed-step solver; for an adaptive one, the output interval");
+  add_option(c, "--tol", "TOL", "an adaptive solver's tolerance (rtol = atol = TOL)");
+  add_t_end(c);
+  add_settings(c);
+  add_option(c, "--every", "N", "write a row every N steps (and t=0 and the last step)", "1");
+  add_output(c, "the trajectory CSV");
+  add_option(c, "--contacts", "FILE", "the contact events (t,kind,x,y,vx,vy), for a scene with constraints");
+  add_choice(c, "--last-step", {"exact", "shorten"},
+             "exact: T must be a whole number of steps; shorten: the last step ends at T");
+  add_max_steps(c);
+  add_examples(c, {"solverlab run kepler --solver rk4 --dt 0.01 --t-end 6.28 --out kepler.csv",
+                   "solverlab run harmonic --solver odeint-dopri5 --tol 1e-8 --dt 0.1 --t-end 10",
+                   "solverlab run bouncing-ball --solver velocity-verlet --dt 0.01 --t-end 3 --contacts bounces.csv"});
+}
+
+int command_run(const Arguments& a) {
+  auto problem = make_problem(a.required("PROBLEM"), a.all("set"));
   const std::string spec = a.required("solver");
   auto solver = make_solver(spec);
   const bool adaptive = solver->is_adaptive();

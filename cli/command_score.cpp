@@ -10,24 +10,40 @@
 #include "experiments/metrics/score.h"
 #include "solvers/registry.h"
 #include "support/errors.h"
+#include "support/format.h"
 #include "support/output_file.h"
 
 namespace solverlab {
 
-int command_score(const Args& args) {
-  Arguments a(args, "score",
-              {"solver", "dt", "tol", "t-end", "set", "repeat", "format", "max-steps", "last-step", "out"},
-              {"force"});
-  a.expect_positionals(1);
+void define_score(CLI::App& c) {
+  add_problem(c);
+  add_repeatable(c, "--solver", "SPEC", "a solver, NAME[:option=value,...] (`solverlab list`)", true);
+  add_repeatable(c, "--dt", "H", "a step, for each fixed-step solver");
+  add_repeatable(c, "--tol", "TOL", "a tolerance, for each adaptive solver");
+  add_t_end(c);
+  add_settings(c);
+  add_option(c, "--repeat", "N", "time each run N times and report the median wall time",
+             std::to_string(ScoreRequest{}.repeat));
+  add_choice(c, "--format", {"json", "csv"}, "one JSON object per run per line, or CSV with a header");
+  add_output(c, "the scores");
+  add_choice(c, "--last-step", {"exact", "shorten"},
+             "exact: T must be a whole number of steps; shorten: the last step ends at T");
+  add_max_steps(c);
+  add_examples(c, {"solverlab score kepler --solver rk4 --solver velocity-verlet --dt 0.01 --t-end 6.28",
+                   "solverlab score spring-pendulum --solver rk4 --dt 0.01 --solver odeint-dopri5 --tol 1e-6 --t-end 10",
+                   "solverlab score harmonic --solver euler --dt 0.1 --dt 0.01 --t-end 10 --format csv --out scores.csv"});
+}
+
+int command_score(const Arguments& a) {
   const std::string format = a.choice("format", {"json", "csv"});
-  if (a.all("solver").empty()) throw UsageError("score: --solver is required");
   if (!a.has("dt") && !a.has("tol")) throw UsageError("score: give --dt H or --tol TOL");
 
   auto numbers = [&](const std::string& name) {
     std::vector<std::optional<double>> values;
     for (const auto& text : a.all(name)) {
-      Arguments one({"--" + name, text}, "score", {name}, {});
-      values.push_back(one.number(name));
+      const auto x = parse_number(text);
+      if (!x) throw UsageError("score: --" + name + "='" + text + "' is not a number");
+      values.push_back(*x);
     }
     if (values.empty()) values.push_back(std::nullopt);
     return values;
@@ -54,7 +70,7 @@ int command_score(const Args& args) {
     for (auto dt : adaptive && any_fixed ? no_value : numbers("dt"))
       for (auto tol : adaptive ? numbers("tol") : no_value) {
         ScoreRequest r;
-        r.problem = a.positional(0, "PROBLEM (see `solverlab list`)");
+        r.problem = a.required("PROBLEM");
         r.settings = a.all("set");
         r.solver = solver;
         r.dt = dt.value_or(0);

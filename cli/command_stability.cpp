@@ -10,14 +10,21 @@
 
 namespace solverlab {
 
-int command_stability(const Args& args) {
-  Arguments a(args, "stability", {"solver", "t-end", "set", "format"}, {});
-  a.expect_positionals(1);
-  const std::string format = a.value("format").value_or("text");
-  if (format != "json" && format != "text")
-    throw UsageError("stability: --format='" + format + "' is not valid; valid: text, json");
+void define_stability(CLI::App& c) {
+  add_problem(c);
+  add_required(c, "--solver", "SPEC", "a solver, NAME[:option=value,...] (`solverlab list`)");
+  add_t_end(c);
+  add_settings(c);
+  add_choice(c, "--format", {"text", "json"}, "how the result is written");
+  add_examples(c, {"solverlab stability harmonic --solver euler --t-end 50",
+                   "solverlab stability rope-chain --solver velocity-verlet --t-end 5 --set stiffness=1e4",
+                   "solverlab stability dahlquist --solver rk4 --t-end 100 --format json"});
+}
+
+int command_stability(const Arguments& a) {
+  const std::string format = a.choice("format", {"text", "json"});
   StabilityRequest rq;
-  rq.problem = a.positional(0, "PROBLEM (see `solverlab list`)");
+  rq.problem = a.required("PROBLEM");
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
   rq.t_end = a.number("t-end");

@@ -1,7 +1,6 @@
 // `solverlab suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]`
 // runs the experiments (experiments/suite.h) and, unless sharded, builds the report
-// (reports/report.h). `solverlab report --from DIR [DIR...] [--out DIR]` rebuilds the
-// report from the CSVs alone, merging the shards of one suite.
+// (reports/report.h; `solverlab report`, cli/command_report.cpp, rebuilds it from the CSVs).
 #include <unistd.h>
 
 #include <cstdio>
@@ -16,23 +15,13 @@
 #include "experiments/suite.h"
 #include "reports/report.h"
 #include "support/errors.h"
+#include "support/names.h"
 
 namespace solverlab {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> split_names(const std::string& text) {
-  std::vector<std::string> names;
-  for (size_t start = 0; start <= text.size();) {
-    const auto comma = text.find(',', start);
-    names.push_back(text.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return names;
-}
 
 // The output folder must be creatable and writable, and not hold an earlier result
 // unless --force says it may be overwritten.
@@ -56,13 +45,22 @@ void prepare_output(const std::string& out, bool force) {
 
 }  // namespace
 
-int command_suite(const Args& args) {
-  Arguments a(args, "suite", {"only", "jobs", "shard", "out"}, {"quick", "force"});
-  a.expect_positionals(0);
+void define_suite(CLI::App& c) {
+  add_option(c, "--only", "EXPERIMENT,...", "run only these experiments (comma-separated)");
+  add_switch(c, "--quick", "the CI size: fewer steps and shorter horizons");
+  add_option(c, "--jobs", "N", "cases run in parallel", "the number of cores");
+  add_option(c, "--shard", "I/N", "run the I-th of N parts (merge them with `solverlab report`)");
+  add_required(c, "--out", "DIR", "the output folder (data, figures, report)");
+  add_switch(c, "--force", "overwrite an earlier result in --out");
+  add_examples(c, {"solverlab suite --out out/suite", "solverlab suite --quick --only convergence,energy --out out/q",
+                   "solverlab suite --shard 1/2 --out out/s1"});
+}
+
+int command_suite(const Arguments& a) {
   SuiteOptions o;
   o.config.quick = a.has("quick");
   o.force = a.has("force");
-  if (auto only = a.value("only")) o.only = split_names(*only);
+  if (auto only = a.value("only")) o.only = split_list(*only);
   const long cores = std::max(1u, std::thread::hardware_concurrency());
   o.jobs = int(a.integer("jobs", cores, 1));
   if (auto shard = a.value("shard")) {
@@ -86,31 +84,6 @@ int command_suite(const Args& args) {
   }
   const int code = build_report({{o.out}, o.out});
   std::cerr << "report: " << o.out << "/index.html, " << o.out << "/report.md\n";
-  return code;
-}
-
-int command_report(const Args& args) {
-  Arguments a(args, "report", {"from", "out"}, {"force"});
-  ReportOptions o;
-  o.from = a.all("from");
-  for (const auto& p : a.positionals()) o.from.push_back(p);
-  if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
-  o.out = a.value("out").value_or("");
-  // Writing over an existing report needs --force, like any other overwrite, also when it
-  // is the source folder's own report (`report --from X`, `report --from X --out X`); so
-  // does writing into another suite's folder.
-  if (!a.has("force")) {
-    const std::string out = o.out.empty() ? o.from[0] : o.out;
-    std::error_code ec;
-    bool is_source = false;
-    for (const auto& from : o.from) is_source = is_source || fs::equivalent(from, out, ec);
-    for (const char* name : {"index.html", "report.md", "suite.manifest"})
-      if ((!is_source || std::string(name) != "suite.manifest") && fs::exists(out / fs::path(name)))
-        throw UsageError("report: '" + out + "' already holds " + name +
-                         "; pass --force to overwrite it");
-  }
-  const int code = build_report(o);
-  std::cerr << "report: " << (o.out.empty() ? o.from[0] : o.out) << "/index.html\n";
   return code;
 }
 

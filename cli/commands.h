@@ -1,26 +1,28 @@
-// The subcommands of `solverlab`, one file each (experiments/command_*.cpp). Each takes
-// the arguments after its name and returns the process exit code; bad input throws
-// UsageError, which main() turns into one line on stderr and exit code 2.
+// The subcommands of `solverlab`, one file each (cli/command_*.cpp): `define_X` declares
+// the command's positionals, options, defaults and examples to CLI11, `command_X` runs it
+// on the parsed arguments and returns the exit code. Bad input throws UsageError, which
+// main() turns into one line on stderr and exit code 2.
 #pragma once
 
-#include <string>
-#include <vector>
-#include "support/errors.h"
+#include "cli/arguments.h"
+#include "cli/command_line.h"
 
 namespace solverlab {
 
-using Args = std::vector<std::string>;
-
-int command_list(const Args& args);
-int command_describe(const Args& args);
-int command_run(const Args& args);
-int command_score(const Args& args);
-int command_converge(const Args& args);
-int command_cheapest(const Args& args);
-int command_stability(const Args& args);
-int command_suite(const Args& args);
-int command_report(const Args& args);
-int command_claims(const Args& args);
+#define SOLVERLAB_COMMAND(name)      \
+  void define_##name(CLI::App& c);   \
+  int command_##name(const Arguments& a);
+SOLVERLAB_COMMAND(list)
+SOLVERLAB_COMMAND(describe)
+SOLVERLAB_COMMAND(run)
+SOLVERLAB_COMMAND(score)
+SOLVERLAB_COMMAND(converge)
+SOLVERLAB_COMMAND(cheapest)
+SOLVERLAB_COMMAND(stability)
+SOLVERLAB_COMMAND(suite)
+SOLVERLAB_COMMAND(report)
+SOLVERLAB_COMMAND(claims)
+#undef SOLVERLAB_COMMAND
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).
 inline constexpr int exit_numerical_failure = 3;

@@ -1,5 +1,5 @@
-// Fuzzes everything that parses user text on the command line: Arguments (options and
-// numbers), Parameters::set_all (a problem's --set k=v, through make_problem) and
+// Fuzzes everything that parses user text on the command line: the CLI11 command line
+// (cli/command_line.h: every subcommand's options, then Arguments' numbers), Parameters::set_all (a problem's --set k=v, through make_problem) and
 // make_solver's "name:k=v,..." specs. Input: lines; each line is one argument, one
 // assignment and one solver spec. Bad input must be a UsageError; any other exception,
 // crash or sanitizer report is a bug.
@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "cli/arguments.h"
+#include "cli/command_line.h"
 #include "support/parameters.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -26,14 +29,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (end == std::string::npos) break;
     start = end + 1;
   }
+  // The lines as a command line (the first is the command), parsed but never run; then
+  // every option read as a number, as the commands do.
   try {
-    Arguments a(lines, "fuzz", {"dt", "t-end", "set", "every", "solver"}, {"quick", "force"});
-    for (const char* name : {"dt", "t-end"}) a.optional_number(name);
-    a.integer("every", 1, 1);
-    a.all("set");
-    a.positional(0, "PROBLEM");
-    a.expect_positionals(3);
+    auto app = make_command_line();
+    const auto invocation = parse_command_line(*app, lines);
+    if (invocation.command) {
+      const Arguments a(*invocation.app);
+      for (const char* name : {"dt", "t-end", "max-steps", "every", "repeat", "jobs"})
+        if (invocation.app->get_option_no_throw(std::string("--") + name)) a.integer(name, 1, 1);
+    }
   } catch (const UsageError&) {
+  } catch (const CLI::ParseError&) {  // --help, --version
   }
   const auto& problems = problem_registry();
   const auto& problem = problems[size == 0 ? 0 : data[0] % problems.size()];

@@ -1,6 +1,7 @@
 #include "support/build_info.h"
 
 #include <gsl/gsl_version.h>
+#include <sundials/sundials_config.h>
 
 #include "build_commit.h"  // generated: SOLVERLAB_GIT_COMMIT
 #include "build_config.h"  // generated: SOLVERLAB_VERSION, SOLVERLAB_BUILD_TYPE, SOLVERLAB_CXX_FLAGS
@@ -42,6 +43,7 @@ BuildInfo build_info(bool quick) {
       {"Eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
                     "." + std::to_string(EIGEN_MINOR_VERSION)},
       {"GSL", GSL_VERSION},
+      {"SUNDIALS", SUNDIALS_VERSION},
       {"machine", std::to_string(std::thread::hardware_concurrency()) + " cores, " + cpu_model()},
   };
   return b;

@@ -88,7 +88,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"suite --quick --shard 1/3x --out /tmp/unused", "must be I/N"},
         BadInput{"suite --quick", "--out is required"},
         BadInput{"suite --quick --out /tmp/unused --bogus", "unknown option --bogus; valid: --only"},
-        BadInput{"report", "--from DIR [DIR...] is required"}));
+        BadInput{"suite --quick --out /tmp/unused --jbos 2", "unknown option --jbos; did you mean --jobs? valid: --only"},
+        BadInput{"report", "--from is required"}));
 
 // Output folders: these need a folder prepared by the test, so they are not in the table.
 void expect_refused(const testing::CliResult& r, const std::string& part) {

@@ -4,6 +4,8 @@
 
 #include "experiments/claims/claim.h"
 #include "support/csv.h"
+#include "support/errors.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -15,19 +17,20 @@ const std::vector<Claim>& claim_registry() {
   static const std::vector<Claim> entries = {
 #define SOLVERLAB_CLAIM(function) function(),
 #include "experiments/claims/claim_list.inc"
-#include "support/errors.h"
 #undef SOLVERLAB_CLAIM
   };
   return entries;
 }
 
 const Claim& find_claim(const std::string& id) {
+  std::vector<std::string> ids;
   std::string valid;
   for (const auto& c : claim_registry()) {
     if (c.id == id) return c;
+    ids.push_back(c.id);
     valid += (valid.empty() ? "" : ", ") + c.id;
   }
-  throw UsageError("unknown claim '" + id + "'; valid: " + valid);
+  throw UsageError("unknown claim '" + id + "';" + did_you_mean(id, ids) + " valid: " + valid);
 }
 
 std::string verdict_name(Verdict v) {
