@@ -18,6 +18,7 @@ namespace solverlab {
 class Arguments {
  public:
   explicit Arguments(const CLI::App& command);
+  const std::string& command() const { return command_; }
 
   bool has(const std::string& name) const;
   std::optional<std::string> value(const std::string& name) const;  // the one value given

@@ -7,6 +7,8 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "support/format.h"
+#include "cli/horizon.h"
 #include "experiments/metrics/cheapest.h"
 #include "support/errors.h"
 #include "support/output_file.h"
@@ -27,7 +29,7 @@ void define_cheapest(CLI::App& c) {
   add_option(c, "--repeat", "N", "time the answer's run N times and report the median wall time",
              std::to_string(CheapestRequest{}.repeat));
   add_examples(c, {"solverlab cheapest spring-pendulum --target-error 1e-6 --solver rk4 --solver odeint-dopri5 --t-end 10",
-                   "solverlab cheapest kepler --target-error 1e-3 --metric energy --solver velocity-verlet --solver rk4 --t-end 62.83185307179586",
+                   "solverlab cheapest kepler --target-error 1e-3 --metric energy --solver velocity-verlet --solver rk4 --periods 10",
                    "solverlab cheapest harmonic --target-error 1e-8 --solver rk4 --t-end 10 --format json"});
 }
 
@@ -35,12 +37,13 @@ int command_cheapest(const Arguments& a) {
   const std::string format = a.choice("format", {"text", "json", "csv"});
   const std::string metric = a.choice("metric", {"final", "energy"});
   std::vector<CheapestRequest> requests;
+  const Horizon h = horizon(a);
   for (const auto& solver : a.all("solver")) {
     CheapestRequest r;
     r.problem = a.required("PROBLEM");
     r.settings = a.all("set");
     r.solver = solver;
-    r.t_end = a.number("t-end");
+    r.t_end = h.t_end;  // its dts are whole numbers of steps of T
     r.target = a.number("target-error");
     r.metric = metric == "energy" ? CheapestMetric::energy : CheapestMetric::final_error;
     r.max_steps = a.integer("max-steps", r.max_steps, 1);
@@ -54,7 +57,7 @@ int command_cheapest(const Arguments& a) {
   std::ostream& o = out.stream();
   if (format == "csv") o << cheapest_csv_header() << "\n";
   if (format == "text")
-    o << "cheapest run per solver on " << requests.front().problem << " over T=" << *a.value("t-end")
+    o << "cheapest run per solver on " << requests.front().problem << " over T=" << format_number(h.t_end)
       << " to " << (metric == "energy" ? "max_rel_energy_error" : "final_error")
       << " <= " << *a.value("target-error") << "\n";
   for (const auto& r : requests) {

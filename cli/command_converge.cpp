@@ -5,6 +5,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/horizon.h"
 #include "experiments/metrics/convergence.h"
 #include "support/errors.h"
 #include "support/format.h"
@@ -21,7 +22,7 @@ void define_converge(CLI::App& c) {
   add_choice(c, "--format", {"text", "json"}, "how the result is written");
   add_max_steps(c);
   add_examples(c, {"solverlab converge harmonic --solver rk4 --dts 0.1,0.05,0.025 --t-end 10",
-                   "solverlab converge kepler --solver velocity-verlet --dt-range 1e-3:1e-1:8 --t-end 6.283185307179586",
+                   "solverlab converge kepler --solver velocity-verlet --dt-range 1e-3:1e-1:8 --periods 1",
                    "solverlab converge spring-pendulum --solver midpoint --dt-range 1e-3:1e-2:5 --t-end 5 --format json"});
 }
 
@@ -31,7 +32,7 @@ int command_converge(const Arguments& a) {
   rq.problem = a.required("PROBLEM");
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
-  rq.t_end = a.number("t-end");
+  rq.t_end = horizon(a).t_end;  // each dt is then rounded to a whole number of steps of T
   rq.max_steps = a.integer("max-steps", rq.max_steps, 1);
   if (a.has("dts") == a.has("dt-range")) throw UsageError("converge: give one of --dts, --dt-range");
   rq.dts = a.has("dts") ? parse_number_list(*a.value("dts"), "dts")

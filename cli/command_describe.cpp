@@ -5,6 +5,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "support/format.h"
 #include "problems/registry.h"
 
 namespace solverlab {
@@ -43,6 +44,11 @@ int command_describe(const Arguments& a) {
               << " positions (Verlet-type solvers apply)"
               << (problem->forces_depend_on_velocity() ? "; forces depend on velocity" : "")
               << "\n";
+  if (const auto period = problem->period())
+    std::cout << "period: " << format_number(period->value) << " = " << period->formula
+              << " (--periods N runs N of them)\n";
+  else
+    std::cout << "period: none with these parameters (give --t-end T)\n";
   std::cout << "invariants: " << (problem->has_energy() ? "energy" : "(none)");
   for (const auto& inv : problem->invariant_names()) std::cout << ", " << inv;
   std::cout << "\nexact solution: " << (problem->has_exact() ? "yes" : "no")

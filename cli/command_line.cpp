@@ -218,7 +218,11 @@ void add_settings(CLI::App& c) {
                  "a problem parameter (`solverlab describe PROBLEM` lists them with ranges)");
 }
 
-void add_t_end(CLI::App& c) { add_required(c, "--t-end", "T", "the horizon: run from t=0 to T"); }
+void add_t_end(CLI::App& c) {
+  add_option(c, "--t-end", "T", "the horizon: run from t=0 to T");
+  add_option(c, "--periods", "N",
+             "the horizon as N natural periods of the problem (`solverlab describe` shows it), in place of --t-end");
+}
 
 void add_max_steps(CLI::App& c) {
   add_option(c, "--max-steps", "N", "refuse a run of more steps than N (before it starts)",

@@ -8,6 +8,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/horizon.h"
 #include "support/csv.h"
 #include "support/output_file.h"
 #include "experiments/simulation.h"
@@ -32,7 +33,7 @@ void define_run(CLI::App& c) {
              "exact: T must be a whole number of steps; shorten: the last step ends at T");
   add_max_steps(c);
   add_examples(c, {"solverlab run kepler --solver rk4 --dt 0.01 --t-end 6.28 --out kepler.csv",
-                   "solverlab run harmonic --solver odeint-dopri5 --tol 1e-8 --dt 0.1 --t-end 10",
+                   "solverlab run harmonic --solver odeint-dopri5 --tol 1e-8 --dt 0.1 --periods 2",
                    "solverlab run bouncing-ball --solver velocity-verlet --dt 0.01 --t-end 3 --contacts bounces.csv"});
 }
 
@@ -57,8 +58,9 @@ int command_run(const Arguments& a) {
   if (!adaptive && !a.has("dt"))
     throw UsageError("run: " + solver->name() + " is fixed-step: give --dt H (the step); "
                      "--tol is only for the adaptive references");
-  options.dt = a.has("dt") ? a.number("dt") : 0;
-  options.t_end = a.number("t-end");
+  const Horizon h = horizon(a);
+  options.dt = a.has("dt") ? whole_step(h, a.number("dt"), "run") : 0;
+  options.t_end = h.t_end;
   options.max_steps = a.integer("max-steps", options.max_steps, 1);
   options.shorten_last_step = a.choice("last-step", {"exact", "shorten"}) == "shorten";
   if (adaptive && options.dt != 0) {  // the output interval: checked like a step

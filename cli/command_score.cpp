@@ -7,6 +7,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/horizon.h"
 #include "experiments/metrics/score.h"
 #include "solvers/registry.h"
 #include "support/errors.h"
@@ -29,7 +30,7 @@ void define_score(CLI::App& c) {
   add_choice(c, "--last-step", {"exact", "shorten"},
              "exact: T must be a whole number of steps; shorten: the last step ends at T");
   add_max_steps(c);
-  add_examples(c, {"solverlab score kepler --solver rk4 --solver velocity-verlet --dt 0.01 --t-end 6.28",
+  add_examples(c, {"solverlab score kepler --solver rk4 --solver velocity-verlet --dt 0.01 --periods 1",
                    "solverlab score spring-pendulum --solver rk4 --dt 0.01 --solver odeint-dopri5 --tol 1e-6 --t-end 10",
                    "solverlab score harmonic --solver euler --dt 0.1 --dt 0.01 --t-end 10 --format csv --out scores.csv"});
 }
@@ -62,6 +63,7 @@ int command_score(const Arguments& a) {
   const std::vector<std::optional<double>> no_value = {std::nullopt};
   // Every request is built and validated before the first run starts.
   std::vector<ScoreRequest> requests;
+  const Horizon h = horizon(a);
   for (const auto& solver : a.all("solver")) {
     const bool adaptive = make_solver(solver)->is_adaptive();
     if (!adaptive && !a.has("dt"))
@@ -73,9 +75,9 @@ int command_score(const Arguments& a) {
         r.problem = a.required("PROBLEM");
         r.settings = a.all("set");
         r.solver = solver;
-        r.dt = dt.value_or(0);
+        r.dt = dt ? whole_step(h, *dt, "score") : 0;
         r.tol = tol;
-        r.t_end = a.number("t-end");
+        r.t_end = h.t_end;
         r.repeat = int(a.integer("repeat", 1, 1));
         r.max_steps = a.integer("max-steps", r.max_steps, 1);
         r.shorten_last_step = a.choice("last-step", {"exact", "shorten"}) == "shorten";

@@ -4,6 +4,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "cli/horizon.h"
 #include "experiments/metrics/stability.h"
 #include "support/errors.h"
 #include "support/format.h"
@@ -27,7 +28,7 @@ int command_stability(const Arguments& a) {
   rq.problem = a.required("PROBLEM");
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
-  rq.t_end = a.number("t-end");
+  rq.t_end = horizon(a).t_end;
   const Stability s = stability(rq);
   if (format == "json") {
     std::cout << stability_json(s) << "\n";

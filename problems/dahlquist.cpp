@@ -3,6 +3,7 @@
 // stability function R(h lambda), which is how stability regions are measured from the
 // code itself. Exact solution y0 e^(lambda t).
 #include <cmath>
+#include <numbers>
 #include <complex>
 
 #include "problems/problem.h"
@@ -40,6 +41,11 @@ class Dahlquist final : public Problem {
   }
 
   double highest_frequency() const override { return std::abs(lambda_); }
+  // Periodic only on the imaginary axis (a pure rotation); otherwise y decays or grows.
+  std::optional<Period> period() const override {
+    if (lambda_.real() != 0 || lambda_.imag() == 0) return std::nullopt;
+    return Period{2 * std::numbers::pi / std::abs(lambda_.imag()), "2 pi/|lambda_im| (lambda_re = 0)"};
+  }
   std::string notes() const override {
     return "y' = lambda y, complex lambda = lambda_re + i lambda_im, state (Re y, Im y).\n"
            "One step of a one-step solver gives R(h lambda) y: stability regions are measured "

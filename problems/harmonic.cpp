@@ -2,6 +2,7 @@
 // solution x(t) = x0 cos(wt) + (v0/w) sin(wt) every solver's order is checked against.
 // State s = [x; v]. Energy E = v^2/2 + w^2 x^2/2 (per unit mass) is exactly conserved.
 #include <cmath>
+#include <numbers>
 
 #include "problems/problem.h"
 
@@ -47,6 +48,7 @@ class Harmonic final : public Problem {
   }
 
   double highest_frequency() const override { return omega_; }
+  std::optional<Period> period() const override { return Period{2 * std::numbers::pi / omega_, "2 pi/omega"}; }
   std::string notes() const override {
     return "x'' = -omega^2 x; exact solution x0 cos(wt) + (v0/w) sin(wt); period 2 pi/omega.\n"
            "Stability limits are read as omega*dt (velocity-verlet: 2, rk4: 2 sqrt 2).";

@@ -76,6 +76,12 @@ class Kepler final : public Problem {
 
   // The largest |eigenvalue| of the Jacobian occurs at pericentre r_p = 1 - e: the tidal
   // tensor has eigenvalues -mu/d^(3/2) (transverse) and mu (2 r^2 - eps^2)/d^(5/2) (radial).
+  // Kepler's third law with semi-major axis 1; with softening the orbit precesses and
+  // no longer closes, so it has no period.
+  std::optional<Period> period() const override {
+    if (eps_ != 0) return std::nullopt;
+    return Period{2 * std::numbers::pi / std::sqrt(mu_), "2 pi/sqrt(mu), the orbital period"};
+  }
   double highest_frequency() const override {
     const double r = 1 - e_, d = r * r + eps_ * eps_;
     const double transverse = mu_ / (d * std::sqrt(d));

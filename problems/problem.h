@@ -8,6 +8,7 @@
 #include <Eigen/SparseCore>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,13 @@ class Problem {
 
   // Highest natural frequency (rad per time unit), NaN when unknown.
   virtual double highest_frequency() const;
+  // The natural period, where the motion has one (`--periods N` runs N of them), with what
+  // it is ("2 pi/omega"); none for a scene without one.
+  struct Period {
+    double value;
+    std::string formula;
+  };
+  virtual std::optional<Period> period() const { return std::nullopt; }
   // Free text for `describe`: units, layout, what makes the scene interesting.
   virtual std::string notes() const { return ""; }
 

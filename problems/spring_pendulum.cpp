@@ -8,6 +8,7 @@
 // (sqrt(k/m)) and swing (sqrt(g/l)) frequencies are in 2:1 resonance and energy sloshes
 // between them (Lynch, "The swinging spring", Weather 57 (2002); Vitt & Gorelik 1933).
 #include <cmath>
+#include <numbers>
 
 #include "problems/problem.h"
 #include "support/errors.h"
@@ -77,6 +78,13 @@ class SpringPendulum final : public Problem {
 
   // Linearised about the hanging equilibrium l = L0 + m g/k: stretch mode sqrt(k/m),
   // swing mode sqrt(g/l).
+  // The swing a student sees: the small-oscillation period of the pendulum of length
+  // l = L0 + m g/k (the stretch mode is faster; a large swing is slower than this).
+  std::optional<Period> period() const override {
+    if (g_ == 0) return std::nullopt;  // no gravity, no swing
+    return Period{2 * std::numbers::pi * std::sqrt((L0_ + m_ * g_ / k_) / g_),
+                  "2 pi sqrt(l/g), l = L0 + m g/k: the small-oscillation swing period"};
+  }
   double highest_frequency() const override {
     return std::max(std::sqrt(k_ / m_), std::sqrt(g_ / (L0_ + m_ * g_ / k_)));
   }
