@@ -15,6 +15,36 @@ int CsvTable::column(const std::string& n) const {
   return -1;
 }
 
+size_t CsvTable::column_index(const std::string& n) const {
+  const int c = column(n);
+  if (c >= 0) return size_t(c);
+  std::string present;
+  for (const auto& h : header) {
+    if (!present.empty()) present += ", ";
+    present += h;
+  }
+  throw MissingColumn(name + ".csv has no column '" + n + "' (columns: " + present + ")");
+}
+
+CsvRecord CsvTable::record(const CsvRow& row) const { return CsvRecord(*this, row); }
+
+std::vector<CsvRecord> CsvTable::records() const {
+  std::vector<CsvRecord> all;
+  for (const auto& row : rows) all.emplace_back(*this, row);
+  return all;
+}
+
+const std::string& CsvRecord::text(const std::string& column) const {
+  return row_->at(table_->column_index(column));
+}
+
+double CsvRecord::number(const std::string& column) const {
+  const std::string& cell = text(column);
+  const auto x = parse_number(cell);
+  if (!x) throw UsageError(table_->name + ".csv: column '" + column + "' holds '" + cell + "', not a number");
+  return *x;
+}
+
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
   std::string r = "\"";
