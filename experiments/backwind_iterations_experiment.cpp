@@ -15,7 +15,7 @@
 //     reference lines: backwind-euler |1 + z| < 2 gives 3 (real) and sqrt 3 (imaginary);
 //     backwind-midpoint gives sqrt 7 - 1 (real) and sqrt(2 sqrt 7 - 4) (imaginary).
 #include <cmath>
-#include <cstdio>
+#include <optional>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/convergence.h"
@@ -127,8 +127,8 @@ std::vector<Figure> figures(const Tables& tables) {
       for (size_t i = 0; i < s.dts.size(); ++i) {
         // The dt as converge() rounded it, read back from the table.
         std::string dt;
-        for (const auto& r : t.rows)
-          if (r[1] == method && std::abs(std::stod(r[3]) / s.dts[i] - 1) < 0.05) dt = r[3];
+        for (const auto& r : t.records())
+          if (r.text("solver") == method && std::abs(r.number("dt") / s.dts[i] - 1) < 0.05) dt = r.text("dt");
         if (dt.empty()) continue;
         plot += std::string(plot.empty() ? "plot " : ", \\\n     ") +
                 "data using 3:(strcol(2) eq " + gnuplot_quote(method) + " && strcol(4) eq " +
@@ -180,12 +180,6 @@ std::vector<Figure> figures(const Tables& tables) {
   return all;
 }
 
-std::string short_number(double x) {  // 4 significant digits, for the report
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", x);
-  return text;
-}
-
 std::vector<ReportTable> report_tables(const Tables& tables) {
   std::vector<ReportTable> out;
   ReportTable errors{"Backwind iterations: best k per step size",
@@ -198,18 +192,18 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
     if (it == tables.end()) continue;
     for (const auto& method : methods) {
       for (const auto& dt : distinct(it->second, "dt")) {
-        const CsvRow* best = nullptr;
+        std::optional<CsvRecord> best;
         std::string at1 = missing_value, at20 = missing_value;
-        for (const auto& r : it->second.rows) {
-          if (r[1] != method || r[3] != dt) continue;
-          if (r[2] == "1") at1 = r[4];
-          if (r[2] == std::to_string(max_iterations)) at20 = r[4];
-          if (r[4] != missing_value && (!best || std::stod(r[4]) < std::stod((*best)[4]))) best = &r;
+        for (const auto& r : it->second.records()) {
+          if (r.text("solver") != method || r.text("dt") != dt) continue;
+          if (r.text("iterations") == "1") at1 = r.text("error");
+          if (r.text("iterations") == std::to_string(max_iterations)) at20 = r.text("error");
+          if (r.text("error") != missing_value && (!best || r.number("error") < best->number("error"))) best = r;
         }
-        const auto shown = [](const std::string& x) { return x == missing_value ? x : short_number(std::stod(x)); };
+        const auto shown = [](const std::string& x) { return csv_significant(x, 4); };  // for the report
         if (best)
-          errors.rows.push_back({s.scene.label(), method, shown(dt), (*best)[2], shown((*best)[4]),
-                                 shown(at1), shown(at20)});
+          errors.rows.push_back({s.scene.label(), method, shown(dt), best->text("iterations"),
+                                 shown(best->text("error")), shown(at1), shown(at20)});
       }
     }
   }
@@ -222,12 +216,15 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                        {}};
     for (const auto& method : methods) {
       CsvRow row = {method};
+      const auto pair = [](double real, double imaginary) {
+        return format_significant(real, 4) + " / " + format_significant(imaginary, 4);
+      };
       for (int k : {0, 1, 2, 5, 20})
-        for (const auto& r : it->second.rows)
-          if (r[0] == method && r[1] == std::to_string(k))
-            row.push_back(short_number(std::stod(r[2])) + " / " + short_number(std::stod(r[3])));
+        for (const auto& r : it->second.records())
+          if (r.text("solver") == method && r.text("iterations") == std::to_string(k))
+            row.push_back(pair(r.number("real_extent"), r.number("imaginary_extent")));
       const Contraction c = contraction(method);
-      row.push_back(short_number(c.real) + " / " + short_number(c.imaginary));
+      row.push_back(pair(c.real, c.imaginary));
       extent.rows.push_back(row);
     }
     out.push_back(extent);

@@ -14,7 +14,6 @@
 // "State-Space Verlet? (5)": "simple 'bouncy balls' walls still won't work") and that ab2,
 // which restarts its history after each bounce, bounces like a one-step method.
 #include <cmath>
-#include <cstdio>
 
 #include "experiments/bouncing_ball_helpers.h"
 #include "experiments/case_helpers.h"
@@ -205,21 +204,16 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
   auto summary = [&](const std::string& solver, const std::string& contact, const std::string& dt) {
     std::vector<Bounce> bounces;
     std::string failure;
-    for (const auto& r : table.rows) {
-      if (r[0] != solver || r[2] != contact || r[3] != dt) continue;
-      failure = r[13];
-      if (r[5] == "0") continue;
-      bounces.push_back({std::stoi(r[5]), std::stod(r[6]), std::stod(r[7]), std::stod(r[9]),
-                         std::stod(r[10]), r[12] == "1"});
+    for (const auto& r : table.records()) {
+      if (r.text("solver") != solver || r.text("contact") != contact || r.text("dt") != dt) continue;
+      failure = r.text("failure");
+      if (r.text("k") == "0") continue;
+      bounces.push_back({int(r.number("k")), r.number("t"), r.number("t_exact"), r.number("energy_ratio"),
+                         r.number("energy_ratio_exact"), r.text("rested") == "1"});
     }
     const BounceErrors e = bounce_errors(bounces);
-    auto short_number = [](double x) {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.3g", x);
-      return std::string(text);
-    };
-    return CsvRow{e.time_error ? short_number(*e.time_error) : "no impact",
-                  e.energy_error ? short_number(*e.energy_error) : "no impact",
+    return CsvRow{e.time_error ? format_significant(*e.time_error, 3) : "no impact",
+                  e.energy_error ? format_significant(*e.energy_error, 3) : "no impact",
                   e.rest_impact ? std::to_string(*e.rest_impact)
                                 : failure.empty() ? "not at rest (" + std::to_string(e.impacts) + " impacts)"
                                                   : failure};

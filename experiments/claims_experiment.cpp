@@ -44,7 +44,7 @@ std::vector<Figure> figures(const Tables& tables) {
   if (it == tables.end()) return all;
   for (const auto& claim : claim_registry()) {
     CsvTable part = it->second;
-    std::erase_if(part.rows, [&](const CsvRow& r) { return r[0] != claim.id; });
+    std::erase_if(part.rows, [&](const CsvRow& r) { return part.record(r).text("id") != claim.id; });
     if (part.rows.empty()) continue;
     Figure f;
     f.name = "claim-" + claim.id;
@@ -61,7 +61,8 @@ std::vector<Figure> figures(const Tables& tables) {
       // x and y both NaN outside this claim and series, so autoscale sees only its points.
       const std::string in = "(strcol(1) eq " + gnuplot_quote(claim.id) + " && strcol(2) eq " +
                              gnuplot_quote(series) + ")";
-      const long n = std::count_if(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) { return r[1] == series; });
+      const long n = std::count_if(part.rows.begin(), part.rows.end(),
+                                   [&](const CsvRow& r) { return part.record(r).text("series") == series; });
       script += std::string(i ? ", \\\n     " : "") + "data using (" + in + " ? $3 : NaN):(" + in +
                 " ? $4 : NaN) with " + (n > 40 ? "lines lw 2" : "linespoints lw 2 pt " + std::to_string(5 + i)) +
                 " title " + gnuplot_quote(series);
@@ -80,8 +81,11 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                 "(reasoning in experiments/claims/<id>.cpp) and the verdict observed in this run, "
                 "with the figures that decided it. as_expected = 0 marks a mismatch.",
                 {"claim", "slide", "expected", "observed", "as_expected", "evidence"}, {}};
-  for (const auto& r : it->second.rows)
-    t.rows.push_back({r[0], r[1], r[4] + (r[5].empty() ? "" : " (" + r[5] + ")"), r[6], r[7], r[9]});
+  for (const auto& r : it->second.records()) {
+    const std::string& condition = r.text("condition");
+    t.rows.push_back({r.text("id"), r.text("slide"), r.text("expected") + (condition.empty() ? "" : " (" + condition + ")"),
+                      r.text("observed"), r.text("as_expected"), r.text("evidence")});
+  }
   return {t};
 }
 

@@ -69,19 +69,20 @@ std::vector<Figure> figures(const Tables& tables) {
     for (const std::string family : {"hand-written", "library"}) {
       CsvTable part = table;
       std::erase_if(part.rows, [&](const CsvRow& r) {
-        return (r[2] == "hand-written") != (family == "hand-written");
+        return (part.record(r).text("family") == "hand-written") != (family == "hand-written");
       });
       if (part.rows.empty()) continue;
       std::vector<std::string> titles;
       for (const auto& solver : distinct(part, "solver")) {
         std::string order = "n/a";
-        for (const auto& r : part.rows)
-          if (r[1] == solver && r[7] != missing_value) order = r[7].substr(0, 4);
+        for (const auto& r : part.records())
+          if (r.text("solver") == solver && r.text("fitted_order") != missing_value)
+            order = r.text("fitted_order").substr(0, 4);
         titles.push_back(solver + " (p = " + order + ")");
       }
-      const std::string scene = part.rows[0][0];
-      const std::string floor = part.rows[0][10];
-      const bool exact = part.rows[0][11] == "exact";
+      const std::string scene = part.row(0).text("scene");
+      const std::string floor = part.row(0).text("reference_error_bar");
+      const bool exact = part.row(0).text("truth") == "exact";
       Figure f;
       f.name = name + "-" + family;
       f.table = name;

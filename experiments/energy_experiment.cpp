@@ -33,7 +33,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "experiments/case_helpers.h"
 #include "problems/registry.h"
@@ -129,15 +128,16 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return all;
 }
 
-// Index of a column of the header (every energy table has it); gnuplot counts from 1.
-size_t col(const std::string& name) { return size_t(std::find(header.begin(), header.end(), name) - header.begin()); }
-std::string gp(const std::string& name) { return std::to_string(col(name) + 1); }
+// gnuplot's number of a column of the header (every energy table has it), counting from 1.
+std::string gp(const std::string& name) {
+  return std::to_string(std::find(header.begin(), header.end(), name) - header.begin() + 1);
+}
 
-// The last row of each solver: the run's summary.
-std::vector<CsvRow> last_rows(const CsvTable& table) {
-  std::vector<CsvRow> rows;
-  for (const auto& r : table.rows)
-    if (r[col("last")] == "1") rows.push_back(r);
+// The last row of each solver: the run's summary (records of `table`: they live as long).
+std::vector<CsvRecord> last_rows(const CsvTable& table) {
+  std::vector<CsvRecord> rows;
+  for (const auto& r : table.records())
+    if (r.text("last") == "1") rows.push_back(r);
   return rows;
 }
 
@@ -148,22 +148,14 @@ const EnergyScene& scene_of(const std::string& table) {
   return all.front();
 }
 
-// Three significant digits for the report (the CSV keeps every digit).
-std::string short_number(const std::string& text) {
-  if (text.empty() || text == missing_value) return text;
-  char out[32];
-  std::snprintf(out, sizeof out, "%.3g", std::stod(text));
-  return out;
-}
-
 // group: "other", "symplectic", "library" (the group column), or "hand-written" (the family).
 Figure figure_for(const std::string& name, const CsvTable& table, const std::string& group, bool momentum) {
   const std::string selector = group == "hand-written" ? "family" : "group";
   CsvTable part = table;
-  std::erase_if(part.rows, [&](const CsvRow& r) { return r[col(selector)] != group; });
+  std::erase_if(part.rows, [&](const CsvRow& r) { return part.record(r).text(selector) != group; });
   std::vector<std::string> titles;
   for (const auto& r : last_rows(part))
-    titles.push_back(r[col("solver")] + ": " + r[col(momentum ? "momentum_class" : "energy_class")]);
+    titles.push_back(r.text("solver") + ": " + r.text(momentum ? "momentum_class" : "energy_class"));
   const EnergyScene& s = scene_of(name);
   const std::string who = group == "other"        ? "non-symplectic hand-written solvers"
                           : group == "symplectic" ? "symplectic hand-written solvers"
@@ -200,7 +192,7 @@ std::vector<Figure> figures(const Tables& tables) {
   for (const auto& [name, table] : tables) {
     for (const std::string group : {"other", "symplectic", "library"})
       all.push_back(figure_for(name, table, group, false));
-    if (table.rows.empty() || table.rows[0][col("momentum_error")] == missing_value) continue;
+    if (table.rows.empty() || table.row(0).text("momentum_error") == missing_value) continue;
     for (const std::string group : {"hand-written", "library"}) all.push_back(figure_for(name, table, group, true));
   }
   return all;
@@ -212,11 +204,11 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
     const auto last = last_rows(table);
     if (last.empty()) continue;
     for (const std::string quantity : {"energy", "momentum"}) {
-      if (last[0][col(quantity + "_class")] == missing_value) continue;
+      if (last[0].text(quantity + "_class") == missing_value) continue;
       const bool momentum = quantity == "momentum";
       ReportTable t;
-      t.title = std::string(momentum ? "Angular momentum" : "Energy") + " drift on " + last[0][col("scene")] +
-                " (dt = " + scene_of(name).dt_label + ", T = " + short_number(last[0][col("t_end")]) + ")";
+      t.title = std::string(momentum ? "Angular momentum" : "Energy") + " drift on " + last[0].text("scene") +
+                " (dt = " + scene_of(name).dt_label + ", T = " + csv_significant(last[0].text("t_end"), 3) + ")";
       t.caption = std::string("Per solver: the drift class, the signed relative error at the end (") +
                   (momentum ? "(L - L0)/|L0|" : "(E - E0)/E_scale") +
                   "; positive: gained), the least-squares drift rate of the signed error over every step, "
@@ -228,11 +220,11 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                   "max |error|, second half", "stopped"};
       for (const auto& r : last) {
         const std::string stopped =
-            r[col("failure")].empty() ? "" : "t = " + short_number(r[col("failure_time")]) + ": " + r[col("failure")];
-        t.rows.push_back({r[col("solver")], r[col(quantity + "_class")], short_number(r[col(quantity + "_error")]),
-                          short_number(r[col(quantity + "_drift_rate")]),
-                          short_number(r[col(quantity + "_first_half_max")]),
-                          short_number(r[col(quantity + "_second_half_max")]), stopped});
+            r.text("failure").empty() ? "" : "t = " + csv_significant(r.text("failure_time"), 3) + ": " + r.text("failure");
+        t.rows.push_back({r.text("solver"), r.text(quantity + "_class"), csv_significant(r.text(quantity + "_error"), 3),
+                          csv_significant(r.text(quantity + "_drift_rate"), 3),
+                          csv_significant(r.text(quantity + "_first_half_max"), 3),
+                          csv_significant(r.text(quantity + "_second_half_max"), 3), stopped});
       }
       all.push_back(std::move(t));
     }

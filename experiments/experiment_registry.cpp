@@ -31,11 +31,10 @@ std::string gnuplot_quote(const std::string& s) {
 
 std::vector<std::string> distinct(const CsvTable& table, const std::string& column) {
   std::vector<std::string> values;
-  const int c = table.column(column);
-  if (c < 0) return values;
-  for (const auto& row : table.rows)
-    if (std::find(values.begin(), values.end(), row[size_t(c)]) == values.end())
-      values.push_back(row[size_t(c)]);
+  if (table.column(column) < 0) return values;
+  for (const auto& row : table.records())
+    if (std::find(values.begin(), values.end(), row.text(column)) == values.end())
+      values.push_back(row.text(column));
   return values;
 }
 

@@ -16,12 +16,12 @@
 //     reach: T = 2000 (500 with --quick) puts the limit within ~1 % (~3 %) of |R| = 1.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/stability.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -175,7 +175,9 @@ std::vector<Figure> figures(const Tables& tables) {
   if (auto it = tables.find("stability-rope-chain"); it != tables.end()) {
     for (const std::string family : {"hand-written", "library"}) {
       CsvTable part = it->second;
-      std::erase_if(part.rows, [&](const CsvRow& r) { return (r[2] == "hand-written") != (family == "hand-written"); });
+      std::erase_if(part.rows, [&](const CsvRow& r) {
+        return (part.record(r).text("family") == "hand-written") != (family == "hand-written");
+      });
       if (part.rows.empty()) continue;
       Figure f;
       f.name = "stability-rope-chain-" + family;
@@ -221,22 +223,17 @@ std::vector<Figure> figures(const Tables& tables) {
   return all;
 }
 
-// 4 significant digits, for the report (the CSV keeps every digit).
-std::string short_number(const std::string& x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", std::stod(x));
-  return text;
-}
-
-// The report's summary: one row per solver that ran on harmonic or dahlquist.
+// The report's summary: one row per solver that ran on harmonic or dahlquist; 4 significant
+// digits (the CSV keeps every digit).
 std::string limit_text(const CsvTable* t, const std::string& scene, const std::string& solver) {
   if (!t) return "n/a";
-  for (const auto& r : t->rows) {
-    if (r[0] != scene || r[1] != solver) continue;
-    if (r[5] == missing_value) return "unstable at every dt searched";
-    if (r[9] == "1") return "unbounded in search (>= " + r[6] + ")";
-    if (r[8] == "1") return "horizon-dependent (" + short_number(r[6]) + " at T=" + r[3] + ")";
-    return short_number(r[6]);
+  for (const auto& r : t->records()) {
+    if (r.text("scene") != scene || r.text("solver") != solver) continue;
+    if (r.text("max_stable_dt") == missing_value) return "unstable at every dt searched";
+    if (r.text("limit_above_search") == "1") return "unbounded in search (>= " + r.text("omega_max_dt") + ")";
+    const std::string limit = format_significant(r.number("omega_max_dt"), 4);
+    if (r.text("horizon_dependent") == "1") return "horizon-dependent (" + limit + " at T=" + r.text("T") + ")";
+    return limit;
   }
   return "n/a";
 }

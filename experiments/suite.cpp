@@ -4,7 +4,7 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
+#include <cstdio>  // sscanf
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +14,8 @@
 #include "support/output_file.h"
 #include "support/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
 #include "support/errors.h"
+#include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -77,12 +79,7 @@ Manifest read_manifest(const std::string& dir) {
     } else if (key == "quick") {
       m.quick = value == "1";
     } else if (key == "only") {
-      for (size_t start = 0; !value.empty() && start <= value.size();) {
-        const auto comma = value.find(',', start);
-        m.only.push_back(value.substr(start, comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
+      if (!value.empty()) m.only = split_list(value);
     } else if (key == "shard") {
       if (std::sscanf(value.c_str(), "%d/%d", &m.shard_index, &m.shard_count) != 2) bad("bad shard");
     } else if (key == "cases") {
@@ -129,8 +126,7 @@ class Progress {
       if (totals_[i].first != experiment) continue;
       ++done_[i];
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      char elapsed[32];
-      std::snprintf(elapsed, sizeof elapsed, "%.1f s", s);
+      const std::string elapsed = format_fixed(s, 1) + " s";
       if (tty_) {
         std::cerr << "\r\033[K" << experiment << ": " << done_[i] << "/" << totals_[i].second
                   << " cases, " << elapsed << std::flush;

@@ -22,6 +22,7 @@
 #include "experiments/metrics/score.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 
@@ -71,11 +72,7 @@ Convergence start_convergence(const StartScene& s, const std::string& solver, in
 }
 
 std::string order_text(const Convergence& c) {
-  char text[160];
-  if (c.order) {
-    std::snprintf(text, sizeof text, "%.2f", *c.order);
-    return text;
-  }
+  if (c.order) return format_fixed(*c.order, 2);
   double lo = INFINITY, hi = 0;
   int failed = 0;
   for (double e : c.errors) {
@@ -86,9 +83,9 @@ std::string order_text(const Convergence& c) {
     lo = std::min(lo, e), hi = std::max(hi, e);
   }
   if (failed == int(c.errors.size())) return "none (every run stopped: " + c.failures.front() + ")";
-  std::snprintf(text, sizeof text, "none (error %.2g to %.2g over dt %.2g to %.2g%s)", lo, hi,
-                c.dts.back(), c.dts.front(), failed ? ", some runs stopped" : "");
-  return text;
+  return "none (error " + format_significant(lo, 2) + " to " + format_significant(hi, 2) + " over dt " +
+         format_significant(c.dts.back(), 2) + " to " + format_significant(c.dts.front(), 2) +
+         (failed ? ", some runs stopped" : "") + ")";
 }
 
 namespace {
@@ -186,15 +183,15 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
   std::vector<std::string> titles;
   for (const auto& solver : start_solvers()) {
     std::string order = "n/a";
-    for (const auto& r : table.rows)
-      if (r[1] == solver) order = r[6].substr(0, r[6].find(" ("));
+    for (const auto& r : table.records())
+      if (r.text("solver") == solver) order = r.text("order_text").substr(0, r.text("order_text").find(" ("));
     titles.push_back(solver + " (p = " + order + ")");
   }
   // Slope guides, 3x above velocity Verlet's coarsest point so as not to hide it.
   std::string anchor_dt = "1", anchor_error = "1";
-  for (const auto& r : table.rows)
-    if (r[1] == "velocity-verlet" && r[3] != missing_value) {
-      anchor_dt = r[2], anchor_error = r[3];
+  for (const auto& r : table.records())
+    if (r.text("solver") == "velocity-verlet" && r.text("error") != missing_value) {
+      anchor_dt = r.text("dt"), anchor_error = r.text("error");
       break;
     }
   const std::string guide = "3*" + anchor_error + "*(x/" + anchor_dt + ")";
@@ -238,14 +235,14 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
     const auto c = tables.find("verlet-start-convergence-" + s.key);
     if (c == tables.end() || c->second.rows.empty()) continue;
     present.push_back(&c->second);
-    t.header.push_back(c->second.rows[0][0]);
+    t.header.push_back(c->second.row(0).text("scene"));
   }
   for (const auto& solver : start_solvers()) {
     CsvRow row = {solver};
     for (const CsvTable* c : present) {
       std::string text = missing_value;
-      for (const auto& r : c->rows)
-        if (r[1] == solver) text = r[6];
+      for (const auto& r : c->records())
+        if (r.text("solver") == solver) text = r.text("order_text");
       row.push_back(text);
     }
     t.rows.push_back(row);

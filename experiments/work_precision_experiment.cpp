@@ -189,13 +189,13 @@ std::vector<std::string> best(const std::vector<WorkPoint>& points,
 Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, const std::string& name,
               const std::string& title, const std::string& caption, const std::string& cost_column) {
   CsvTable part = table;
-  std::erase_if(part.rows, [&](const CsvRow& r) {
-    return std::find(solvers.begin(), solvers.end(), r[1]) == solvers.end();
-  });
+  const auto place = [&](const CsvRow& r) {
+    return std::find(solvers.begin(), solvers.end(), part.record(r).text("solver"));
+  };
+  std::erase_if(part.rows, [&](const CsvRow& r) { return place(r) == solvers.end(); });
   // Rows in the order of `solvers`, so that the legend follows it.
-  std::stable_sort(part.rows.begin(), part.rows.end(), [&](const CsvRow& a, const CsvRow& b) {
-    return std::find(solvers.begin(), solvers.end(), a[1]) < std::find(solvers.begin(), solvers.end(), b[1]);
-  });
+  std::stable_sort(part.rows.begin(), part.rows.end(),
+                   [&](const CsvRow& a, const CsvRow& b) { return place(a) < place(b); });
   std::vector<std::string> titles;
   for (const auto& solver : distinct(part, "solver"))
     titles.push_back(solver + (is_adaptive(solver) ? " (tol sweep)" : ""));
@@ -208,16 +208,17 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
              "spacing 0.9\n" + plot_per_value(part, "solver", x, "$7", "linespoints", titles);
   std::string shown;
   for (const auto& s : solvers) shown += (shown.empty() ? "" : " || ") + std::string("strcol(2) eq ") + gnuplot_quote(s);
-  const int below = table.column("below_truth_floor");
-  const bool any_below = std::any_of(part.rows.begin(), part.rows.end(),
-                                     [&](const CsvRow& r) { return below >= 0 && r[size_t(below)] == "1"; });
+  const int below = table.column("below_truth_floor");  // the time tables have none
+  const bool any_below = below >= 0 && std::any_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) {
+                           return part.record(r).text("below_truth_floor") == "1";
+                         });
   if (any_below)
     f.script += ", \\\n     data using " + x + ":($" + std::to_string(below + 1) + " == 1 && (" + shown +
                 ") ? $7 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'below 100x truth error bar'";
   // A failed run has no error: drawn as a cross at 10^3, so it is seen, not missed (selected
   // by the stable column: gnuplot skips a row whose selected column is the missing 'NA').
   const bool any_failed = std::any_of(part.rows.begin(), part.rows.end(),
-                                      [](const CsvRow& r) { return r[6] == missing_value; });
+                                      [&](const CsvRow& r) { return part.record(r).text("error") == missing_value; });
   if (any_failed) {
     f.caption += " Red crosses at 10^3 are failed or blown-up runs (error NA; the failure is in the CSV).";
     f.script += ", \\\n     data using " + x + ":($" + std::to_string(table.column("stable") + 1) +
@@ -232,7 +233,7 @@ std::vector<Figure> figures(const Tables& tables) {
   for (const auto& [name, table] : tables) {
     if (table.rows.empty()) continue;
     const bool time = name.rfind("work-precision-time-", 0) == 0;
-    const std::string scene = table.rows[0][0];
+    const std::string scene = table.row(0).text("scene");
     const auto points = work_points(table, time ? "wall_seconds_min" : "f_evals");
     std::vector<std::string> hand, library, adaptive;
     for (const auto& s : distinct(table, "solver"))
@@ -253,11 +254,11 @@ std::vector<Figure> figures(const Tables& tables) {
                            "wall_seconds_min"));
       continue;
     }
-    const bool exact = table.rows[0][12] == "exact";
+    const bool exact = table.row(0).text("truth") == "exact";
     const std::string floor_note =
         exact ? " Errors are against the exact solution."
               : " Errors are against the odeint-rkf78/gsl-rk8pd truth; black rings mark errors below "
-                "100x its error bar (" + table.rows[0][13] + "), which only bound the error.";
+                "100x its error bar (" + table.row(0).text("reference_error_bar") + "), which only bound the error.";
     const auto landmarks = best(points, adaptive, 2);
     auto with_landmarks = [&](std::vector<std::string> v) {
       v.insert(v.end(), landmarks.begin(), landmarks.end());
@@ -294,7 +295,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
     for (const auto& p : points)
       if (solver_family(p.solver) == "hand-written") hand.push_back(p);
     const double floor = truth_floor(table);
-    ReportTable t{"Cheapest solver per target error: " + table.rows[0][0],
+    ReportTable t{"Cheapest solver per target error: " + table.row(0).text("scene"),
                   "f-evaluations to reach each error at T, interpolated log-log between the two "
                   "sweep points around it (never extrapolated); '<=' marks the cost of the "
                   "cheapest sweep point when it already reached the target. " +

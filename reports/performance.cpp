@@ -9,11 +9,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <tuple>
 
 #include "support/csv.h"
 #include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -30,13 +30,6 @@ double state_passes_per_step(const std::string& solver) {
 
 namespace {
 
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string part; std::getline(in, part, sep);) out.push_back(part);
-  return out;
-}
-
 double to_ns(double value, const std::string& unit) {
   if (unit == "ns") return value;
   if (unit == "us") return value * 1e3;
@@ -44,10 +37,11 @@ double to_ns(double value, const std::string& unit) {
   return value * 1e9;  // "s"
 }
 
-double number(const CsvRow& row, int col) {
-  if (col < 0 || size_t(col) >= row.size() || row[size_t(col)].empty()) return NAN;
+// A counter column may be absent (a run without it) or empty (a row that has none): NaN.
+double number(const CsvTable& table, const CsvRecord& row, const std::string& column) {
+  if (table.column(column) < 0 || row.text(column).empty()) return NAN;
   try {
-    return std::stod(row[size_t(col)]);
+    return std::stod(row.text(column));
   } catch (...) {
     return NAN;
   }
@@ -82,18 +76,15 @@ std::optional<CsvTable> performance_table(const std::string& path) {
   } catch (...) {
     return std::nullopt;
   }
-  const int c_name = raw.column("name"), c_cpu = raw.column("cpu_time"),
-            c_unit = raw.column("time_unit"), c_bps = raw.column("bytes_per_second"),
-            c_dim = raw.column("dim"), c_fps = raw.column("f_per_step"),
-            c_err = raw.column("error_occurred");
-  if (c_name < 0 || c_cpu < 0 || c_unit < 0) return std::nullopt;
+  if (raw.column("name") < 0 || raw.column("cpu_time") < 0 || raw.column("time_unit") < 0) return std::nullopt;
+  const bool has_errors = raw.column("error_occurred") >= 0;
 
   // key (kind, solver, library, problem, n) -> median (or the single run).
   using Key = std::tuple<std::string, std::string, std::string, std::string, long>;
   std::map<Key, Measured> m;
-  for (const auto& row : raw.rows) {
-    if (c_err >= 0 && row[size_t(c_err)] == "true") continue;
-    std::string name = row[size_t(c_name)];
+  for (const auto& row : raw.records()) {
+    if (has_errors && row.text("error_occurred") == "true") continue;
+    std::string name = row.text("name");
     bool median = false;
     for (const char* suffix : {"_mean", "_stddev", "_cv", "_median"}) {
       const std::string s(suffix);
@@ -103,13 +94,13 @@ std::optional<CsvTable> performance_table(const std::string& path) {
         break;
       }
     }
-    auto f = split(name, '/');
+    auto f = split_list(name, '/');  // "" (a _mean row) is one empty part: skipped below
     if (!f.empty() && f.back().rfind("min_time:", 0) == 0) f.pop_back();  // MinTime() adds it
     if (f.size() != 5) continue;
     const Key key{f[0], f[1], f[2], f[3], std::stol(f[4])};
     if (!median && m.count(key)) continue;  // a median already read wins over single runs
-    m[key] = {to_ns(number(row, c_cpu), row[size_t(c_unit)]), number(row, c_bps),
-              number(row, c_dim), number(row, c_fps)};
+    m[key] = {to_ns(number(raw, row, "cpu_time"), row.text("time_unit")), number(raw, row, "bytes_per_second"),
+              number(raw, row, "dim"), number(raw, row, "f_per_step")};
   }
 
   CsvTable t;
@@ -181,12 +172,12 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
   for (const auto& [solver, against] : pairs) {
     // Which (solver, library) rows this figure draws.
     std::vector<std::pair<std::string, std::string>> curves;
-    for (const auto& row : bench.rows) {
-      if (row[size_t(c_problem)] != "rope-chain") continue;
-      const std::string& s = row[size_t(c_solver)];
+    for (const auto& row : bench.records()) {
+      if (row.text("problem") != "rope-chain") continue;
+      const std::string& s = row.text("solver");
       const bool mine = s == solver || (solver == "midpoint" && s == "rk2") ||
                         (solver == "implicit-euler" && (s == "rosenbrock4" || s == "rk1imp"));
-      std::pair<std::string, std::string> c{s, row[size_t(c_library)]};
+      std::pair<std::string, std::string> c{s, row.text("library")};
       if (mine && std::find(curves.begin(), curves.end(), c) == curves.end()) curves.push_back(c);
     }
     if (curves.empty()) continue;

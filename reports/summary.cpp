@@ -1,7 +1,6 @@
 #include "reports/summary.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <string>
 
@@ -14,16 +13,9 @@ namespace {
 
 std::string problem_of(const std::string& scene) { return scene.substr(0, scene.find(' ')); }
 
-std::string short_number(const std::string& number) {
-  if (number.empty() || number == missing_value) return "n/a";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", std::stod(number));
-  return buffer;
-}
-
-std::string get(const CsvTable& t, const CsvRow& row, const std::string& column) {
-  const int c = t.column(column);
-  return c < 0 ? std::string() : row[size_t(c)];
+// Three significant digits, or n/a for a run without the number.
+std::string report_number(const std::string& cell) {
+  return cell.empty() || cell == missing_value ? "n/a" : csv_significant(cell, 3);
 }
 
 // (problem, solver) -> text, and the solvers of each problem in first-seen order.
@@ -46,30 +38,33 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
   Column order, energy, stable, cost;
   std::map<std::string, std::string> energy_dt;
   for (const auto& [name, t] : tables) {
-    for (const auto& row : t.rows) {
-      const std::string problem = problem_of(get(t, row, "scene")), solver = get(t, row, "solver");
-      if (name.rfind("convergence-", 0) == 0) {
-        summary.saw(problem, solver);
-        order.cells[{problem, solver}] = short_number(get(t, row, "fitted_order"));
-      } else if (name.rfind("energy-", 0) == 0 && get(t, row, "last") == "1") {
-        const std::string first = get(t, row, "energy_first_half_max");
-        const std::string second = get(t, row, "energy_second_half_max");
-        const double worst = std::max(first.empty() || first == missing_value ? 0 : std::stod(first),
-                                      second.empty() || second == missing_value ? 0 : std::stod(second));
-        energy.cells[{problem, solver}] =
-            short_number(format_number(worst)) + " " + get(t, row, "energy_class");
-        energy_dt[problem] = short_number(get(t, row, "dt"));
-      } else if (name == "stability-harmonic") {
-        const std::string text = get(t, row, "horizon_dependent") == "1" ? "horizon-dependent"
-                                 : get(t, row, "limit_above_search") == "1"
-                                     ? ">= " + short_number(get(t, row, "omega_max_dt"))
-                                     : short_number(get(t, row, "omega_max_dt"));
-        stable.cells[{problem, solver}] = text;
+    const bool convergence = name.rfind("convergence-", 0) == 0, drift = name.rfind("energy-", 0) == 0;
+    if (convergence || drift || name == "stability-harmonic") {
+      for (const auto& row : t.records()) {
+        const std::string problem = problem_of(row.text("scene")), solver = row.text("solver");
+        if (convergence) {
+          summary.saw(problem, solver);
+          order.cells[{problem, solver}] = report_number(row.text("fitted_order"));
+        } else if (drift && row.text("last") == "1") {
+          const std::string first = row.text("energy_first_half_max");
+          const std::string second = row.text("energy_second_half_max");
+          const double worst = std::max(first.empty() || first == missing_value ? 0 : std::stod(first),
+                                        second.empty() || second == missing_value ? 0 : std::stod(second));
+          energy.cells[{problem, solver}] =
+              report_number(format_number(worst)) + " " + row.text("energy_class");
+          energy_dt[problem] = report_number(row.text("dt"));
+        } else if (!drift) {  // stability-harmonic
+          const std::string text = row.text("horizon_dependent") == "1" ? "horizon-dependent"
+                                   : row.text("limit_above_search") == "1"
+                                       ? ">= " + report_number(row.text("omega_max_dt"))
+                                       : report_number(row.text("omega_max_dt"));
+          stable.cells[{problem, solver}] = text;
+        }
       }
     }
     if (name.rfind("work-precision-", 0) == 0 && name.rfind("work-precision-time-", 0) != 0 &&
         !t.rows.empty()) {
-      const std::string problem = problem_of(get(t, t.rows[0], "scene"));
+      const std::string problem = problem_of(t.row(0).text("scene"));
       const auto points = work_points(t);
       std::map<std::string, std::vector<WorkPoint>> per_solver;
       for (const auto& p : points) per_solver[p.solver].push_back(p);

@@ -38,18 +38,7 @@ std::unique_ptr<Solver> make_solver(const std::string& spec) {
   const std::string name = spec.substr(0, colon);
   const SolverEntry& entry = find_solver(name);
   Parameters options = entry.options();
-  if (colon != std::string::npos) {
-    std::vector<std::string> assignments;
-    std::string rest = spec.substr(colon + 1);
-    size_t start = 0;
-    while (start <= rest.size()) {
-      const auto comma = rest.find(',', start);
-      assignments.push_back(rest.substr(start, comma - start));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
-    options.set_all(assignments, "solver " + name);
-  }
+  if (colon != std::string::npos) options.set_all(split_list(spec.substr(colon + 1)), "solver " + name);
   auto solver = entry.make(options);
   solver->name_ = name;
   solver->options_ = std::move(options);

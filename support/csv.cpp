@@ -27,6 +27,7 @@ size_t CsvTable::column_index(const std::string& n) const {
 }
 
 CsvRecord CsvTable::record(const CsvRow& row) const { return CsvRecord(*this, row); }
+CsvRecord CsvTable::row(size_t i) const { return record(rows.at(i)); }
 
 std::vector<CsvRecord> CsvTable::records() const {
   std::vector<CsvRecord> all;
@@ -66,6 +67,11 @@ std::string csv_line(const CsvRow& fields) {
 }
 
 std::string csv_number(double x) { return std::isfinite(x) ? format_number(x) : missing_value; }
+
+std::string csv_significant(const std::string& cell, int digits) {
+  const auto x = parse_number(cell);
+  return x ? format_significant(*x, digits) : cell;
+}
 
 CsvTable parse_csv(const std::string& text, const std::string& where) {
   CsvTable table;

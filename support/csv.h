@@ -30,6 +30,7 @@ struct CsvTable {
   // A row of this table, read by name. The record refers to the table and the row: it
   // must not outlive them.
   CsvRecord record(const CsvRow& row) const;
+  CsvRecord row(size_t i) const;           // record(rows.at(i))
   std::vector<CsvRecord> records() const;  // every row, in order
 };
 
@@ -60,5 +61,8 @@ CsvTable read_csv(const std::string& path);  // throws UsageError when unreadabl
 // (`set datafile missing "NA"`).
 inline constexpr const char* missing_value = "NA";
 std::string csv_number(double x);  // format_number, or missing_value when not finite
+// A cell as a report shows it: its number to `digits` significant digits (format_significant),
+// or the cell itself when it holds none (missing_value, empty).
+std::string csv_significant(const std::string& cell, int digits);
 
 }  // namespace solverlab

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace solverlab {
 
@@ -13,6 +14,18 @@ std::string format_number(double x) {
   char buffer[64];
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, end);
+}
+
+std::string format_significant(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+  return buffer;
+}
+
+std::string format_fixed(double x, int decimals) {
+  char buffer[352];  // %f of the largest double has 309 digits before the point
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
+  return buffer;
 }
 
 std::optional<double> parse_number(const std::string& text) {

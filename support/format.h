@@ -8,6 +8,12 @@ namespace solverlab {
 
 std::string format_number(double x);  // round-trip exact; "nan", "inf", "-inf" when not finite
 
+// For text people read (report tables, captions, progress), where the CSV keeps every
+// digit: printf's "%.<digits>g" (format_significant(1.23456e-5, 3) is "1.23e-05") and
+// "%.<decimals>f" (format_fixed(2.345, 2) is "2.35" or "2.34" as the double rounds).
+std::string format_significant(double x, int digits);
+std::string format_fixed(double x, int decimals);
+
 // The number a user typed: the whole text must be one (a leading '+' allowed), else nullopt.
 std::optional<double> parse_number(const std::string& text);
 // The same, or a UsageError "--<option>='text' is not a number".

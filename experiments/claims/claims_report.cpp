@@ -23,13 +23,7 @@ std::vector<const Claim*> select_claims(const std::string& only) {
     for (const auto& c : claim_registry()) selected.push_back(&c);
     return selected;
   }
-  size_t start = 0;
-  while (start <= only.size()) {
-    const auto comma = only.find(',', start);
-    selected.push_back(&find_claim(only.substr(start, comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  for (const auto& id : split_list(only)) selected.push_back(&find_claim(id));
   return selected;
 }
 

@@ -10,6 +10,7 @@
 #include "support/errors.h"
 #include "support/format.h"
 #include "support/json.h"
+#include "support/result_fields.h"
 
 namespace solverlab {
 
@@ -176,20 +177,11 @@ Cheapest cheapest(const CheapestRequest& rq) {
 
 namespace {
 
-struct Field {
-  std::string key;
-  std::optional<std::string> value;  // nullopt: null / empty
-  bool is_text = false;
-  bool optional_key = false;  // left out of the JSON when null (dt for adaptive, tol for fixed)
-};
+// Every field once, in output order (dt left out for adaptive, tol for fixed-step solvers).
+constexpr auto num = field_number;
+constexpr auto boolean = field_boolean;
 
-std::optional<std::string> num(std::optional<double> x) {
-  if (!x || !std::isfinite(*x)) return std::nullopt;
-  return format_number(*x);
-}
-std::string boolean(bool b) { return b ? "true" : "false"; }
-
-std::vector<Field> fields(const Cheapest& c) {
+std::vector<ResultField> fields(const Cheapest& c) {
   return {{"solver", c.solver, true},
           {"dt", num(c.dt), false, c.adaptive},
           {"tol", num(c.tol), false, !c.adaptive},
@@ -210,36 +202,9 @@ std::vector<Field> fields(const Cheapest& c) {
 
 }  // namespace
 
-std::string cheapest_json(const Cheapest& c) {
-  JsonObject o;
-  for (const auto& f : fields(c)) {
-    if (f.optional_key) continue;
-    if (!f.value)
-      o.raw(f.key, "null");
-    else if (f.is_text)
-      o.text(f.key, *f.value);
-    else
-      o.raw(f.key, *f.value);
-  }
-  return o.str();
-}
-
-std::string cheapest_csv_header() {
-  std::string r;
-  for (const auto& f : fields(Cheapest{})) r += (r.empty() ? "" : ",") + f.key;
-  return r;
-}
-
-std::string cheapest_csv_row(const Cheapest& c) {
-  std::string r;
-  bool first = true;
-  for (const auto& f : fields(c)) {
-    if (!first) r += ',';
-    first = false;
-    if (f.value && !f.optional_key) r += csv_field(*f.value);
-  }
-  return r;
-}
+std::string cheapest_json(const Cheapest& c) { return fields_json(fields(c)); }
+std::string cheapest_csv_header() { return fields_csv_header(fields(Cheapest{})); }
+std::string cheapest_csv_row(const Cheapest& c) { return fields_csv_row(fields(c)); }
 
 std::string cheapest_text(const Cheapest& c) {
   const std::string knob = c.adaptive ? "tol=" + format_number(*c.tol) : "dt=" + format_number(*c.dt);

@@ -11,6 +11,7 @@
 #include "solvers/registry.h"
 #include "support/errors.h"
 #include "support/format.h"
+#include "support/result_fields.h"
 
 namespace solverlab {
 
@@ -166,21 +167,11 @@ Score score(const ScoreRequest& rq) {
 namespace {
 
 // Every score field once, in output order: the JSON object and the CSV row both come
-// from this list, so the two formats cannot drift apart.
-struct Field {
-  std::string key;
-  std::optional<std::string> value;  // nullopt: null / empty
-  bool is_text = false;              // quoted in JSON
-};
+// from this list.
+constexpr auto num = field_number;
+constexpr auto boolean = field_boolean;
 
-std::optional<std::string> num(std::optional<double> x) {
-  if (!x || !std::isfinite(*x)) return std::nullopt;
-  return format_number(*x);
-}
-std::optional<std::string> num(double x) { return num(std::optional<double>(x)); }
-std::string boolean(bool b) { return b ? "true" : "false"; }
-
-std::vector<Field> fields(const Score& s) {
+std::vector<ResultField> fields(const Score& s) {
   return {{"problem", s.problem, true},
           {"params", s.params_json, false},
           {"solver", s.solver, true},
@@ -209,34 +200,8 @@ std::vector<Field> fields(const Score& s) {
 
 }  // namespace
 
-std::string score_json(const Score& s) {
-  JsonObject o;
-  for (const auto& f : fields(s)) {
-    if (!f.value)
-      o.raw(f.key, "null");
-    else if (f.is_text)
-      o.text(f.key, *f.value);
-    else
-      o.raw(f.key, *f.value);
-  }
-  return o.str();
-}
-
-std::string score_csv_header() {
-  std::string r;
-  for (const auto& f : fields(Score{})) r += (r.empty() ? "" : ",") + f.key;
-  return r;
-}
-
-std::string score_csv_row(const Score& s) {
-  std::string r;
-  bool first = true;
-  for (const auto& f : fields(s)) {
-    if (!first) r += ',';
-    first = false;
-    if (f.value) r += csv_field(*f.value);
-  }
-  return r;
-}
+std::string score_json(const Score& s) { return fields_json(fields(s)); }
+std::string score_csv_header() { return fields_csv_header(fields(Score{})); }
+std::string score_csv_row(const Score& s) { return fields_csv_row(fields(s)); }
 
 }  // namespace solverlab

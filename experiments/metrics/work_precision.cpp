@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+
+#include "support/format.h"
 
 namespace solverlab {
 
@@ -44,18 +45,17 @@ std::optional<TargetCost> cheapest_for_target(const std::vector<WorkPoint>& rows
 }
 
 std::vector<WorkPoint> work_points(const CsvTable& table, const std::string& cost_column) {
-  const int solver = table.column("solver"), error = table.column("error"),
-            cost = table.column(cost_column), below = table.column("below_truth_floor");
   const double floor = truth_floor(table);
   std::vector<WorkPoint> points;
-  if (solver < 0 || error < 0 || cost < 0) return points;
-  for (const auto& row : table.rows) {
-    WorkPoint p{row[size_t(solver)], std::nullopt, 0};
-    if (row[size_t(cost)] == missing_value) continue;
-    p.cost = std::stod(row[size_t(cost)]);
-    if (row[size_t(error)] != missing_value) {
-      p.error = std::stod(row[size_t(error)]);
-      if (below >= 0 && row[size_t(below)] == "1") p.error = std::max(*p.error, floor);
+  if (table.column("solver") < 0 || table.column("error") < 0 || table.column(cost_column) < 0)
+    return points;  // not a work-precision table
+  const bool flagged = table.column("below_truth_floor") >= 0;  // the timing tables have no flag
+  for (const auto& row : table.records()) {
+    if (row.text(cost_column) == missing_value) continue;
+    WorkPoint p{row.text("solver"), std::nullopt, row.number(cost_column)};
+    if (row.text("error") != missing_value) {
+      p.error = row.number("error");
+      if (flagged && row.text("below_truth_floor") == "1") p.error = std::max(*p.error, floor);
     }
     points.push_back(p);
   }
@@ -63,23 +63,23 @@ std::vector<WorkPoint> work_points(const CsvTable& table, const std::string& cos
 }
 
 double truth_floor(const CsvTable& table) {
-  const int bar = table.column("reference_error_bar");
   double floor = 0;
-  if (bar >= 0)
-    for (const auto& row : table.rows)
-      if (row[size_t(bar)] != missing_value) floor = std::max(floor, 100 * std::stod(row[size_t(bar)]));
+  if (table.column("reference_error_bar") >= 0)  // the timing tables have no truth column
+    for (const auto& row : table.records())
+      if (row.text("reference_error_bar") != missing_value)
+        floor = std::max(floor, 100 * row.number("reference_error_bar"));
   return floor;
 }
 
 std::string format_cost(const TargetCost& c) {
-  char text[32];
+  std::string text;
   if (c.cost >= 10) {  // f-evaluations: an integer with at most 3 significant digits
     const double unit = std::max(1.0, std::pow(10.0, std::floor(std::log10(c.cost)) - 2));
-    std::snprintf(text, sizeof text, "%.0f", std::round(c.cost / unit) * unit);
+    text = format_fixed(std::round(c.cost / unit) * unit, 0);
   } else {
-    std::snprintf(text, sizeof text, "%.3g", c.cost);
+    text = format_significant(c.cost, 3);
   }
-  return (c.upper_bound ? "<= " : "") + std::string(text);
+  return (c.upper_bound ? "<= " : "") + text;
 }
 
 }  // namespace solverlab

@@ -1,0 +1,27 @@
+// Numbers for people: a fixed count of significant digits or of decimals, as printf's %g
+// and %f write them (the expected texts are printf's rules worked by hand).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/format.h"
+
+namespace solverlab {
+namespace {
+
+TEST(Format, SignificantDigitsFollowPercentG) {
+  EXPECT_EQ(format_significant(2 * std::sqrt(2.0), 4), "2.828");
+  EXPECT_EQ(format_significant(1.23456e-5, 3), "1.23e-05");  // exponent below -4: scientific
+  EXPECT_EQ(format_significant(123456, 3), "1.23e+05");      // exponent >= digits: scientific
+  EXPECT_EQ(format_significant(2, 4), "2");                  // trailing zeros dropped
+  EXPECT_EQ(format_significant(0.000123, 2), "0.00012");
+}
+
+TEST(Format, FixedDecimalsFollowPercentF) {
+  EXPECT_EQ(format_fixed(1.5, 2), "1.50");
+  EXPECT_EQ(format_fixed(12.75, 1), "12.8");  // 12.75 is exact in binary: round half to even
+  EXPECT_EQ(format_fixed(1234.4, 0), "1234");
+}
+
+}  // namespace
+}  // namespace solverlab
