@@ -59,8 +59,8 @@ std::vector<Figure> figures(const Tables& tables) {
     int i = 0;
     for (const auto& series : distinct(part, "series")) {
       // x and y both NaN outside this claim and series, so autoscale sees only its points.
-      const std::string in = "(strcol(1) eq " + gnuplot_quote(claim.id) + " && strcol(2) eq " +
-                             gnuplot_quote(series) + ")";
+      const std::string of_claim = gnuplot_column_is(1, claim.id), of_series = gnuplot_column_is(2, series);
+      const std::string in = "(" + of_claim + " && " + of_series + ")";
       const long n = std::count_if(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) { return r[1] == series; });
       script += std::string(i ? ", \\\n     " : "") + "data using (" + in + " ? $3 : NaN):(" + in +
                 " ? $4 : NaN) with " + (n > 40 ? "lines lw 2" : "linespoints lw 2 pt " + std::to_string(5 + i)) +

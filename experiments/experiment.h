@@ -64,6 +64,11 @@ const Experiment& find_experiment(const std::string& name);  // throws UsageErro
 
 // Helpers for figure scripts.
 std::string gnuplot_quote(const std::string& s);  // 'text' with quotes escaped
+// gnuplot: "field `column` (counted from 1) of this row is `value`", e.g. "strcol(2) eq 'rk4'".
+// A value the CSV writer quotes (a comma, quote or newline in it) can never match: gnuplot
+// 5.4.4's strcol() cuts a quoted field at its first comma ("a, b" reads as "a"; measured,
+// issue 13), so such a value is refused here (std::logic_error) rather than drawn as nothing.
+std::string gnuplot_column_is(int column, const std::string& value);
 // The distinct values of a column, in first-seen order (e.g. the solvers of a table).
 std::vector<std::string> distinct(const CsvTable& table, const std::string& column);
 

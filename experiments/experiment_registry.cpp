@@ -2,6 +2,7 @@
 #include "support/names.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 
 namespace solverlab {
@@ -27,6 +28,13 @@ std::string gnuplot_quote(const std::string& s) {
   std::string r = "'";
   for (char c : s) r += c == '\'' ? std::string("''") : std::string(1, c);
   return r + "'";
+}
+
+std::string gnuplot_column_is(int column, const std::string& value) {
+  if (value.find_first_of(",\"\n\r") != std::string::npos)
+    throw std::logic_error("a figure filters on a value with a comma or quote, which the CSV quotes "
+                           "and gnuplot's strcol() cannot match: " + value);
+  return "strcol(" + std::to_string(column) + ") eq " + gnuplot_quote(value);
 }
 
 std::vector<std::string> distinct(const CsvTable& table, const std::string& column) {

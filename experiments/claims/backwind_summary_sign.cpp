@@ -56,7 +56,7 @@ Claim backwind_summary_sign_claim() {
         const bool literal = std::string(solver).find("summary") != std::string::npos;
         o.evidence.push_back({std::string(s.problem) + " order " + (literal ? "summary-slide" : "detailed-slides"), f.order});
         if (std::string(s.problem) == "kepler")
-          add_series(o, literal ? "summary slide, literal (-sErr/2)" : "detailed slides (+sErr/2)", f.dts, f.errors);
+          add_series(o, literal ? "summary slide as written (-sErr/2)" : "detailed slides (+sErr/2)", f.dts, f.errors);
         const bool second = f.order >= kSecondLo && f.order <= kSecondHi;
         if (literal) literal_second = literal_second && second, literal_first = literal_first && f.order >= kFirstLo && f.order <= kFirstHi;
         else default_second = default_second && second;

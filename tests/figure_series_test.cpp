@@ -1,0 +1,119 @@
+// Issue 13, defect 1: every series a figure's data holds is drawn, in every figure of the
+// quick suite. What a figure draws is asked of gnuplot itself: its own script re-run with
+// `set table` lists every curve with its title and the type of each point (i: in range),
+// independently of the C++ that wrote the filters. A curve whose title names a value of its
+// CSV (a solver, a claim's series; also "rk4 4.01", "rk4: GAIN") is a series of the data,
+// and when the CSV holds a row of that value that is not a failed run, the curve must have a
+// point in range; every curve's title must be legend text of the drawn SVG. The claim figure
+// of the backwind summary sign failed both ways round before the fix: its series
+// "summary slide, literal (-sErr/2)" was listed in the legend but had no point.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "experiments/experiment.h"
+#include "tests/suite_helpers.h"
+
+namespace solverlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Curve {
+  std::string title;
+  int in_range = 0;
+};
+
+// gnuplot's table of what `name`.gp in `folder` plots (the format's output goes nowhere).
+std::vector<Curve> plotted_curves(const std::string& folder, const std::string& name) {
+  const std::string table = testing::work_dir() + "/" + name + ".table";
+  const std::string command = "cd '" + folder + "' && gnuplot -e \"fmt='svg'; out='/dev/null'; set table '" +
+                              table + "'\" '" + name + ".gp' >/dev/null 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  std::vector<Curve> curves;
+  std::istringstream in(testing::read_file(table));
+  for (std::string line; std::getline(in, line);) {
+    const std::string key = "# Curve title: \"";
+    if (line.rfind(key, 0) == 0) curves.push_back({line.substr(key.size(), line.size() - key.size() - 1)});
+    else if (!curves.empty() && line.size() > 2 && line[0] != '#' && line.substr(line.size() - 2) == " i")
+      ++curves.back().in_range;
+  }
+  return curves;
+}
+
+// The text of every <text> element of an SVG, its <tspan>s joined, entities decoded.
+std::vector<std::string> svg_texts(const std::string& svg) {
+  std::vector<std::string> texts;
+  for (size_t at = svg.find("<text"); at != std::string::npos; at = svg.find("<text", at + 1)) {
+    const size_t end = svg.find("</text>", at);
+    std::string text;
+    bool tag = false;
+    for (size_t i = at; i < end; ++i) {
+      if (svg[i] == '<' || svg[i] == '>') tag = svg[i] == '<';
+      else if (!tag) text += svg[i];
+    }
+    for (auto [entity, c] : {std::pair{"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}})
+      for (size_t p = text.find(entity); p != std::string::npos; p = text.find(entity, p))
+        text.replace(p, std::string(entity).size(), c);
+    texts.push_back(text);
+  }
+  return texts;
+}
+
+// The rows of `table` whose field in some column is the series a curve title names (the
+// title itself, or the title up to " " or ":"), and which do not record a failed run.
+int drawable_rows_named_by(const CsvTable& table, const std::string& title) {
+  const int failure = table.column("failure");
+  int rows = 0;
+  for (const auto& row : table.rows) {
+    if (failure >= 0 && !row[size_t(failure)].empty()) continue;
+    for (const auto& field : row)
+      if (!field.empty() && title.rfind(field, 0) == 0 &&
+          (title.size() == field.size() || title[field.size()] == ' ' || title[field.size()] == ':')) {
+        ++rows;
+        break;
+      }
+  }
+  return rows;
+}
+
+// gnuplot's enhanced text draws "E_0" as "E" and a subscript "0": compare without markup.
+std::string without_markup(std::string s) {
+  std::erase_if(s, [](char c) { return c == '{' || c == '}' || c == '^' || c == '_'; });
+  return s;
+}
+
+TEST(SuiteFigures, EverySeriesOfTheDataIsDrawnAndInTheLegend) {
+  const auto s = testing::cached_suite("quick", "--quick");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  int figures = 0, checked = 0;
+  for (const auto& e : experiment_registry()) {
+    const std::string folder = s.dir + "/" + e.name;
+    if (!fs::is_directory(folder)) continue;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".gp") continue;
+      ++figures;
+      const std::string name = entry.path().stem().string();
+      const std::string script = testing::read_file(entry.path().string());
+      const auto data = script.find("data = '");
+      ASSERT_NE(data, std::string::npos) << name;
+      const std::string csv = script.substr(data + 8, script.find('\'', data + 8) - data - 8);
+      const CsvTable table = read_csv(folder + "/" + csv);
+      std::vector<std::string> legend;
+      for (const auto& t : svg_texts(testing::read_file(folder + "/" + name + ".svg"))) legend.push_back(without_markup(t));
+      for (const auto& curve : plotted_curves(folder, name)) {
+        EXPECT_NE(std::find(legend.begin(), legend.end(), without_markup(curve.title)), legend.end())
+            << name << ": curve '" << curve.title << "' is not legend text of its SVG";
+        if (drawable_rows_named_by(table, curve.title) == 0) continue;
+        ++checked;
+        EXPECT_GT(curve.in_range, 0) << name << ": the data holds series '" << curve.title
+                                     << "' but its curve has no point (a filter that never matches?)";
+      }
+    }
+  }
+  EXPECT_GT(figures, 50);
+  EXPECT_GT(checked, 200);
+}
+
+}  // namespace
+}  // namespace solverlab
