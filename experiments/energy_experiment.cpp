@@ -7,10 +7,10 @@
 // a blow-up (|s| above 1e12 (1 + |s0|), relative energy error above 1e6, a failed step): its
 // curve ends there and the table says why and when.
 // The drift class of each run (GAIN / LOSS / BOUNDED / FAILED) is decided over every step by
-// classify_drift() (experiments/metrics/energy_trace.h): bounded when max |e| over (T/2, T] is at
-// most 1.5 x max |e| over [0, T/2] (a linear drift gives exactly 2) and max |e| < 0.1, or when
-// max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the least-squares slope of e
-// against t. Geometric integration predicts BOUNDED for the symplectic
+// classify_drift() (experiments/metrics/energy_trace.h): bounded when the least-squares drift
+// moves e over the run by no more than its oscillation amplitude about the fitted line and
+// max |e| < 0.1, or when max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the
+// slope (drift_rule() says it with the constants, in every caption). Geometric integration predicts BOUNDED for the symplectic
 // methods (velocity/position Verlet, symplectic Euler, implicit midpoint; Hairer, Lubich &
 // Wanner, "Geometric Numerical Integration", IX.8) and a drift for the others.
 // Step sizes, one per scene, common to every solver:
@@ -72,15 +72,17 @@ std::string group_of(const std::string& solver) {
 
 const CsvRow header = {"scene", "solver", "family", "group", "dt", "t_end", "step", "t",
                        "energy_error", "energy_envelope", "momentum_error", "momentum_envelope",
-                       "last", "energy_class", "energy_drift_rate", "energy_first_half_max",
+                       "last", "energy_class", "energy_drift_rate", "energy_secular_change",
+                       "energy_oscillation", "energy_first_half_max",
                        "energy_second_half_max", "momentum_class", "momentum_drift_rate",
+                       "momentum_secular_change", "momentum_oscillation",
                        "momentum_first_half_max", "momentum_second_half_max", "failure",
                        "failure_time", "f_evals"};
 
 std::vector<CsvRow> rows_of(const EnergyScene& s, const std::string& solver, double t_end,
                             const EnergyTrace& tr) {
   std::vector<CsvRow> rows;
-  const CsvRow none(11, "");
+  const CsvRow none(15, "");
   for (size_t i = 0; i < tr.samples.size(); ++i) {
     const EnergySample& p = tr.samples[i];
     CsvRow row = {s.scene.label(), solver, solver_family(solver), group_of(solver), csv_number(s.dt),
@@ -96,6 +98,8 @@ std::vector<CsvRow> rows_of(const EnergyScene& s, const std::string& solver, dou
         const bool present = trend == &tr.energy || tr.has_momentum;
         row.push_back(present ? drift_name(classify_drift(*trend, tr.run.failed)) : missing_value);
         row.push_back(present ? csv_number(trend->slope()) : missing_value);
+        row.push_back(present ? csv_number(trend->secular_change()) : missing_value);
+        row.push_back(present ? csv_number(trend->oscillation()) : missing_value);
         row.push_back(present ? csv_number(trend->first_half_max) : missing_value);
         const bool reached_second_half = !tr.run.failed || tr.run.failure_time > t_end / 2;
         row.push_back(present && reached_second_half ? csv_number(trend->second_half_max) : missing_value);
@@ -180,9 +184,8 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
   f.caption = (momentum ? "|L - L0|/|L0|" : std::string("|E - E0|/E_scale")) +
               " against time, log-log; each point is the largest error since the previous one, so a "
               "bounded oscillation shows as a flat band and a drift as a rising line (slope 1: linear "
-              "growth). The legend gives each run's class over the horizon: GAIN/LOSS when the error grew "
-              "by more than 1.5x from the first half to the second or passed 0.1, signed by its trend, "
-              "BOUNDED otherwise; a black dot marks where a run stopped early.";
+              "growth). The legend gives each run's class over the horizon: " + drift_rule() +
+              "; a black dot marks where a run stopped early.";
   // A floor: runs from rest (the rope) start many decades below where anything happens.
   f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset yrange [" +
              std::string(momentum ? "1e-17" : "1e-12") + ":*]\n"
@@ -220,19 +223,17 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
       t.caption = std::string("Per solver: the drift class, the signed relative error at the end (") +
                   (momentum ? "(L - L0)/|L0|" : "(E - E0)/E_scale") +
                   "; positive: gained), the least-squares drift rate of the signed error over every step, "
-                  "and the largest |error| in each half of the horizon. BOUNDED: second-half max <= 1.5 x "
-                  "first-half max and every |error| < 0.1, or every |error| <= 1e-10 (round-off); otherwise "
-                  "GAIN or LOSS by the sign of the drift rate. A run that stopped early is FAILED, with the "
-                  "time and reason.";
-      t.header = {"solver", "class", "final signed error", "drift rate (1/time)", "max |error|, first half",
-                  "max |error|, second half", "stopped"};
+                  "the change b T that drift makes over the run and the oscillation amplitude about it. " +
+                  drift_rule() + ". A run that stopped early is FAILED, with the time and reason.";
+      t.header = {"solver", "class", "final signed error", "drift rate (1/time)", "drift over the run b T",
+                  "oscillation amplitude", "stopped"};
       for (const auto& r : last) {
         const std::string stopped =
             r[col("failure")].empty() ? "" : "t = " + short_number(r[col("failure_time")]) + ": " + r[col("failure")];
         t.rows.push_back({r[col("solver")], r[col(quantity + "_class")], short_number(r[col(quantity + "_error")]),
                           short_number(r[col(quantity + "_drift_rate")]),
-                          short_number(r[col(quantity + "_first_half_max")]),
-                          short_number(r[col(quantity + "_second_half_max")]), stopped});
+                          short_number(r[col(quantity + "_secular_change")]),
+                          short_number(r[col(quantity + "_oscillation")]), stopped});
       }
       all.push_back(std::move(t));
     }
@@ -247,8 +248,8 @@ Experiment energy_experiment() {
                "Relative energy error (E - E0)/E_scale against time for every fixed-step solver, one "
                "common dt per scene (kepler e=0.6: 400 steps an orbit over 1000 orbits; spring-pendulum "
                "dt=0.01 over T=500; rope-chain n=10 dt=1e-3 over T=50; quick: 50 orbits, T=50, T=20), and "
-               "kepler's angular momentum error. Each run is classed GAIN, LOSS or BOUNDED (max |error| "
-               "over the second half at most 1.5x that over the first half), or FAILED when it blew up.",
+               "kepler's angular momentum error. Each run is classed GAIN, LOSS or BOUNDED (" + drift_rule() +
+               "), or FAILED when it blew up.",
                cases, figures};
   e.report_tables = report_tables;
   return e;

@@ -7,6 +7,8 @@
 //     (Hairer, Lubich & Wanner, GNI I.1 and IX.8 for the modified energy).
 #include <gtest/gtest.h>
 
+#include "support/format.h"
+
 #include <cmath>
 
 #include "experiments/metrics/energy_trace.h"
@@ -79,14 +81,56 @@ TEST(EnergyExperiment, ClassifiesKnownSignals) {
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-6 * t; }), false), Drift::gain);
   EXPECT_EQ(classify_drift(trend_of([](double t) { return -1e-6 * t; }), false), Drift::loss);
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-3 * std::sin(t); }), false), Drift::bounded);
-  // A fixed oscillation with a slow drift that doubles its envelope is not bounded.
+  // A fixed oscillation with a drift that moves it by 3x its amplitude over T = 100 is not bounded.
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-3 * std::sin(t) - 3e-5 * t; }), false),
             Drift::loss);
-  // sqrt(t) growth (a random walk's envelope) grows by sqrt 2 < 1.5: bounded.
-  EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-8 * std::sqrt(t); }), false), Drift::bounded);
-  // Round-off: growth below 1e-12 does not count.
+  // Round-off: growth below 1e-10 does not count.
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-15 * t; }), false), Drift::bounded);
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-6 * t; }), true), Drift::failed);
+}
+
+// Issue 13, defect 3: the fitted secular drift b T against the oscillation amplitude a, on
+// e(t) = a sin(w t) + b t over T = 100 (w = 1: ~16 periods). The rule flips at b T = a
+// (bounded_drift_ratio = 1): b T = 10 a must be GAIN (or LOSS for -b), b T = a/10 BOUNDED.
+ErrorTrend oscillation_with_drift(double a, double b) {
+  ErrorTrend t;
+  for (int i = 0; i <= 10000; ++i) t.add(0.01 * i, a * std::sin(0.01 * i) + b * 0.01 * i);
+  return t;
+}
+
+TEST(EnergyExperiment, DriftAgainstOscillationDecidesTheClass) {
+  const double a = 1e-3, T = 100;
+  EXPECT_EQ(classify_drift(oscillation_with_drift(a, 0), false), Drift::bounded);
+  EXPECT_EQ(classify_drift(oscillation_with_drift(a, 10 * a / T), false), Drift::gain);
+  EXPECT_EQ(classify_drift(oscillation_with_drift(a, -10 * a / T), false), Drift::loss);
+  EXPECT_EQ(classify_drift(oscillation_with_drift(a, 0.1 * a / T), false), Drift::bounded);
+  // The measures themselves: b T recovered from the fit, the amplitude of a sinusoid about it.
+  const ErrorTrend t = oscillation_with_drift(a, 10 * a / T);
+  // a sin(w t) alone fits b = 12/T^3 int (t - T/2) a sin(w t) dt, at most 12 a/(w T^2) in size:
+  // b T is off by up to 12 a/(w T) = 0.12 a.
+  EXPECT_NEAR(t.secular_change(), 10 * a, 12 * a / T);
+  EXPECT_NEAR(t.oscillation(), a, 0.05 * a);
+}
+
+// The AB2 case of kepler: a linear growth from 3e-3 to 8e-2 with an early transient of 0.1 x
+// larger than anything in the first half after it: the halves' maxima called it BOUNDED
+// (first-half max set by the transient); the fitted drift does not.
+TEST(EnergyExperiment, ALinearGrowthAfterALargeTransientIsNotBounded) {
+  ErrorTrend t;
+  t.t_half = 50;
+  for (int i = 0; i <= 10000; ++i) {
+    const double time = 0.01 * i;
+    const double transient = time < 1 ? 0.09 * std::sin(M_PI * time) : 0;  // 0.09 > every later value
+    t.add(time, 3e-3 + 7.7e-4 * time + 1e-3 * std::sin(5 * time) + transient);
+  }
+  ASSERT_GT(t.first_half_max, t.second_half_max / 1.5);  // what the old rule saw: "bounded"
+  EXPECT_EQ(classify_drift(t, false), Drift::gain);
+}
+
+TEST(EnergyExperiment, TheRuleInCaptionsCarriesTheConstants) {
+  const std::string rule = drift_rule();
+  for (double c : {bounded_drift_ratio, lost_level, roundoff_level})
+    EXPECT_NE(rule.find(format_number(c)), std::string::npos) << format_number(c) << " in " << rule;
 }
 
 TEST(EnergyExperiment, LogSpacedStepsCoverTheRun) {

@@ -7,6 +7,7 @@
 
 #include "experiments/metrics/score.h"
 #include "solvers/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 
@@ -17,16 +18,29 @@ void ErrorTrend::add(double t, double e) {
   double& half = t <= t_half ? first_half_max : second_half_max;
   half = std::max(half, a);
   last = e;
+  if (std::isnan(t_first)) t_first = t;
+  t_last = t;
 }
 
 double ErrorTrend::slope() const { return fit_.slope(); }
+double ErrorTrend::secular_change() const { return fit_.count() < 2 ? 0 : slope() * (t_last - t_first); }
+double ErrorTrend::oscillation() const { return std::sqrt(2.0) * fit_.residual_rms(); }
 
 Drift classify_drift(const ErrorTrend& trend, bool failed) {
   if (failed) return Drift::failed;
   if (trend.max_abs <= roundoff_level) return Drift::bounded;
-  if (trend.max_abs < lost_level && trend.second_half_max <= bounded_growth_ratio * trend.first_half_max)
+  if (trend.max_abs < lost_level &&
+      std::abs(trend.secular_change()) <= bounded_drift_ratio * trend.oscillation())
     return Drift::bounded;
   return trend.slope() > 0 ? Drift::gain : Drift::loss;
+}
+
+std::string drift_rule() {
+  return "BOUNDED when the least-squares drift b of the signed error against t moves it over the "
+         "run by |b| T <= " + format_number(bounded_drift_ratio) +
+         " x its oscillation amplitude (sqrt 2 x the rms residual about the fitted line) and every "
+         "|error| < " + format_number(lost_level) + ", or when every |error| <= " +
+         format_number(roundoff_level) + " (round-off); otherwise GAIN or LOSS by the sign of b";
 }
 
 std::string drift_name(Drift d) {

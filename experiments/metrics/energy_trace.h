@@ -3,6 +3,7 @@
 // them against theory.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,13 @@ namespace solverlab {
 struct ErrorTrend {
   double t_half = 0;  // steps with t <= t_half are the run's first half
   double first_half_max = 0, second_half_max = 0, max_abs = 0, last = 0;
+  double t_first = NAN, t_last = NAN;
   void add(double t, double e);
-  double slope() const;  // least-squares slope of e against t (1/time)
+  double slope() const;  // least-squares slope b of e against t (1/time)
+  // b (t_last - t_first): the change the fitted secular drift makes over the run.
+  double secular_change() const;
+  // sqrt 2 x the rms residual about the fitted line: the amplitude of a sinusoid about it.
+  double oscillation() const;
 
  private:
   LineFit fit_;
@@ -25,22 +31,26 @@ struct ErrorTrend {
 // The drift class of a run:
 //   failed   the run stopped early (blow-up, Newton failure): the curve ends there;
 //   bounded  max |e| over the whole run <= roundoff_level, or
-//            max |e| < lost_level and max |e| over t in (T/2, T] <= bounded_growth_ratio x
-//            max |e| over [0, T/2];
+//            max |e| < lost_level and |secular_change| <= bounded_drift_ratio x oscillation:
+//            the fitted drift moves e over the whole run by no more than its oscillation;
 //   gain     otherwise, when the least-squares slope of e against t is > 0;
 //   loss     otherwise (slope <= 0).
-// The ratio is 1.5, not 2: an error growing linearly in t gives exactly 2 and must not count
-// as bounded; an oscillation of fixed amplitude gives ~1, a random walk of round-off sqrt 2.
+// Why a fitted drift and not the two halves' maxima (issue 13): an early transient larger than
+// the later values set the first half's maximum and hid AB2's linear growth on kepler (3e-3 to
+// 8e-2). A linear growth has no residual about its line, so it is never bounded; a bounded
+// oscillation a sin(w t) over many periods fits a slope of order a/(w T) and stays bounded.
 // lost_level: an error of 10% of the energy scale is no longer a perturbation of the motion;
 // a run that got there lost the invariant even if its error then stops growing (an escaped
 // orbit's energy freezes, a damped rope runs out of energy to lose).
 enum class Drift { gain, loss, bounded, failed };
-inline constexpr double bounded_growth_ratio = 1.5;
+inline constexpr double bounded_drift_ratio = 1;
 inline constexpr double lost_level = 0.1;
 // Round-off and solver tolerances accumulated over 10^5-10^6 steps (n eps ~ 4e-11 for 4e5
 // steps): below this no drift can be told from arithmetic.
 inline constexpr double roundoff_level = 1e-10;
 Drift classify_drift(const ErrorTrend& trend, bool failed);
+// The rule above in one sentence, from the same constants, for captions.
+std::string drift_rule();
 std::string drift_name(Drift d);  // "GAIN", "LOSS", "BOUNDED", "FAILED"
 
 // One recorded point of a run: the signed relative errors at that step and their envelope
