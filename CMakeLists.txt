@@ -9,12 +9,20 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # ccache, when installed, caches compiled objects (scripts/test.sh's quick-start walk builds
-# a fresh clone a second time); it changes no flag and no result.
+# a fresh clone a second time); it changes no flag and no result. With the precompiled
+# header below, ccache hits only with sloppiness pch_defines,time_macros (its manual,
+# "Precompiled headers"; no file here uses __DATE__ or __TIME__), set for these compiles
+# only, and, with clang, PCH files without timestamps (-fno-pch-timestamp, below). GCC's
+# .gch is not byte-reproducible: the objects that use it hit because the .gch itself
+# comes from the cache.
 option(SOLVERLAB_USE_CCACHE "Compile through ccache when it is installed" ON)
 find_program(CCACHE_PROGRAM ccache)
 if(SOLVERLAB_USE_CCACHE AND CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+      ${CCACHE_PROGRAM})
 endif()
+
+include(GNUInstallDirs)
 
 # Every dependency comes from Debian's packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -32,6 +40,26 @@ endif()
 
 add_library(solverlab_warnings INTERFACE)
 target_compile_options(solverlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# -Werror where CI builds (scripts/test.sh passes -DSOLVERLAB_WERROR=ON for the release,
+# asan and fuzz builds), off by default: a newer compiler's new warning must not break the
+# build of someone who only wants to run solverlab (scripts/main.sh uses the release preset).
+option(SOLVERLAB_WERROR "Treat compiler warnings as errors (CI)" OFF)
+if(SOLVERLAB_WERROR)
+  target_compile_options(solverlab_warnings INTERFACE -Werror)
+endif()
+# GCC 12 reports memcpy overlaps, reads and sizes beyond an object and out-of-bounds
+# offsets inside libstdc++'s own std::string code once it has inlined it at -O2 and above
+# (`"x" + s`, a std::string member moved by push_back): false positives (GCC bugs 105329,
+# 105651, 107852), which come and go with inlining (the precompiled header moved them from
+# one file to another), at compile time and at solverlab's LTO link alike. On GCC 12 these
+# four are off; out-of-bounds access is still caught at run time by the asan build
+# (-D_GLIBCXX_ASSERTIONS, AddressSanitizer) and at compile time by clang (the fuzz build).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set(SOLVERLAB_GCC12_QUIET -Wno-restrict -Wno-stringop-overflow -Wno-stringop-overread
+      -Wno-array-bounds)
+  target_compile_options(solverlab_warnings INTERFACE ${SOLVERLAB_GCC12_QUIET})
+endif()
 
 # The layers, one static library each, linked only downward (docs/architecture.md):
 #   support <- problems <- solvers <- experiments <- reports <- cli
@@ -54,8 +82,12 @@ function(solverlab_layer layer)
   file(GLOB sources CONFIGURE_DEPENDS ${globs})
   list(FILTER sources EXCLUDE REGEX ".*/cli/main\\.cpp$")
   add_library(solverlab_${layer} STATIC ${sources})
-  target_include_directories(solverlab_${layer} PUBLIC ${root})
-  target_link_libraries(solverlab_${layer} PUBLIC ${L_BELOW} PRIVATE solverlab_warnings)
+  # Installed, every layer's headers sit in one folder, include/solverlab/<folder>/, so
+  # `#include "solvers/solver.h"` reads the same in a program built against the package.
+  target_include_directories(solverlab_${layer} PUBLIC $<BUILD_INTERFACE:${root}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/solverlab>)
+  target_link_libraries(solverlab_${layer} PUBLIC ${L_BELOW} PRIVATE $<BUILD_INTERFACE:solverlab_warnings>)
+  set_target_properties(solverlab_${layer} PROPERTIES EXPORT_NAME ${layer})
   set(SOLVERLAB_LAYERS ${SOLVERLAB_LAYERS} solverlab_${layer} PARENT_SCOPE)
 endfunction()
 solverlab_layer(support SOURCES support/*.cpp)
@@ -73,11 +105,36 @@ solverlab_layer(cli SOURCES cli/*.cpp BELOW solverlab_reports)
 # removed in C++20: that one file is compiled as C++17 (same libstdc++ ABI).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenbrock4.cpp
   PROPERTIES COMPILE_OPTIONS "-std=c++17")
+# Eigen's headers are most of what a solver or scene file costs to compile (solvers/rk4.cpp:
+# the bulk of its compile time is parsing <Eigen/Dense>): problems/, solvers/ and experiments/
+# include them in nearly every file (problems/problem.h), so those three share one
+# precompiled header, built once in solverlab_problems (the layers compile with identical
+# flags, which REUSE_FROM needs). support/ (one file) and cli/ (half its files) do without.
+# The header holds Eigen only, never a project header, so the layering above is unchanged.
+option(SOLVERLAB_PCH "Precompile Eigen's headers for the layers that include them" ON)
+if(SOLVERLAB_PCH)
+  target_precompile_headers(solverlab_problems PRIVATE <Eigen/Dense> <Eigen/SparseCore>)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # the same flags for every user of the PCH
+    foreach(layer solverlab_problems solverlab_solvers solverlab_experiments)
+      target_compile_options(${layer} PRIVATE "SHELL:-Xclang -fno-pch-timestamp")
+    endforeach()
+  endif()
+  target_precompile_headers(solverlab_solvers REUSE_FROM solverlab_problems)
+  target_precompile_headers(solverlab_experiments REUSE_FROM solverlab_problems)
+  # A header precompiled as C++20 is unusable in the one C++17 file.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenbrock4.cpp
+    PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+endif()
 # Everything, for the programs above every layer (tests, benchmarks, fuzz targets), which
 # may also include their own folders from the source root.
+# Installed and exported as solverlab::core (the install rules below); solverlab::core is
+# also its name here.
 add_library(solverlab_core INTERFACE)
+add_library(solverlab::core ALIAS solverlab_core)
 target_link_libraries(solverlab_core INTERFACE solverlab_cli)
-target_include_directories(solverlab_core INTERFACE ${CMAKE_SOURCE_DIR})
+target_include_directories(solverlab_core INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>)
+target_compile_features(solverlab_core INTERFACE cxx_std_20)  # the headers are C++20
+set_target_properties(solverlab_core PROPERTIES EXPORT_NAME core)
 
 # What produced a report, in two generated headers that only support/build_info.cpp
 # includes (so neither a re-configure nor a commit rebuilds anything else): the version,
@@ -108,8 +165,36 @@ if(SOLVERLAB_ODR_CHECK AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${layer} PRIVATE -flto=auto -ffat-lto-objects)
   endforeach()
   target_compile_options(solverlab PRIVATE -flto=auto -ffat-lto-objects)
-  target_link_options(solverlab PRIVATE -flto=auto -Werror=odr)
+  # The LTO link compiles the program again and warns again, with the warning flags of the
+  # link line, not those the objects were compiled with.
+  target_link_options(solverlab PRIVATE -flto=auto -Werror=odr -Wall -Wextra ${SOLVERLAB_GCC12_QUIET})
+  if(SOLVERLAB_WERROR)
+    target_link_options(solverlab PRIVATE -Werror)
+  endif()
 endif()
+
+# `cmake --install build/release --prefix P`: the solverlab program, every layer's static
+# library and headers (include/solverlab/<folder>/), and the package solverlab, whose
+# solverlab::core is what tests and benchmarks link here: find_package(solverlab) in
+# another project (examples/consumer/, which CI builds against a scratch prefix).
+set(SOLVERLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/solverlab)
+install(TARGETS solverlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${SOLVERLAB_LAYERS} solverlab_core EXPORT solverlabTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(layer ${SOLVERLAB_LAYERS})
+  string(REPLACE "solverlab_" "" folder ${layer})
+  install(DIRECTORY ${CMAKE_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/solverlab/${folder}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+install(EXPORT solverlabTargets NAMESPACE solverlab:: DESTINATION ${SOLVERLAB_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/solverlabConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/generated/solverlabConfig.cmake INSTALL_DESTINATION ${SOLVERLAB_CMAKE_DIR})
+# 0.x: a minor version may change the interface.
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/generated/solverlabConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/generated/solverlabConfig.cmake
+        ${CMAKE_BINARY_DIR}/generated/solverlabConfigVersion.cmake DESTINATION ${SOLVERLAB_CMAKE_DIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -3,6 +3,8 @@
 # then, timing each stage:
 #   1. release: build (solverlab linked with -flto -Werror=odr: a type defined twice with
 #      different members fails the build), every test (ctest; `browser` skips without Chromium)
+#      then examples/consumer/ built against `cmake --install` into a scratch prefix: it
+#      registers its own integrator at run time and must pass the solvers' order check
 #   2. the quick start as a newcomer walks it: a fresh clone of this repository, the
 #      README's first command in its quick form `bash scripts/main.sh out/quick --quick`,
 #      with its default relative output; fails unless it exits 0, every figure script
@@ -12,6 +14,8 @@
 #      with no sanitizer report or assertion (any halts the process: exit != 0)
 #   4. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from
 #      its committed corpus fuzz/corpus/<target>/ (new inputs go to a scratch folder)
+# Every build here compiles with -Werror (-DSOLVERLAB_WERROR=ON; off by default, and so in
+# scripts/main.sh's build, so that a newer compiler's new warning never stops a user).
 # Locally, SOLVERLAB_SKIP_WALK=1, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip
 # stages 2, 3 and 4.
 set -euo pipefail
@@ -33,7 +37,7 @@ stage_end
 # build's objects: paths under each tree's root are hashed relative to it.
 export CCACHE_BASEDIR="$PWD"
 stage_start "release build"
-cmake --preset release >/dev/null
+cmake --preset release -DSOLVERLAB_WERROR=ON >/dev/null
 cmake --build --preset release -j"$jobs"
 stage_end
 
@@ -45,12 +49,18 @@ fi
 stage_start "release tests"
 ctest --preset release -j"$jobs"
 stage_end
+stage_start "consumer example against an install prefix"
+cmake --install build/release --prefix "$scratch/prefix" >/dev/null
+cmake -S examples/consumer -B "$scratch/consumer" -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake --build "$scratch/consumer" -j"$jobs" >/dev/null
+"$scratch/consumer/consumer" || { echo "consumer: its integrator failed the order check"; exit 1; }
+stage_end
 
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 if [ "${SOLVERLAB_SKIP_SANITIZERS:-0}" != 1 ]; then
   stage_start "asan build"
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DSOLVERLAB_WERROR=ON >/dev/null
   cmake --build --preset asan -j"$jobs"
   stage_end
   # The `suite` tests run the whole binary many times; under the sanitizers the suite runs
@@ -69,7 +79,7 @@ fi
 
 if [ "${SOLVERLAB_SKIP_FUZZ:-0}" != 1 ]; then
   stage_start "fuzz build"
-  cmake --preset fuzz >/dev/null
+  cmake --preset fuzz -DSOLVERLAB_WERROR=ON >/dev/null
   cmake --build --preset fuzz -j"$jobs"
   stage_end
   for target in parse_arguments parse_csv; do

@@ -1,4 +1,8 @@
 #include "solvers/registry.h"
+
+#include <cctype>
+#include <stdexcept>
+
 #include "support/errors.h"
 #include "support/names.h"
 
@@ -10,17 +14,41 @@ namespace solverlab {
 #include "solvers/solver_list.inc"
 #undef SOLVERLAB_SOLVER
 
-const std::vector<SolverEntry>& solver_registry() {
-  static const std::vector<SolverEntry> entries = {
+namespace {
+
+std::deque<SolverEntry>& entries() {
+  static std::deque<SolverEntry> all = {
 #define SOLVERLAB_SOLVER(function) function(),
 #include "solvers/solver_list.inc"
 #undef SOLVERLAB_SOLVER
   };
-  return entries;
+  return all;
 }
+
+}  // namespace
+
+const std::deque<SolverEntry>& solver_registry() { return entries(); }
 
 const SolverEntry& find_solver(const std::string& name) {
   return find_by_name(solver_registry(), name, "solver");
+}
+
+const SolverEntry& register_solver(SolverEntry entry) {
+  const std::string refused = "register_solver: cannot register solver '" + entry.name + "': ";
+  if (entry.name.empty()) throw std::invalid_argument("register_solver: a solver needs a name");
+  for (char c : entry.name)
+    if (c == ':' || c == ',' || c == '=' || std::isspace(static_cast<unsigned char>(c)) ||
+        std::iscntrl(static_cast<unsigned char>(c)))
+      throw std::invalid_argument(refused + "a name may not hold white space, control "
+                                  "characters, ':', ',' or '=' (a solver spec is name:key=value,...)");
+  for (const auto& e : entries())
+    if (e.name == entry.name)
+      throw std::invalid_argument(refused + "the name is taken (by the " + e.family +
+                                  " solver: " + e.summary + "); choose another");
+  if (!entry.make) throw std::invalid_argument(refused + "it has no make function");
+  if (!entry.options) entry.options = [] { return Parameters{}; };
+  if (entry.family.empty()) entry.family = "registered";
+  return entries().emplace_back(std::move(entry));
 }
 
 std::string Solver::spec() const {

@@ -21,9 +21,9 @@ std::string did_you_mean(const std::string& name, const std::vector<std::string>
 
 // The entry named `name` in a registry (problems, solvers, experiments: anything with a
 // `name`); throws UsageError "unknown <what> 'name'; did you mean 'x'? valid: a, b, c".
-template <class Entry>
-const Entry& find_by_name(const std::vector<Entry>& entries, const std::string& name,
-                          const std::string& what) {
+template <class Entries>
+const typename Entries::value_type& find_by_name(const Entries& entries, const std::string& name,
+                                                 const std::string& what) {
   std::vector<std::string> names;
   for (const auto& e : entries) {
     if (e.name == name) return e;

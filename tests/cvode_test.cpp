@@ -117,7 +117,9 @@ TEST(Cvode, CountersMatchCvodeStatistics) {
     EXPECT_EQ(r.result.f_evals, r.stats.rhs_evals + r.stats.lin_rhs_evals) << what;
     EXPECT_EQ(r.stats.lin_rhs_evals, c.lin_rhs_per_jac * r.stats.jac_evals) << what;
     EXPECT_EQ(r.result.jac_evals, (c.analytic ? r.stats.jac_evals : 0) + c.extra_jac) << what;
-    if (c.spec != "cvode-adams") EXPECT_GT(r.stats.jac_evals, 0) << what;
+    if (c.spec != "cvode-adams") {
+      EXPECT_GT(r.stats.jac_evals, 0) << what;
+    }
   }
 }
 

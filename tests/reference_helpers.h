@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/metrics/order_check.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -39,15 +40,10 @@ inline double final_error(const Problem& p, const std::string& spec, double dt, 
   return r.failed ? INFINITY : (r.final_state - exact).lpNorm<Eigen::Infinity>();
 }
 
-// Least-squares slope of log(error) against log(dt).
+// Least-squares slope of log(error) against log(dt): the order check's fit
+// (experiments/metrics/order_check.h).
 inline double fitted_order(const std::vector<double>& dts, const std::vector<double>& errors) {
-  const double n = double(dts.size());
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t i = 0; i < dts.size(); ++i) {
-    const double x = std::log(dts[i]), y = std::log(errors[i]);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return log_log_slope(dts, errors);
 }
 
 }  // namespace solverlab::testing

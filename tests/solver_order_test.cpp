@@ -1,19 +1,19 @@
 // Every registered fixed-step solver is the method it claims to be: the order observed
 // from a log-log fit of the global error at t = 1 over four step sizes equals its
 // declared order within 0.15 -- two-sided, unlike odeint's own order tests (docs/architecture.md).
-// Parameterised over the registry: a new solver is tested by registering it. Each solver
+// Parameterised over the registry: a new solver is tested by registering it, in
+// solver_list.inc or with register_solver before the tests are instantiated
+// (solver_registration_test.cpp registers one at static initialisation, and it is here). Each solver
 // runs on two scenes it fits: harmonic and forced-oscillator (mechanical, the second one
 // time-dependent, so a stage evaluated at the wrong time loses the order), and the
 // non-mechanical ones also on dahlquist.
 #include <gtest/gtest.h>
 
+#include "experiments/metrics/order_check.h"
 #include "tests/test_problems.h"
 
 namespace solverlab {
 namespace {
-
-using testing::fitted_order;
-using testing::global_error;
 
 // Solver specs: every registered solver with its default options, plus the option
 // settings that change the declared order or the start. Mechanical-only solvers
@@ -35,16 +35,13 @@ struct Case {
   std::vector<std::string> settings;
 };
 
+// The check itself is the library's (experiments/metrics/order_check.h), which
+// examples/consumer/ also runs on the integrator it registers.
 class SolverOrder : public ::testing::TestWithParam<std::string> {
  protected:
   void check(const Case& c) {
-    auto solver = make_solver(GetParam());
-    const std::vector<double> dts = {1.0 / 20, 1.0 / 40, 1.0 / 80, 1.0 / 160};
-    std::vector<double> errors;
-    for (double dt : dts) errors.push_back(global_error(c.problem, c.settings, GetParam(), dt, 1.0));
-    const double order = fitted_order(dts, errors);
-    EXPECT_NEAR(order, solver->order(), 0.15)
-        << GetParam() << " on " << c.problem << ": errors " << errors[0] << " .. " << errors[3];
+    const OrderCheck result = check_order(c.problem, c.settings, GetParam());
+    EXPECT_TRUE(result.passed) << result.summary();
   }
 };
 

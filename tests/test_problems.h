@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/metrics/order_check.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -26,20 +27,10 @@ inline double global_error(const std::string& problem_name, const std::vector<st
   return (r.final_state - exact).lpNorm<Eigen::Infinity>();
 }
 
-// Least-squares slope of log(error) against log(dt).
+// Least-squares slope of log(error) against log(dt): the order check's fit
+// (experiments/metrics/order_check.h).
 inline double fitted_order(const std::vector<double>& dts, const std::vector<double>& errors) {
-  double mx = 0, my = 0;
-  const double n = double(dts.size());
-  for (size_t i = 0; i < dts.size(); ++i) {
-    mx += std::log(dts[i]) / n;
-    my += std::log(errors[i]) / n;
-  }
-  double sxy = 0, sxx = 0;
-  for (size_t i = 0; i < dts.size(); ++i) {
-    sxy += (std::log(dts[i]) - mx) * (std::log(errors[i]) - my);
-    sxx += (std::log(dts[i]) - mx) * (std::log(dts[i]) - mx);
-  }
-  return sxy / sxx;
+  return log_log_slope(dts, errors);
 }
 
 // Every fixed-step solver in the registry, with its default options.

@@ -1,0 +1,42 @@
+// A solver of one's own, registered at run time and held to the order check every
+// built-in solver passes (experiments/metrics/order_check.h, as tests/solver_order_test.cpp):
+// the observed order on `harmonic` must be the declared one within 0.15. Exit 1 if not.
+#include <cstdio>
+#include <memory>
+
+#include "experiments/metrics/order_check.h"
+#include "solvers/registry.h"
+
+using namespace solverlab;
+
+// Heun's method, the explicit trapezoidal rule (a name not in the compiled-in registry):
+//   k1 = f(t, s1);  k2 = f(t + h, s1 + h k1);  s2 = s1 + (h/2)(k1 + k2)
+// Order 2, 2 f-evaluations per step, R(z) = 1 + z + z^2/2. Source: K. Heun, Z. Math. Phys.
+// 45 (1900) 23-38; Hairer, Norsett & Wanner, Solving ODEs I, II.1.
+class Heun final : public Solver {
+ public:
+  int order() const override { return 2; }
+  int f_evals_per_step() const override { return 2; }
+  void reset(System& sys, double, const State&, double) override {
+    for (State* v : {&k1_, &k2_, &stage_}) v->resize(sys.dim());
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    sys.f(t, s1, k1_);
+    stage_ = s1 + h * k1_;
+    sys.f(t + h, stage_, k2_);
+    s2 = s1 + (h / 2) * (k1_ + k2_);
+    return {};
+  }
+
+ private:
+  State k1_, k2_, stage_;  // sized in reset(): step() never allocates
+};
+
+int main() {
+  // From here on "heun" is a solver like rk4: make_solver, solver_registry(), experiments.
+  register_solver({"heun", "Heun's method (explicit trapezoidal rule)", "consumer", {},
+                   [](const Parameters&) { return std::make_unique<Heun>(); }});
+  const OrderCheck check = check_order("harmonic", {}, "heun");
+  std::printf("%s\n", check.summary().c_str());
+  return check.passed ? 0 : 1;
+}
