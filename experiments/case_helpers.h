@@ -7,6 +7,7 @@
 
 #include "experiments/experiment.h"
 #include "problems/problem.h"
+#include "problems/registry.h"
 
 namespace solverlab {
 
@@ -24,6 +25,27 @@ struct Scene {
   std::string label() const;  // problem and settings, for titles and ids
   std::string id() const;     // label with spaces as '_'
 };
+
+// One case per (sweep, fixed-step solver that fits its scene), in registry order: id
+// "<experiment>/<scene id>/<solver>", table "<experiment>-<problem>". A sweep has a
+// `scene`; `run(sweep, solver)` returns the case's rows.
+template <class Sweep, class Run>
+std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, const std::vector<Sweep>& sweeps,
+                                             const CsvRow& header, Run run) {
+  std::vector<Case> all;
+  for (const Sweep& s : sweeps) {
+    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
+      Case c;
+      c.id = experiment + "/" + s.scene.id() + "/" + solver;
+      c.table = experiment + "-" + s.scene.problem;
+      c.header = header;
+      c.run = [s, solver, run] { return run(s, solver); };
+      all.push_back(std::move(c));
+    }
+  }
+  return all;
+}
 
 // gnuplot line style of a solver, the same in every figure: a colour and point type from
 // its place in the registry; library references dashed, hand-written solvers solid.

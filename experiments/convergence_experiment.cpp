@@ -30,15 +30,8 @@ const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "err
                        "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth"};
 
 std::vector<Case> cases(const SuiteConfig& config) {
-  std::vector<Case> all;
-  for (const auto& s : scenes()) {
-    auto problem = make_problem(s.scene.problem, s.scene.settings);
-    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
-      Case c;
-      c.id = "convergence/" + s.scene.id() + "/" + solver;
-      c.table = "convergence-" + s.scene.problem;
-      c.header = header;
-      c.run = [s, solver, quick = config.quick] {
+  return cases_per_scene_and_solver("convergence", scenes(), header,
+      [quick = config.quick](const auto& s, const std::string& solver) {
         const int n = quick ? 5 : 10;
         std::vector<double> dts;
         for (int i = 0; i < n; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (n - 1)));
@@ -55,11 +48,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
                           roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth});
         }
         return rows;
-      };
-      all.push_back(std::move(c));
-    }
-  }
-  return all;
+      });
 }
 
 std::vector<Figure> figures(const Tables& tables) {

@@ -113,23 +113,12 @@ std::vector<CsvRow> rows_of(const EnergyScene& s, const std::string& solver, dou
 }
 
 std::vector<Case> cases(const SuiteConfig& config) {
-  std::vector<Case> all;
-  for (const auto& s : scenes()) {
+  return cases_per_scene_and_solver("energy", scenes(), header,
+                                    [quick = config.quick](const auto& s, const std::string& solver) {
     auto problem = make_problem(s.scene.problem, s.scene.settings);
-    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
-      Case c;
-      c.id = "energy/" + s.scene.id() + "/" + solver;
-      c.table = "energy-" + s.scene.problem;
-      c.header = header;
-      c.run = [s, solver, quick = config.quick] {
-        auto problem = make_problem(s.scene.problem, s.scene.settings);
-        const double t_end = quick ? s.t_quick : s.t_full;
-        return rows_of(s, solver, t_end, trace_energy(*problem, solver, s.dt, t_end, samples_per_run));
-      };
-      all.push_back(std::move(c));
-    }
-  }
-  return all;
+    const double t_end = quick ? s.t_quick : s.t_full;
+    return rows_of(s, solver, t_end, trace_energy(*problem, solver, s.dt, t_end, samples_per_run));
+  });
 }
 
 // gnuplot's number of a column of the header (every energy table has it), counting from 1.

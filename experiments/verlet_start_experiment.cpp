@@ -41,10 +41,7 @@ StartTrace trace_against_exact(const Problem& problem, const std::string& spec, 
                                double t_end, long every) {
   auto solver = make_solver(spec);
   check_fits(*solver, problem);
-  RunOptions options;
-  options.dt = dt;
-  options.t_end = t_end;
-  options.max_rel_energy_error = score_energy_blow_up;
+  const RunOptions options = blow_up_checked_run(dt, t_end);
   const long n = step_count(options);
   const State s0 = problem.initial_state();
   const double e0 = problem.energy(s0), e_scale = problem.energy_scale(s0);

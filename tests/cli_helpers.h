@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -67,5 +68,14 @@ inline CliResult run_cli_in(const std::string& cwd, const std::string& arguments
 }
 
 inline CliResult run_cli(const std::string& arguments) { return run_cli_in("", arguments); }
+
+// The contract for bad input: exit code 2, one line on stderr that names `part`, and
+// nothing on stdout (no work started).
+inline void expect_usage_error(const CliResult& r, const std::string& part) {
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << "work started before the error: " << r.out.substr(0, 200);
+}
 
 }  // namespace solverlab::testing

@@ -21,11 +21,7 @@ struct BadInput {
 class CliRejects : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(CliRejects, WithExitCode2AndOneLine) {
-  const auto r = run_cli(GetParam().arguments);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message_part), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << "work started before the error: " << r.out.substr(0, 200);
+  testing::expect_usage_error(run_cli(GetParam().arguments), GetParam().message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(

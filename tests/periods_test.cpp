@@ -80,11 +80,7 @@ struct Refusal {
 class PeriodsRefuse : public ::testing::TestWithParam<Refusal> {};
 
 TEST_P(PeriodsRefuse, WithOneLineAndExit2) {
-  const auto r = run_cli(GetParam().arguments);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message_part), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty());
+  testing::expect_usage_error(run_cli(GetParam().arguments), GetParam().message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(

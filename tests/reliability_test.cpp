@@ -28,11 +28,7 @@ struct BadInput {
 class Refuses : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(Refuses, WithExitCode2AndOneLineBeforeAnyWork) {
-  const auto r = run_cli(GetParam().arguments);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find(GetParam().message_part), std::string::npos) << r.err;
-  EXPECT_TRUE(r.out.empty()) << r.out.substr(0, 200);
+  testing::expect_usage_error(run_cli(GetParam().arguments), GetParam().message_part);
 }
 
 const std::string no_dir = "/nonexistent_solverlab_dir/x";

@@ -6,6 +6,8 @@
 // instantiates the parameterised tests (InitGoogleTest evaluates their generators), so the
 // order tests of solver_order_test.cpp and the stability-function tests run on it too:
 // RegisterSolver.ThePerSolverTestsAreInstantiatedForIt checks that they were.
+// Names registered by tests start with "registered-" (suite_test skips them: the suite it
+// reads was written by the solverlab binary, which does not have them).
 #include <gtest/gtest.h>
 
 #include <algorithm>

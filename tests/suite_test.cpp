@@ -79,6 +79,10 @@ TEST(SuiteQuick, EveryCsvHasTheHeaderItPromisesAndNoNonFiniteValue) {
   config.quick = true;
   std::set<std::string> checked;
   for (const auto& lc : list_cases(config, {})) {
+    // The solverlab binary wrote the suite; this process also has the solvers that
+    // solver_registration_test registers at run time (all named "registered-..."), which
+    // the binary does not know.
+    if (lc.item.id.find("/registered-") != std::string::npos) continue;
     const CsvTable part = read_csv(s.dir + "/" + case_path(lc.item.id));  // throws if malformed
     EXPECT_EQ(part.header, lc.item.header) << lc.item.id;
     const std::string table = s.dir + "/" + lc.experiment->name + "/" + lc.item.table + ".csv";

@@ -15,16 +15,7 @@ namespace solverlab::testing {
 // Max-norm error against the exact solution at t_end.
 inline double global_error(const std::string& problem_name, const std::vector<std::string>& settings,
                            const std::string& spec, double dt, double t_end) {
-  auto problem = make_problem(problem_name, settings);
-  auto solver = make_solver(spec);
-  RunOptions options;
-  options.dt = dt;
-  options.t_end = t_end;
-  const RunResult r = simulate(*problem, *solver, options);
-  if (r.failed) return std::nan("");
-  State exact;
-  problem->exact(t_end, exact);
-  return (r.final_state - exact).lpNorm<Eigen::Infinity>();
+  return exact_global_error(problem_name, settings, spec, dt, t_end);
 }
 
 // Least-squares slope of log(error) against log(dt): the order check's fit

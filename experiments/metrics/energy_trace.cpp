@@ -67,10 +67,7 @@ EnergyTrace trace_energy(const Problem& problem, const std::string& spec, double
                          int samples) {
   auto solver = make_solver(spec);
   check_fits(*solver, problem);
-  RunOptions options;
-  options.dt = dt;
-  options.t_end = t_end;
-  options.max_rel_energy_error = score_energy_blow_up;
+  const RunOptions options = blow_up_checked_run(dt, t_end);
   const std::vector<long> steps = log_spaced_steps(step_count(options), samples);
 
   EnergyTrace trace;

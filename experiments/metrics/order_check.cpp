@@ -11,10 +11,8 @@
 #include "support/line_fit.h"
 
 namespace solverlab {
-namespace {
 
-// The max-norm error at t_end against the exact solution; NaN when the run failed.
-double error_at(const std::string& problem_name, const std::vector<std::string>& settings,
+double exact_global_error(const std::string& problem_name, const std::vector<std::string>& settings,
                 const std::string& solver_spec, double dt, double t_end) {
   auto problem = make_problem(problem_name, settings);
   if (!problem->has_exact())
@@ -31,7 +29,6 @@ double error_at(const std::string& problem_name, const std::vector<std::string>&
   return (r.final_state - exact).lpNorm<Eigen::Infinity>();
 }
 
-}  // namespace
 
 double log_log_slope(const std::vector<double>& dts, const std::vector<double>& errors) {
   LineFit fit;
@@ -50,7 +47,7 @@ OrderCheck check_order(const std::string& problem, const std::vector<std::string
   c.dts = {1.0 / 20, 1.0 / 40, 1.0 / 80, 1.0 / 160};
   bool failed = false;
   for (double dt : c.dts) {
-    c.errors.push_back(error_at(problem, settings, solver_spec, dt, 1.0));
+    c.errors.push_back(exact_global_error(problem, settings, solver_spec, dt, 1.0));
     failed |= !std::isfinite(c.errors.back()) || !(c.errors.back() > 0);
   }
   c.observed_order = failed ? std::nan("") : log_log_slope(c.dts, c.errors);

@@ -30,6 +30,10 @@ struct OrderCheck {
 OrderCheck check_order(const std::string& problem, const std::vector<std::string>& settings,
                        const std::string& solver_spec);
 
+// The max-norm error at t_end against the problem's exact solution; NaN when the run failed.
+double exact_global_error(const std::string& problem, const std::vector<std::string>& settings,
+                          const std::string& solver_spec, double dt, double t_end);
+
 // Its fit: the least-squares slope of log(error) against log(dt).
 double log_log_slope(const std::vector<double>& dts, const std::vector<double>& errors);
 

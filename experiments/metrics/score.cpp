@@ -65,13 +65,18 @@ int invariant_index(const Problem& p, const std::string& name) {
 
 }  // namespace
 
-static RunOptions run_options(const ScoreRequest& rq) {
+RunOptions blow_up_checked_run(double dt, double t_end) {
   RunOptions options;
-  options.dt = rq.dt;  // for adaptive references, the output interval (0: none)
-  options.t_end = rq.t_end;
+  options.dt = dt;
+  options.t_end = t_end;
+  options.max_rel_energy_error = score_energy_blow_up;
+  return options;
+}
+
+static RunOptions run_options(const ScoreRequest& rq) {
+  RunOptions options = blow_up_checked_run(rq.dt, rq.t_end);  // adaptive: dt is the output interval
   options.max_steps = rq.max_steps;
   options.shorten_last_step = rq.shorten_last_step;
-  options.max_rel_energy_error = score_energy_blow_up;
   return options;
 }
 

@@ -39,6 +39,9 @@ struct ScoreRequest {
 };
 
 inline constexpr double score_energy_blow_up = 1e6;
+// A run of step dt to t_end that stops as a blow-up when the relative energy error passes
+// score_energy_blow_up: how score, the energy traces and the Verlet-start runs step.
+RunOptions blow_up_checked_run(double dt, double t_end);
 
 struct Score {
   std::string problem, params_json, solver;
