@@ -13,6 +13,7 @@
 #include "reference_helpers.h"
 #include "solvers/references/cvode.h"
 #include "tests/allocation_counter.h"
+#include "tests/test_problems.h"
 
 namespace solverlab {
 namespace {
@@ -172,21 +173,9 @@ TEST(Cvode, FailuresAreRecordedWithTheFlagName) {
 // An f that is NaN for t > 0.5: CVODE retries smaller steps (recoverable) until they
 // fall below round-off at t = 0.5 (its "t + h = t" is only a warning: it would go on
 // for ever) or it gives up with a right-hand-side flag; either way a failure at the
-// last good step, t <= 0.5.
-class NanAfterHalf final : public Problem {
- public:
-  NanAfterHalf() : Problem(Parameters{}) {}
-  std::string name() const override { return "nan-after-half"; }
-  std::vector<std::string> component_names() const override { return {"y"}; }
-  int dim() const override { return 1; }
-  State initial_state() const override { return State::Ones(1); }
-  void f(double t, const State& s, State& sdot) const override {
-    sdot[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -s[0];
-  }
-};
-
+// last good step, t <= 0.5 (testing::NanAfterHalf, tests/test_problems.h).
 TEST(Cvode, NonFiniteRhsIsARecordedRhsFailure) {
-  NanAfterHalf p;
+  testing::NanAfterHalf p;
   for (const std::string name : {"cvode-bdf", "cvode-adams"}) {
     const CvodeRun r = run_cvode(p, name, 0, 1);
     EXPECT_TRUE(r.result.failed) << name;

@@ -9,6 +9,7 @@
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
+#include "tests/test_problems.h"
 
 namespace solverlab::testing {
 
@@ -40,10 +41,6 @@ inline double final_error(const Problem& p, const std::string& spec, double dt, 
   return r.failed ? INFINITY : (r.final_state - exact).lpNorm<Eigen::Infinity>();
 }
 
-// Least-squares slope of log(error) against log(dt): the order check's fit
-// (experiments/metrics/order_check.h).
-inline double fitted_order(const std::vector<double>& dts, const std::vector<double>& errors) {
-  return log_log_slope(dts, errors);
-}
+// fitted_order: tests/test_problems.h.
 
 }  // namespace solverlab::testing

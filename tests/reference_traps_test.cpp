@@ -13,6 +13,7 @@
 #include "solvers/references/gsl_adapter.h"
 #include "solvers/references/odeint_adapter.h"
 #include "support/errors.h"
+#include "tests/test_problems.h"
 
 namespace solverlab {
 namespace {
@@ -79,22 +80,10 @@ TEST(ReferenceTraps, VelocityVerletDeclaredAndMeasuredOrderTwo) {
   EXPECT_NEAR(fitted_order(dts, errors), 2.0, 0.15);
 }
 
-// A problem whose f turns NaN after t = 0.5 (y' = -y before).
-class NanAfterHalf final : public Problem {
- public:
-  NanAfterHalf() : Problem(Parameters{}) {}
-  std::string name() const override { return "nan-after-half"; }
-  std::vector<std::string> component_names() const override { return {"y"}; }
-  int dim() const override { return 1; }
-  State initial_state() const override { return State::Ones(1); }
-  void f(double t, const State& s, State& sdot) const override {
-    sdot[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -s[0];
-  }
-};
 
 // Trap: GSL's default handler aborts. Every reference records a failure and returns.
 TEST(ReferenceTraps, LibraryFailuresBecomeOutcomesNotAborts) {
-  NanAfterHalf problem;
+  testing::NanAfterHalf problem;
   for (const auto& name : testing::references(true)) {
     auto solver = make_solver(name);
     RunOptions o;

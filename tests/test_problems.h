@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,5 +32,18 @@ inline std::vector<std::string> fixed_step_solvers() {
     if (!make_solver(e.name)->is_adaptive()) names.push_back(e.name);
   return names;
 }
+
+// y' = -y whose f turns NaN after t = 0.5: a library must record a failure, not abort.
+class NanAfterHalf final : public Problem {
+ public:
+  NanAfterHalf() : Problem(Parameters{}) {}
+  std::string name() const override { return "nan-after-half"; }
+  std::vector<std::string> component_names() const override { return {"y"}; }
+  int dim() const override { return 1; }
+  State initial_state() const override { return State::Ones(1); }
+  void f(double t, const State& s, State& sdot) const override {
+    sdot[0] = t > 0.5 ? std::numeric_limits<double>::quiet_NaN() : -s[0];
+  }
+};
 
 }  // namespace solverlab::testing
