@@ -60,7 +60,9 @@ export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 if [ "${SOLVERLAB_SKIP_SANITIZERS:-0}" != 1 ]; then
   stage_start "asan build"
-  cmake --preset asan -DSOLVERLAB_WERROR=ON >/dev/null
+  # Not -Werror here: with -fsanitize GCC 12 warns -Wmaybe-uninitialized inside libstdc++'s
+  # <regex> (false positives of the instrumentation); the release and fuzz builds hold the line.
+  cmake --preset asan >/dev/null
   cmake --build --preset asan -j"$jobs"
   stage_end
   # The `suite` tests run the whole binary many times; under the sanitizers the suite runs
