@@ -14,7 +14,7 @@
 #      with no sanitizer report or assertion (any halts the process: exit != 0)
 #   4. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from
 #      its committed corpus fuzz/corpus/<target>/ (new inputs go to a scratch folder)
-# Every build here compiles with -Werror (-DSOLVERLAB_WERROR=ON; off by default, and so in
+# The release and fuzz builds compile with -Werror (-DSOLVERLAB_WERROR=ON; off by default, and so in
 # scripts/main.sh's build, so that a newer compiler's new warning never stops a user).
 # Locally, SOLVERLAB_SKIP_WALK=1, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip
 # stages 2, 3 and 4.
