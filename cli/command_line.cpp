@@ -81,7 +81,9 @@ void refuse_left_overs(const CLI::App& c) {
     const std::string name = arg.substr(0, arg.find('='));
     std::string valid, suggestion;
     for (const auto& n : names) valid += (valid.empty() ? "--" : ", --") + n;
-    const auto close = close_names(name.substr(name.find_first_not_of('-')), names);
+    const auto first_letter = name.find_first_not_of('-');  // npos for "--=x": nothing to compare
+    const auto close = first_letter == std::string::npos ? std::vector<std::string>{}
+                                                         : close_names(name.substr(first_letter), names);
     for (size_t i = 0; i < close.size(); ++i)
       suggestion += (i == 0 ? " did you mean " : i + 1 == close.size() ? " or " : ", ") + ("--" + close[i]);
     throw UsageError(c.get_name() + ": unknown option " + name + ";" + (close.empty() ? "" : suggestion + "?") +

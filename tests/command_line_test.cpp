@@ -167,7 +167,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"run harmonic --solver rk4 --dt 0.1 --t-end 1 --force=false", "--force is a switch and takes no value", false},
         BadInput{"run harmonic extra --solver rk4 --dt 0.1 --t-end 1", "unexpected argument 'extra'", false},
         BadInput{"run --solver rk4 --dt 0.1 --t-end 1", "PROBLEM is required; valid: harmonic", false},
-        BadInput{"run harmonic --solver rk4 --dt", "--dt", false}));
+        BadInput{"run harmonic --solver rk4 --dt", "--dt", false},
+        // Found by fuzz_parse_arguments: an option of dashes only once threw std::out_of_range.
+        BadInput{"run harmonic --solver rk4 --dt 0.1 --t-end 1 --=t", "unknown option --; valid: --solver", false},
+        BadInput{"run harmonic --solver rk4 --dt 0.1 --t-end 1 ---", "unknown option ---; valid: --solver", false}));
 
 }  // namespace
 }  // namespace solverlab
