@@ -145,6 +145,7 @@ set_target_properties(solverlab_core PROPERTIES EXPORT_NAME core)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" SOLVERLAB_BUILD_TYPE_UPPER)
 set(SOLVERLAB_CXX_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SOLVERLAB_BUILD_TYPE_UPPER}}")
 string(STRIP "${SOLVERLAB_CXX_FLAGS}" SOLVERLAB_CXX_FLAGS)
+string(REGEX REPLACE "  +" " " SOLVERLAB_CXX_FLAGS "${SOLVERLAB_CXX_FLAGS}")  # one space between flags
 configure_file(support/build_config.h.in ${CMAKE_BINARY_DIR}/generated/build_config.h @ONLY)
 add_custom_target(solverlab_build_commit
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/build_commit.h

@@ -82,7 +82,10 @@ int command_suite(const Arguments& a) {
               << "; merge with: solverlab report --from DIR1 ... DIRN --out DIR\n";
     return 0;
   }
-  const int code = build_report({{o.out}, o.out});
+  std::string command = std::string("solverlab suite") + (o.config.quick ? " --quick" : "");
+  if (auto only = a.value("only")) command += " --only " + shell_word(*only);
+  command += " --out " + shell_word(o.out) + (o.force ? " --force" : "");
+  const int code = build_report({{o.out}, o.out, command});
   std::cerr << "report: " << o.out << "/index.html, " << o.out << "/report.md\n";
   return code;
 }

@@ -8,6 +8,7 @@
 
 #include "experiments/case_helpers.h"
 #include "experiments/claims/claims_report.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -74,17 +75,34 @@ std::vector<Figure> figures(const Tables& tables) {
   return all;
 }
 
+// The report's claims table: what the notes say, what is tested and with which thresholds,
+// the verdicts and the evidence, numbers rounded to 3 significant digits (the CSV keeps
+// every digit), and the claim's figure beside its row.
 std::vector<ReportTable> report_tables(const Tables& tables) {
   const auto it = tables.find("claims");
   if (it == tables.end()) return {};
-  ReportTable t{"The course's claims", "Each claim of the notes with the project's expected verdict "
-                "(reasoning in experiments/claims/<id>.cpp) and the verdict observed in this run, "
-                "with the figures that decided it. as_expected = 0 marks a mismatch.",
-                {"claim", "slide", "expected", "observed", "as_expected", "evidence"}, {}};
+  const auto evidence = tables.find("claims-evidence");
+  ReportTable t{"The course's claims",
+                "Each claim of the notes: the slide and its words, the statement tested with its "
+                "thresholds, the project's expected verdict (reasoning in experiments/claims/<id>.cpp) "
+                "and the verdict observed in this run, how it was decided and the evidence (numbers to 3 "
+                "significant digits; claims/claims.csv keeps every digit).",
+                {"claim", "slide and quote", "statement tested", "verdict: expected, observed", "decided by", "evidence"},
+                {}};
   for (const auto& r : it->second.records()) {
     const std::string& condition = r.text("condition");
-    t.rows.push_back({r.text("id"), r.text("slide"), r.text("expected") + (condition.empty() ? "" : " (" + condition + ")"),
-                      r.text("observed"), r.text("as_expected"), r.text("evidence")});
+    const bool as_expected = r.text("as_expected") == "1";
+    t.rows.push_back({r.text("id"), r.text("slide") + ": \u201c" + r.text("quote") + "\u201d",
+                      round_numbers_in(r.text("statement"), 3),
+                      "expected " + r.text("expected") +
+                          (condition.empty() ? "" : " (" + round_numbers_in(condition, 3) + ")") + "; observed " +
+                          r.text("observed") + (as_expected ? ", as expected" : ": MISMATCH"),
+                      round_numbers_in(r.text("detail"), 3), round_numbers_in(r.text("evidence"), 3)});
+    const bool has_figure =
+        evidence != tables.end() &&
+        std::any_of(evidence->second.rows.begin(), evidence->second.rows.end(),
+                    [&](const CsvRow& e) { return evidence->second.record(e).text("id") == r.text("id"); });
+    t.row_figures.push_back(has_figure ? "claim-" + r.text("id") : "");
   }
   return {t};
 }

@@ -44,6 +44,9 @@ struct ReportTable {
   std::string caption;
   CsvRow header;
   std::vector<CsvRow> rows;
+  // Optional, one per row: the name of the figure (Figure::name, same experiment) that row
+  // is decided by, drawn beside the row (a thumbnail in HTML, a link in markdown); "" none.
+  std::vector<std::string> row_figures = {};
 };
 
 struct Experiment {

@@ -15,6 +15,7 @@
 #include "reports/performance.h"
 #include "reports/summary.h"
 #include "support/errors.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -77,31 +78,67 @@ struct Drawn {
   std::vector<ReportTable> tables;
 };
 
-void write_report_table(std::ostream& html, std::ostream& md, const ReportTable& t) {
+// Figures of one experiment that were drawn, by name.
+using DrawnFigures = std::set<std::string>;
+
+void write_report_table(std::ostream& html, std::ostream& md, const ReportTable& t,
+                        const std::string& experiment, const DrawnFigures& drawn) {
+  const bool with_figures = !t.row_figures.empty();
   html << "<h3>" << html_escape(t.title) << "</h3>\n";
   if (!t.caption.empty()) html << "<p>" << html_escape(t.caption) << "</p>\n";
-  html << "<table><thead><tr>";
-  for (const auto& h : t.header) html << "<th>" << html_escape(h) << "</th>";
+  // The figure column comes second, beside the row's name, where a reader looks first.
+  html << "<div class=\"table-wrap\"><table><thead><tr>";
+  for (size_t j = 0; j < t.header.size(); ++j) {
+    html << "<th>" << html_escape(t.header[j]) << "</th>";
+    if (j == 0 && with_figures) html << "<th>figure</th>";
+  }
   html << "</tr></thead><tbody>\n";
-  for (const auto& row : t.rows) {
+  for (size_t i = 0; i < t.rows.size(); ++i) {
     html << "<tr>";
-    for (const auto& c : row) html << "<td>" << html_escape(c) << "</td>";
+    for (size_t j = 0; j < t.rows[i].size(); ++j) {
+      html << "<td>" << html_escape(t.rows[i][j]) << "</td>";
+      if (j != 0 || !with_figures) continue;
+      const std::string& f = t.row_figures.at(i);
+      html << "<td>";
+      if (drawn.count(f))
+        html << "<a href=\"#" << html_escape(f) << "\"><img class=\"thumb\" src=\"" << experiment << "/"
+             << html_escape(f) << ".png\" alt=\"" << html_escape(f) << "\"></a>";
+      else
+        html << (f.empty() ? "none" : "not drawn");
+      html << "</td>";
+    }
     html << "</tr>\n";
   }
-  html << "</tbody></table>\n";
+  html << "</tbody></table></div>\n";
   md << "### " << t.title << "\n\n";
   if (!t.caption.empty()) md << t.caption << "\n\n";
   md << "|";
-  for (const auto& h : t.header) md << " " << md_cell(h) << " |";
+  for (size_t j = 0; j < t.header.size(); ++j)
+    md << " " << md_cell(t.header[j]) << " |" << (j == 0 && with_figures ? " figure |" : "");
   md << "\n|";
-  for (size_t i = 0; i < t.header.size(); ++i) md << " --- |";
+  for (size_t j = 0; j < t.header.size() + with_figures; ++j) md << " --- |";
   md << "\n";
-  for (const auto& row : t.rows) {
+  for (size_t i = 0; i < t.rows.size(); ++i) {
     md << "|";
-    for (const auto& c : row) md << " " << md_cell(c) << " |";
+    for (size_t j = 0; j < t.rows[i].size(); ++j) {
+      md << " " << md_cell(t.rows[i][j]) << " |";
+      if (j != 0 || !with_figures) continue;
+      const std::string& f = t.row_figures.at(i);
+      md << " " << (drawn.count(f) ? "[" + f + "](" + experiment + "/" + f + ".png)" : f.empty() ? "none" : "not drawn")
+         << " |";
+    }
     md << "\n";
   }
   md << "\n";
+}
+
+// The command that regenerates one experiment's data (and so its figures) into a folder of
+// its own beside the report's, with this suite's size.
+std::string regenerate_command(const Manifest& m, const std::string& experiment, const std::string& out) {
+  fs::path folder = fs::path(out).lexically_normal();
+  if (folder.filename().empty()) folder = folder.parent_path();
+  return std::string("solverlab suite") + (m.quick ? " --quick" : "") + " --only " + experiment + " --out " +
+         shell_word(folder.string() + "-" + experiment);
 }
 
 const char* style = R"(body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
@@ -110,7 +147,27 @@ table{border-collapse:collapse;margin:.6em 0 1.2em}td,th{border:1px solid #ccd;p
 th{background:#eef}figure{margin:1.2em 0;border:1px solid #dde;padding:.6em;background:#fcfcff}
 figure img{max-width:100%;height:auto;display:block}figcaption{margin-top:.4em;font-size:.95em}
 .missing{color:#a00;font-weight:bold}nav a{margin-right:1em}.info td:first-child{font-weight:bold}
+img.thumb{width:160px;height:auto}.table-wrap{overflow-x:auto}.table-wrap table{width:100%}.table-wrap td{overflow-wrap:anywhere}.table-wrap td:first-child{overflow-wrap:normal;min-width:7em}footer{margin-top:3em;border-top:2px solid #ccd;padding-top:.6em;font-size:.9em}
+code{font-size:.9em}
 )";
+
+// The `solverlab report` command these options stand for.
+std::string report_command(const ReportOptions& o) {
+  std::string c = "solverlab report --from";
+  for (const auto& f : o.from) c += " " + shell_word(f);
+  if (!o.out.empty()) c += " --out " + shell_word(o.out);
+  return c;
+}
+
+// The README beside the sources this binary was built from, relative to the report's
+// folder; "" when it is not there (an installed binary without its sources).
+std::string readme_link(const std::string& out) {
+  const fs::path readme = fs::path(solverlab_source_dir()) / "README.md";
+  std::error_code ec;
+  if (!fs::exists(readme, ec)) return "";
+  const fs::path relative = fs::relative(readme, out, ec);
+  return ec || relative.empty() ? "" : relative.string();
+}
 
 }  // namespace
 
@@ -223,10 +280,10 @@ int build_report(const ReportOptions& o) {
   OutputFile html_file(out + "/index.html"), md_file(out + "/report.md");
   std::ostream& html = html_file.stream();
   std::ostream& md = md_file.stream();
-  const BuildInfo info = build_info(manifest.quick);
+  const BuildInfo info = build_info(manifest.quick, manifest.only);
   html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        << "<title>solverlab report</title><style>" << style << "</style></head><body>\n"
-       << "<h1>solverlab report</h1>\n<p>The particle-systems course's integrators, written by hand, "
+       << "<h1 id=\"top\">solverlab report</h1>\n<p>The particle-systems course's integrators, written by hand, "
           "against Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.</p>\n"
        << "<table class=\"info\">\n";
   md << "# solverlab report\n\nThe particle-systems course's integrators, written by hand, against "
@@ -240,9 +297,13 @@ int build_report(const ReportOptions& o) {
   for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
   html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
   md << "\n## Summary\n\n";
-  for (const auto& t : summary_tables(tables)) write_report_table(html, md, t);
+  for (const auto& t : summary_tables(tables)) write_report_table(html, md, t, "", {});
   for (const auto& d : drawn) {
     const std::string& name = d.experiment->name;
+    DrawnFigures drawn_here;
+    for (const auto& [f, r] : d.figures)
+      if (r.ok) drawn_here.insert(f.name);
+    const std::string regenerate = regenerate_command(manifest, name, out);
     html << "<h2 id=\"" << name << "\">" << html_escape(d.experiment->title) << "</h2>\n<p>"
          << html_escape(d.experiment->summary) << "</p>\n";
     md << "## " << d.experiment->title << "\n\n" << d.experiment->summary << "\n\n";
@@ -256,17 +317,27 @@ int build_report(const ReportOptions& o) {
         html << "<p class=\"missing\">Figure not drawn: " << html_escape(r.error) << "</p>";
       html << "<figcaption><b>" << html_escape(f.title) << ".</b> " << html_escape(f.caption)
            << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
-           << ".gp\">gnuplot script</a>)</figcaption></figure>\n";
+           << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate)
+           << "</code>)</figcaption></figure>\n";
       if (r.ok)
         md << "![" << f.title << "](" << base << ".png)\n\n";
       else
         md << "**Figure not drawn:** " << r.error << "\n\n";
       md << "*" << f.title << ".* " << f.caption << " ([data](" << name << "/" << f.table
-         << ".csv), [gnuplot script](" << base << ".gp))\n\n";
+         << ".csv), [gnuplot script](" << base << ".gp); its data again: `" << regenerate << "`)\n\n";
     }
-    for (const auto& t : d.tables) write_report_table(html, md, t);
+    for (const auto& t : d.tables) write_report_table(html, md, t, name, drawn_here);
   }
-  html << "</body></html>\n";
+  // Footer: how this report was made, and the way back.
+  const std::string generated_by = o.command.empty() ? report_command(o) : o.command;
+  const std::string readme = readme_link(out);
+  html << "<footer>Generated by <code>" << html_escape(generated_by) << "</code> (solverlab "
+       << html_escape(solverlab_version()) << ") &middot; <a href=\"#top\">top</a>";
+  if (!readme.empty()) html << " &middot; <a href=\"" << html_escape(readme) << "\">README</a>";
+  html << "</footer>\n</body></html>\n";
+  md << "---\n\nGenerated by `" << generated_by << "` (solverlab " << solverlab_version() << ") · [top](#solverlab-report)";
+  if (!readme.empty()) md << " · [README](" << readme << ")";
+  md << "\n";
   html_file.commit();
   md_file.commit();
   return missing_figures ? exit_figures_missing : 0;

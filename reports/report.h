@@ -13,6 +13,7 @@ namespace solverlab {
 struct ReportOptions {
   std::vector<std::string> from;  // suite output folders (one, or the shards of one suite)
   std::string out;                // where the report goes; default: the first `from`
+  std::string command;            // the command that made it, for the footer; default: `report`'s
 };
 
 // Exit code when some figure could not be drawn (gnuplot missing or failing): the data,

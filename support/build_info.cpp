@@ -23,15 +23,19 @@ static std::string cpu_model() {
 }
 
 std::string solverlab_version() { return SOLVERLAB_VERSION; }
+std::string solverlab_source_dir() { return SOLVERLAB_SOURCE_DIR; }
 
-BuildInfo build_info(bool quick) {
+BuildInfo build_info(bool quick, const std::vector<std::string>& only) {
+  std::string experiments;
+  for (const auto& e : only) experiments += (experiments.empty() ? "" : ", ") + e;
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
   BuildInfo b;
   b.items = {
       {"solverlab", std::string(SOLVERLAB_VERSION) + " (commit " + SOLVERLAB_GIT_COMMIT + ")"},
-      {"suite", quick ? "quick (--quick: the CI size)" : "full"},
+      {"suite", std::string(quick ? "quick (--quick: the CI size)" : "full size") +
+                    (only.empty() ? ", every experiment" : ", only " + experiments)},
       {"date", date},
 #ifdef __clang__
       {"compiler", std::string("clang ") + __clang_version__},

@@ -10,7 +10,9 @@ struct BuildInfo {
   std::vector<std::pair<std::string, std::string>> items;  // label, value, in display order
 };
 
-BuildInfo build_info(bool quick);
+// `quick` and `only`: the suite's size and its --only experiments (all when empty).
+BuildInfo build_info(bool quick, const std::vector<std::string>& only = {});
 std::string solverlab_version();  // e.g. "0.1.0"
+std::string solverlab_source_dir();  // the source tree it was configured from
 
 }  // namespace solverlab

@@ -2,9 +2,11 @@
 
 #include "support/errors.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace solverlab {
 
@@ -26,6 +28,58 @@ std::string format_fixed(double x, int decimals) {
   char buffer[352];  // %f of the largest double has 309 digits before the point
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
   return buffer;
+}
+
+namespace {
+
+bool part_of_name(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+
+// Significant digits of a decimal literal: its mantissa's digits without the leading zeros.
+int significant_digits(const std::string& literal) {
+  int count = 0;
+  bool leading = true;
+  for (char c : literal) {
+    if (c == 'e' || c == 'E') break;
+    if (!std::isdigit(static_cast<unsigned char>(c))) continue;
+    if (leading && c == '0') continue;
+    leading = false;
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+std::string round_numbers_in(const std::string& text, int digits) {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const bool starts_number = std::isdigit(static_cast<unsigned char>(text[i])) &&
+                               (i == 0 || !part_of_name(text[i - 1])) &&
+                               !(text[i] == '0' && i + 1 < text.size() && (text[i + 1] == 'x' || text[i + 1] == 'X'));
+    if (!starts_number) {
+      out += text[i++];
+      continue;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str() + i, &end);
+    size_t stop = size_t(end - text.c_str());
+    const std::string literal = text.substr(i, stop - i);
+    const bool decimal = literal.find_first_of(".eE") != std::string::npos;
+    // "1.74.0" or "2.5x": not a number of its own; copy up to the end of the word.
+    const bool followed_by_name = stop < text.size() && part_of_name(text[stop]) &&
+                                  !(text[stop] == '.' && (stop + 1 == text.size() || !std::isdigit(static_cast<unsigned char>(text[stop + 1]))));
+    if (followed_by_name) {
+      while (stop < text.size() && part_of_name(text[stop])) ++stop;
+      out += text.substr(i, stop - i);
+    } else if (decimal && significant_digits(literal) > digits) {
+      out += format_significant(value, digits);
+    } else {
+      out += literal;
+    }
+    i = stop;
+  }
+  return out;
 }
 
 std::optional<double> parse_number(const std::string& text) {

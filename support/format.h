@@ -13,6 +13,11 @@ std::string format_number(double x);  // round-trip exact; "nan", "inf", "-inf" 
 // "%.<decimals>f" (format_fixed(2.345, 2) is "2.35" or "2.34" as the double rounds).
 std::string format_significant(double x, int digits);
 std::string format_fixed(double x, int decimals);
+// Every decimal number written inside `text` with more than `digits` significant digits,
+// rounded by format_significant ("order=1.0057952534280628; dt=0.016666666666666666" reads
+// "order=1.01; dt=0.0167"); integers, short numbers, version strings ("1.74.0") and digits
+// inside names ("rk4") are left as they are.
+std::string round_numbers_in(const std::string& text, int digits);
 
 // The number a user typed: the whole text must be one (a leading '+' allowed), else nullopt.
 std::optional<double> parse_number(const std::string& text);

@@ -12,6 +12,10 @@ namespace solverlab {
 // "a,b,c" -> {"a", "b", "c"}; "" -> {""} (the caller decides whether empty names are valid).
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
 
+// A word of a shell command line that a user can paste: as it is when it holds only safe
+// characters, else in single quotes ("out dir" -> "'out dir'").
+std::string shell_word(const std::string& word);
+
 // The names among `candidates` closest to `name` by edit distance (insertions, deletions,
 // substitutions and swaps of neighbours), when close enough to be a typo: at most a third
 // of the name's length, and at least 1. Also a name that starts with `name`.

@@ -64,7 +64,9 @@ Claim inverse_mass_faster_claim() {
   c.decide = [](const ClaimContext& context) {
     Observation o;
     if (!context.bench_results) {
-      o.detail = "no --bench-results file: timing claims are decided by the benchmark binary only";
+      // How to decide it, since this run cannot: the timings come from the benchmark binary.
+      o.detail = "not decided without benchmark timings: run `bash scripts/bench.sh`, then `solverlab "
+                 "claims --only inverse-mass-faster --bench-results out/bench/benchmarks.json`";
       return o;
     }
     std::map<std::string, std::vector<double>> mass, inverse;  // by the name after the arm
