@@ -14,7 +14,7 @@ namespace solverlab {
 namespace {
 
 const CsvRow claim_header = {"id", "slide", "quote", "statement", "expected", "condition",
-                             "observed", "as_expected", "detail", "evidence"};
+                             "observed", "as_expected", "detail", "evidence", "erratum"};
 const CsvRow evidence_header = {"id", "series", "x", "y"};
 
 std::vector<Case> cases(const SuiteConfig&) {
@@ -26,7 +26,8 @@ std::vector<Case> cases(const SuiteConfig&) {
                      return std::vector<CsvRow>{{c->id, c->slide, c->quote, c->statement,
                                                  verdict_name(c->expected), c->condition,
                                                  verdict_name(r.observed.verdict), r.passed() ? "1" : "0",
-                                                 r.observed.detail, evidence_text(r.observed.evidence)}};
+                                                 r.observed.detail, evidence_text(r.observed.evidence),
+                                                 c->erratum}};
                    }});
     if (c->plot.xlabel.empty()) continue;
     all.push_back({"claims-evidence/" + c->id, "claims-evidence", evidence_header, [c] {
@@ -75,6 +76,25 @@ std::vector<Figure> figures(const Tables& tables) {
   return all;
 }
 
+// The errata: every claim with a correction whose observed verdict is REFUTED, i.e. every
+// slide this run found wrong, with what was measured and the correction.
+ReportTable errata_table(const CsvTable& claims, const ReportTable& claims_table) {
+  ReportTable t{"Errata: slides found wrong",
+                "Every claim of the notes that this run REFUTED and that comes with a correction: the "
+                "slide's words, what was measured, and what the slide should say. Generated from the "
+                "verdicts above: a claim that stops being refuted leaves the list.",
+                {"claim", "slide and quote", "measured", "correction", "evidence"},
+                {}};
+  for (size_t k = 0; k < claims.rows.size(); ++k) {
+    const CsvRecord r = claims.record(claims.rows[k]);
+    if (r.text("erratum").empty() || r.text("observed") != verdict_name(Verdict::refuted)) continue;
+    const CsvRow& shown = claims_table.rows[k];
+    t.rows.push_back({shown[0], shown[1], shown[4], r.text("erratum"), shown[5]});
+    t.row_figures.push_back(claims_table.row_figures[k]);
+  }
+  return t;
+}
+
 // The report's claims table: what the notes say, what is tested and with which thresholds,
 // the verdicts and the evidence, numbers rounded to 3 significant digits (the CSV keeps
 // every digit), and the claim's figure beside its row.
@@ -104,7 +124,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                     [&](const CsvRow& e) { return evidence->second.record(e).text("id") == r.text("id"); });
     t.row_figures.push_back(has_figure ? "claim-" + r.text("id") : "");
   }
-  return {t};
+  return {t, errata_table(it->second, t)};
 }
 
 }  // namespace

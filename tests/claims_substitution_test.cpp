@@ -37,6 +37,7 @@ const Counterexample kCounterexamples[] = {
     {"euler-blows-up", "euler", "symplectic-euler", "bounded for omega h < 2: no blow-up"},
     {"velocity-sign-test", "velocity-verlet", "position-verlet", "a velocity-only repair cannot bounce it"},
     {"backwind-summary-sign", "backwind-euler", "midpoint", "both arms the same second-order method"},
+    {"verlet-velocity-estimate", "position-verlet", "euler", "first-order positions: the correction is first order"},
 };
 
 TEST(ClaimCounterexample, EverySolverClaimHasOne) {

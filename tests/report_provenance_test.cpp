@@ -6,6 +6,7 @@
 // which experiments ran. Read from suites run as a user runs them (relative --out).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -68,8 +69,10 @@ std::vector<std::string> long_numbers(const std::string& text, int digits) {
       ++i;
       continue;
     }
-    size_t j = i;
-    while (j < text.size() && (std::isdigit(static_cast<unsigned char>(text[j])) || text[j] == '.')) ++j;
+    size_t j = i;  // digits, then at most one '.' followed by digits ("0.001..0.01" is two numbers)
+    while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) ++j;
+    if (j + 1 < text.size() && text[j] == '.' && std::isdigit(static_cast<unsigned char>(text[j + 1])))
+      for (++j; j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]));) ++j;
     const std::string mantissa = text.substr(i, j - i);
     int significant = 0;
     bool leading = true;
@@ -150,17 +153,37 @@ TEST(ReportTables, ClaimsTableSaysMismatchWhenTheObservedVerdictIsNotTheExpected
   CsvTable claims;
   claims.name = "claims";
   claims.header = {"id", "slide", "quote", "statement", "expected", "condition",
-                   "observed", "as_expected", "detail", "evidence"};
-  claims.rows = {{"a", "S", "Q", "st", "CONFIRMED", "", "REFUTED", "0", "d", "x=1.23456"},
-                 {"b", "S", "Q", "st", "CONFIRMED", "", "CONFIRMED", "1", "d", "x=0.000123456"}};
+                   "observed", "as_expected", "detail", "evidence", "erratum"};
+  claims.rows = {{"a", "S", "Q", "st", "CONFIRMED", "", "REFUTED", "0", "d", "x=1.23456", "fix a"},
+                 {"b", "S", "Q", "st", "CONFIRMED", "", "CONFIRMED", "1", "d", "x=0.000123456", "fix b"}};
   const auto tables = find_experiment("claims").report_tables({{"claims", claims}});
-  ASSERT_EQ(tables.size(), 1u);
+  ASSERT_EQ(tables.size(), 2u);
+  // The errata follow the verdicts: "a" is refuted and listed, "b" has a correction but
+  // was confirmed, so it is not.
+  ASSERT_EQ(tables[1].rows.size(), 1u);
+  EXPECT_EQ(tables[1].rows[0][0], "a");
+  EXPECT_EQ(tables[1].rows[0][3], "fix a");
   ASSERT_EQ(tables[0].rows.size(), 2u);
   EXPECT_NE(tables[0].rows[0][3].find("observed REFUTED: MISMATCH"), std::string::npos) << tables[0].rows[0][3];
   EXPECT_NE(tables[0].rows[1][3].find("observed CONFIRMED, as expected"), std::string::npos);
   EXPECT_EQ(tables[0].rows[0].back(), "x=1.23");
   EXPECT_EQ(tables[0].rows[1].back(), "x=0.000123");
   EXPECT_EQ(tables[0].row_figures, (std::vector<std::string>{"", ""}));  // no evidence table: no figure
+}
+
+// The report's errata are exactly the claims this run refuted that carry a correction.
+TEST(SuiteReport, ErrataListEveryRefutedClaimWithItsCorrection) {
+  const auto& s = claims_suite();
+  const auto rows = markdown_table(read_file(s.dir + "/report.md"), "Errata: slides found wrong");
+  ASSERT_FALSE(rows.empty());
+  std::vector<std::string> listed, refuted;
+  for (size_t k = 1; k < rows.size(); ++k) listed.push_back(rows[k][0]);
+  const CsvTable csv = read_csv(s.dir + "/claims/claims.csv");
+  for (const auto& r : csv.records())
+    if (r.text("observed") == "REFUTED" && !r.text("erratum").empty()) refuted.push_back(r.text("id"));
+  EXPECT_EQ(listed, refuted);
+  for (const char* id : {"backwind-summary-sign", "verlet-velocity-estimate"})
+    EXPECT_NE(std::find(listed.begin(), listed.end(), id), listed.end()) << id;
 }
 
 // Every figure of the quick suite names the command that makes its data again, with the

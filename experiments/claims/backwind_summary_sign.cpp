@@ -30,6 +30,8 @@ Claim backwind_summary_sign_claim() {
                 "h)^4/4 to " + num(kFactorTol) + ").";
   c.experiment = "convergence sweeps and an energy run of both corrections";
   c.expected = Verdict::refuted;
+  c.erratum = "the sign of the half-residue is +: s2 = s2(0) + sErr/2, as the detailed slides have it; "
+              "the summary's - makes the method first order";
   c.reasoning = "Literal: s2 <- s2 - (s1 - s3)/2 with s3 = (1 - z) s2 gives s2 (3 - z)/2 - s1/2; "
                 "from s2 = 1 + z: R = 1 + z - z^2/2, whose z^2 coefficient is -1/2 instead of 1/2: "
                 "order 1, not Heun's 2, and |R(iy)|^2 = (1 + y^2/2)^2 + y^2 = 1 + 2y^2 + y^4/4: it "

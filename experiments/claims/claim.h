@@ -89,6 +89,9 @@ struct Claim {
   Verdict expected = Verdict::confirmed;
   std::string condition;  // for DEPENDS: the condition that splits it
   std::string reasoning;  // derivation or reference behind the expected verdict
+  // For a slide the claim may find wrong: the correction. The report's errata list it
+  // whenever the observed verdict is REFUTED (so the list follows the data).
+  std::string erratum;
   ClaimPlot plot;         // empty xlabel: no figure
   bool timing = false;    // decided by benchmark results only: NOT DECIDED is no failure
   // The solvers (names, as in `solverlab list`) the decision runs: what --substitute may
