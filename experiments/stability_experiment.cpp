@@ -1,21 +1,19 @@
 // stability — the largest stable dt of every fixed-step solver (experiments/metrics/stability.h:
-// unstable when the state is non-finite, |s|_inf > 1e6 (1 + |s0|_inf), the relative energy
-// error exceeds 1, or a step fails; halving from dt_max = 8/omega_max, then bisection to
-// 0.5 %; the search is repeated at 4T and a limit that falls below 0.8x there is
-// "horizon-dependent": the method has no stability interval, only slow growth).
+// boundedness over a fixed number of steps, unstable when the motion per step grows faster
+// than 1e-3 per step; a failed step is a numerical failure, kept apart), beside the limit
+// from the method's stability function (experiments/metrics/stability_theory.h).
 // Scenes:
-//   harmonic (omega = 1), T = 50: the limit read as omega dt (theory: velocity Verlet 2,
+//   harmonic (omega = 1): the limit read as omega dt (theory: the symplectic methods 2,
 //     rk4 2 sqrt 2, rk3 sqrt 3; euler and midpoint have none, Hairer & Wanner II, IV.2);
-//   rope-chain over n in {4, 8, 16, 32} x K in {1e2, 1e4} ({4, 16} with --quick), T = 50
-//     periods of the highest mode: the limit against the highest frequency omega_max, where
-//     explicit methods follow dt = c / omega_max (euler, odeint-euler, gsl-rk2imp and
-//     gsl-rk4imp left out there for cost, see skipped_on_rope_chain);
+//   rope-chain over n in {4, 8, 16, 32} x K in {1e2, 1e4} ({4, 16} with --quick): the limit
+//     against the highest frequency omega_max, where explicit methods follow
+//     dt = c / omega_max (gsl-rk2imp and gsl-rk4imp left out there for cost, see
+//     skipped_on_rope_chain);
 //   dahlquist y' = lambda y with lambda = -1 (negative real axis) and lambda = i (imaginary
-//     axis): the limit is the stability interval |z| = h |lambda|. Without an energy the
-//     criterion is a growth of 1e6, which |R| = 1 + d takes (T/h) ln(1 + d) = 14.5 to
-//     reach: T = 2000 (500 with --quick) puts the limit within ~1 % (~3 %) of |R| = 1.
+//     axis): the limit is the stability interval |z| = h |lambda|.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/stability.h"
@@ -26,43 +24,35 @@
 namespace solverlab {
 namespace {
 
-const CsvRow header = {"scene", "solver", "family", "T", "omega_max", "max_stable_dt",
-                       "omega_max_dt", "max_stable_dt_4T", "horizon_dependent",
-                       "limit_above_search", "dt_max_searched"};
+// Numbers first (gnuplot reads them by position), the words last.
+const CsvRow header = {"scene", "solver", "family", "steps", "omega_max", "max_stable_dt",
+                       "omega_max_dt", "theory_omega_max_dt", "theory_source",
+                       "limit_above_search", "bounded_by_failure", "no_interval",
+                       "growth_at_half_limit", "failure_dt", "dt_max_searched", "failure", "verdict"};
 const std::string real_axis = "dahlquist lambda_re=-1 lambda_im=0";
 const std::string imaginary_axis = "dahlquist lambda_re=0 lambda_im=1";
 
-// rope-chain: the horizon holds 50 periods of the highest mode, so that every scene gives
-// growth the same number of steps to show (a fixed T would give the softest chain ~10).
-constexpr double rope_periods = 50;
 // Left out on rope-chain, where their searches cost far more than all the others together:
-// euler and odeint-euler have no stability interval on oscillations (harmonic shows it), so
-// their horizon-bound 'limit' needs ~1e6 steps to find; GSL's implicit steppers refactor a
-// dense Jacobian every step (both are measured on harmonic and dahlquist).
+// GSL's implicit steppers refactor a dense Jacobian every step (both are measured on
+// harmonic and dahlquist).
 bool skipped_on_rope_chain(const std::string& solver) {
-  return solver == "euler" || solver == "odeint-euler" || solver == "gsl-rk2imp" ||
-         solver == "gsl-rk4imp";
+  return solver == "gsl-rk2imp" || solver == "gsl-rk4imp";
 }
 
 struct StabilityScene {
   std::string table;
   Scene scene;
-  double t_end;
 };
 
 std::vector<StabilityScene> scenes(bool quick) {
-  std::vector<StabilityScene> all = {{"stability-harmonic", {"harmonic", {}}, 50}};
+  std::vector<StabilityScene> all = {{"stability-harmonic", {"harmonic", {}}}};
   // K outer, n inner: omega_max ~ 2 n sqrt(K) then increases along the table.
   for (const char* k : {"1e2", "1e4"})
     for (int n : quick ? std::vector<int>{4, 16} : std::vector<int>{4, 8, 16, 32})
-    {
-      Scene scene{"rope-chain", {"masses=" + std::to_string(n), std::string("stiffness=") + k}};
-      const double omega = make_problem(scene.problem, scene.settings)->highest_frequency();
-      all.push_back({"stability-rope-chain", scene, rope_periods * 2 * M_PI / omega});
-    }
-  const double t_dahlquist = quick ? 500 : 2000;
-  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=-1", "lambda_im=0"}}, t_dahlquist});
-  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=0", "lambda_im=1"}}, t_dahlquist});
+      all.push_back({"stability-rope-chain",
+                     {"rope-chain", {"masses=" + std::to_string(n), std::string("stiffness=") + k}}});
+  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=-1", "lambda_im=0"}}});
+  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=0", "lambda_im=1"}}});
   return all;
 }
 
@@ -100,13 +90,18 @@ std::vector<Case> cases(const SuiteConfig& config) {
     c.table = s.table;
     c.header = header;
     c.run = [s = pair.first, solver = pair.second] {
-      const Stability r = stability({s.scene.problem, s.scene.settings, solver, s.t_end});
+      const Stability r = stability({s.scene.problem, s.scene.settings, solver});
+      const auto flag = [](bool b) { return std::string(b ? "1" : "0"); };
       return std::vector<CsvRow>{
-          {s.scene.label(), solver, solver_family(solver), csv_number(s.t_end),
+          {s.scene.label(), solver, solver_family(solver), std::to_string(r.steps),
            optional_number(r.omega_max), optional_number(r.max_stable_dt),
-           optional_number(r.omega_max_dt), optional_number(r.max_stable_dt_4t),
-           r.horizon_dependent ? "1" : "0", r.limit_above_search ? "1" : "0",
-           csv_number(r.dt_max)}};
+           optional_number(r.omega_max_dt),
+           r.theory ? csv_number(r.theory->value) : missing_value,  // inf: none, written NA
+           r.theory ? (std::isinf(r.theory->value) ? "A-stable on the ray by " : "") + r.theory->source
+                    : missing_value,
+           flag(r.limit_above_search), flag(r.bounded_by_failure), flag(r.no_interval),
+           optional_number(r.growth_at_half), optional_number(r.failure_dt), csv_number(r.dt_max),
+           r.failure.empty() ? missing_value : r.failure, r.verdict}};
     };
     all.push_back(std::move(c));
   }
@@ -127,26 +122,64 @@ std::string solver_positions(const std::vector<std::string>& solvers) {
          std::to_string(solvers.size()) + ".7]\n";
 }
 
-// Bars of omega_max dt, in three kinds: a limit, a horizon-dependent value (at T, an
-// artefact), and 'stable everywhere searched' (drawn up to the search's top, 8).
+// Bars of omega_max dt, in four kinds: a limit, 'no interval' (growth at every dt: the bar
+// is where it crosses the threshold), 'stable up to the search top' (8), and 'bounded by a
+// numerical failure' (no instability below it); and the limit from theory as a black line
+// across the bar, where the method's stability function (or step matrix) is known.
 std::string bars(const std::string& where, const std::string& offset, const std::string& what,
-                 const std::string& colour) {
+                 const std::string& colour, double width) {
   const std::string x = "(position(strcol(2)) " + offset + ")";
   const std::string prefix = what.empty() ? "" : what + ": ";
   const std::string select = "strcol(1) eq " + gnuplot_quote(where);
-  return "data using " + x + ":(" + select + " && $9 == 0 && $10 == 0 ? $7 : NaN) with boxes "
-         "fs solid 0.85 lc rgb '" + colour + "' title " + gnuplot_quote(prefix + "stability limit") +
-         ", \\\n     data using " + x + ":(" + select + " && $9 == 1 ? $7 : NaN) with boxes fs "
-         "pattern 4 lc rgb '" + colour + "' title " +
-         gnuplot_quote(prefix + "horizon-dependent (value at T)") +
-         ", \\\n     data using " + x + ":(" + select + " && $10 == 1 ? $7 : NaN) with boxes fs "
-         "transparent solid 0.25 border lc rgb '" + colour + "' title " +
-         gnuplot_quote(prefix + "stable up to the search top");
+  const auto kind = [&](const std::string& test, const std::string& style, const std::string& title) {
+    return "data using " + x + ":(" + select + " && " + test + " ? $7 : NaN) with boxes " + style +
+           " lc rgb '" + colour + "' title " + gnuplot_quote(prefix + title);
+  };
+  return kind("$10 == 0 && $11 == 0 && $12 == 0", "fs solid 0.85", "stability limit") + ", \\\n     " +
+         kind("$12 == 1", "fs pattern 4", "no interval (growth at every dt)") + ", \\\n     " +
+         kind("$10 == 1", "fs transparent solid 0.25 border", "stable up to the search top") + ", \\\n     " +
+         kind("$11 == 1", "fs pattern 2", "numerical failure above (not an instability)") +
+         ", \\\n     data using " + x + ":(" + select + " && $8 > 0 ? $8 : NaN):(" +
+         format_number(width / 2) + ") with xerrorbars pt 0 ps 0 lw 2.5 lc rgb 'black' title " +
+         gnuplot_quote(prefix + "limit from R(z) / step matrix");
 }
 
 const std::string bar_axes =
     "set logscale y\nset yrange [1e-3:20]\nset format y '10^{%L}'\nset style fill solid border\n"
-    "set key outside right top box opaque font ',10'\nset bmargin 8\n";
+    "set key outside right top box opaque font ',10'\nset bmargin 8\nset errorbars small\n";
+
+// Measured against theory, from the table: the largest relative difference among the rows
+// with a limit (no flag) and a finite, positive theory value.
+std::string agreement(const CsvTable& t) {
+  double worst = -1;
+  std::string where;
+  long compared = 0;
+  for (const auto& r : t.records()) {
+    if (r.text("theory_omega_max_dt") == missing_value || r.text("omega_max_dt") == missing_value) continue;
+    if (r.text("limit_above_search") == "1" || r.text("bounded_by_failure") == "1" || r.text("no_interval") == "1")
+      continue;
+    const double theory = r.number("theory_omega_max_dt");
+    if (!(theory > 0)) continue;
+    ++compared;
+    const double d = std::abs(r.number("omega_max_dt") / theory - 1);
+    if (d > worst) worst = d, where = r.text("solver") + " on " + r.text("scene");
+  }
+  if (compared == 0) return "No measured limit has a theory value to compare with.";
+  return "Over the " + std::to_string(compared) + " measured limits with a theory value the largest "
+         "difference is " + format_significant(100 * worst, 2) + " % (" + where + ").";
+}
+
+std::string steps_text(const CsvTable& t) {
+  const auto steps = distinct(t, "steps");
+  return steps.size() == 1 ? steps[0] : "varying";
+}
+
+std::string criterion_text(const CsvTable& t) {
+  return "A run of " + steps_text(t) + " steps is unstable when the motion per step |s_n - s_(n-1)| "
+         "grows by more than " + format_number(stability_growth_threshold) +
+         " per step (last quarter's maximum against the second's) or blows up; a failed step "
+         "(Newton, library) is a numerical failure, not an instability. ";
+}
 
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
@@ -155,21 +188,13 @@ std::vector<Figure> figures(const Tables& tables) {
     Figure f;
     f.name = "stability-harmonic";
     f.table = t.name;
-    f.title = "Largest stable step on the harmonic oscillator (omega = 1, T = 50)";
-    f.caption = "omega dt at the stability limit of every fixed-step solver, log scale. Theory: "
-                "velocity Verlet and the symplectic methods 2, rk3 sqrt 3, rk4 2 sqrt 2 (gsl-rk4, "
-                "two half steps, twice that). Hatched bars have no stability interval (euler, "
-                "midpoint, Heun-like methods): the value is where slow growth reaches the criterion "
-                "by T, and it shrinks with the horizon; pale bars never went unstable up to dt = 8. "
-                "symplectic-euler's 1 is the energy criterion (its energy error oscillates with an "
-                "amplitude ~ omega dt), not growth.";
+    f.title = "Largest stable step on the harmonic oscillator (omega = 1)";
+    f.caption = "omega dt at the stability limit of every fixed-step solver, log scale, with the "
+                "limit from the method's stability function or step matrix as a black line. " +
+                criterion_text(t) + agreement(t);
     f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.7\n" +
                "set ylabel 'omega dt at the limit (dimensionless)'\nset grid ytics\n"
-               "set arrow from graph 0, first 2 to graph 1, first 2 nohead dt 2 lc rgb '#555555'\n"
-               "set arrow from graph 0, first 2*sqrt(2) to graph 1, first 2*sqrt(2) nohead dt 3 lc rgb '#555555'\n"
-               "plot " + bars("harmonic", "", "", "#0077BB") +
-               ", \\\n     NaN with lines dt 2 lc rgb '#555555' title 'omega dt = 2 (Verlet)', \\\n"
-               "     NaN with lines dt 3 lc rgb '#555555' title 'omega dt = 2 sqrt 2 (rk4)'";
+               "plot " + bars("harmonic", "", "", "#0077BB", 0.7);
     all.push_back(f);
   }
   if (auto it = tables.find("stability-rope-chain"); it != tables.end()) {
@@ -184,22 +209,26 @@ std::vector<Figure> figures(const Tables& tables) {
       f.table = part.name;
       f.title = "Largest stable step against the rope's highest frequency" +
                 std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
-      f.caption = "Largest stable dt on rope-chain (n = 4..32 masses, K = 1e2 and 1e4, T = 50 periods "
-                  "of the highest mode) "
+      f.caption = "Largest stable dt on rope-chain (n = 4..32 masses, K = 1e2 and 1e4) "
                   "against its highest frequency omega_max, log-log. Explicit solvers follow the "
-                  "line dt = c / omega_max (omega_max dt constant); ringed points are "
-                  "horizon-dependent, triangles were stable up to the top of the search (8 / omega_max). "
-                  "At the softest chains few steps fit in T, so mild growth goes unseen and limits read high.";
-      // Keep only this family's rows visible in the ring and triangle overlays too.
+                  "line dt = c / omega_max (omega_max dt constant); ringed points have no interval "
+                  "(growth at every dt), triangles were stable up to the top of the search "
+                  "(8 / omega_max), squares are bounded by a numerical failure above them. " +
+                  criterion_text(part) + "The rope falls from rest: its motion grows by itself and "
+                  "its highest mode starts unexcited, so limits and flags here are not held to "
+                  "linear theory.";
+      // Keep only this family's rows visible in the overlays too.
       const std::string mine = family == "hand-written" ? "strcol(3) eq 'hand-written'"
                                                         : "strcol(3) ne 'hand-written'";
       f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'highest frequency ω_{max} (rad/s)'\n"
                  "set ylabel 'largest stable dt (s)'\nset key outside right top box opaque font ',10'\n" +
                  plot_per_value(part, "solver", "5", "$6", "linespoints") +
-                 ", \\\n     data using 5:(" + mine + " && $9 == 1 ? $6 : NaN) with points pt 6 ps 2.2 "
-                 "lc rgb 'black' title 'horizon-dependent', \\\n     data using 5:(" + mine +
+                 ", \\\n     data using 5:(" + mine + " && $12 == 1 ? $6 : NaN) with points pt 6 ps 2.2 "
+                 "lc rgb 'black' title 'no interval', \\\n     data using 5:(" + mine +
                  " && $10 == 1 ? $6 : NaN) with points pt 8 ps 2.2 lc rgb 'black' title "
-                 "'stable everywhere searched', \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' "
+                 "'stable everywhere searched', \\\n     data using 5:(" + mine +
+                 " && $11 == 1 ? $6 : NaN) with points pt 4 ps 2.2 lc rgb 'black' title "
+                 "'numerical failure above', \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' "
                  "title 'dt = 2 / ω_{max}'";
       all.push_back(f);
     }
@@ -211,31 +240,48 @@ std::vector<Figure> figures(const Tables& tables) {
     f.table = t.name;
     f.title = "Stability intervals on y' = λ y (real and imaginary axes)";
     f.caption = "Largest stable |z| = h |lambda| along the negative real axis (lambda = -1, left "
-                "bars) and the imaginary axis (lambda = i, right bars), log scale. Euler, midpoint "
-                "and Heun have no imaginary interval (hatched: growth that only the horizon bounds); "
-                "implicit methods are stable everywhere searched (pale bars, up to |z| = 8).";
+                "bars) and the imaginary axis (lambda = i, right bars), log scale, with the limit "
+                "from the method's stability function as a black line. " + criterion_text(t) + agreement(t);
     f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.36\n" +
                "set ylabel 'largest stable |z| = h |lambda|'\nset grid ytics\nplot " +
-               bars(real_axis, "- 0.19", "real axis", "#0077BB") + ", \\\n     " +
-               bars(imaginary_axis, "+ 0.19", "imaginary axis", "#EE7733");
+               bars(real_axis, "- 0.19", "real axis", "#0077BB", 0.36) + ", \\\n     " +
+               bars(imaginary_axis, "+ 0.19", "imaginary axis", "#EE7733", 0.36);
     all.push_back(f);
   }
   return all;
 }
 
-// The report's summary: one row per solver that ran on harmonic or dahlquist; 4 significant
-// digits (the CSV keeps every digit).
-std::string limit_text(const CsvTable* t, const std::string& scene, const std::string& solver) {
-  if (!t) return "n/a";
-  for (const auto& r : t->records()) {
-    if (r.text("scene") != scene || r.text("solver") != solver) continue;
-    if (r.text("max_stable_dt") == missing_value) return "unstable at every dt searched";
-    if (r.text("limit_above_search") == "1") return "unbounded in search (>= " + r.text("omega_max_dt") + ")";
-    const std::string limit = format_significant(r.number("omega_max_dt"), 4);
-    if (r.text("horizon_dependent") == "1") return "horizon-dependent (" + limit + " at T=" + r.text("T") + ")";
-    return limit;
-  }
-  return "n/a";
+// The report's summary: per solver and scene the measured limit (4 significant digits and
+// its difference from theory; the CSV keeps every digit) and the limit from theory.
+std::optional<CsvRecord> find_row(const CsvTable* t, const std::string& scene, const std::string& solver) {
+  if (t)
+    for (const auto& r : t->records())
+      if (r.text("scene") == scene && r.text("solver") == solver) return r;
+  return std::nullopt;
+}
+
+std::string measured_text(const std::optional<CsvRecord>& r) {
+  if (!r) return "n/a";
+  const std::string failure = r->text("failure") + " at omega_max dt=" +
+                              (r->text("failure_dt") == missing_value ? missing_value
+                               : format_significant(r->number("failure_dt") * r->number("omega_max"), 4));
+  if (r->text("max_stable_dt") == missing_value)
+    return r->text("failure_dt") == missing_value ? "unstable at every dt searched" : failure;
+  if (r->text("limit_above_search") == "1") return "none up to " + format_significant(r->number("omega_max_dt"), 4);
+  const std::string limit = format_significant(r->number("omega_max_dt"), 4);
+  if (r->text("bounded_by_failure") == "1") return "stable up to " + limit + "; " + failure;
+  if (r->text("no_interval") == "1") return "no interval (growth at every dt; " + limit + " at 1e-3/step)";
+  if (r->text("theory_omega_max_dt") == missing_value || !(r->number("theory_omega_max_dt") > 0)) return limit;
+  const double d = 100 * (r->number("omega_max_dt") / r->number("theory_omega_max_dt") - 1);
+  return limit + " (" + (d >= 0 ? "+" : "") + format_significant(d, 2) + " %)";
+}
+
+std::string theory_text(const std::optional<CsvRecord>& r) {
+  if (!r) return "n/a";
+  if (r->text("theory_source") == missing_value) return "not known";
+  if (r->text("theory_omega_max_dt") == missing_value) return "none (" + r->text("theory_source") + ")";
+  if (r->number("theory_omega_max_dt") == 0) return "0 (no interval)";
+  return format_significant(r->number("theory_omega_max_dt"), 4);
 }
 
 std::vector<ReportTable> report_tables(const Tables& tables) {
@@ -249,13 +295,20 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
         if (std::find(solvers.begin(), solvers.end(), s) == solvers.end()) solvers.push_back(s);
   ReportTable r;
   r.title = "Stability limits";
-  r.caption = "omega dt at the limit on harmonic (T=50), and the largest stable |z| along the "
-              "negative real and the imaginary axis on dahlquist; n/a: the solver does not fit "
-              "the problem (mechanical solvers on dahlquist).";
-  r.header = {"solver", "harmonic omega dt", "real-axis |z|", "imaginary-axis |z|"};
-  for (const auto& s : solvers)
-    r.rows.push_back({s, limit_text(harmonic, "harmonic", s), limit_text(dahlquist, real_axis, s),
-                      limit_text(dahlquist, imaginary_axis, s)});
+  r.caption = "omega dt at the limit on harmonic, and the largest stable |z| along the negative "
+              "real and the imaginary axis on dahlquist, measured (with its difference from "
+              "theory) and from the method's stability function R(z), characteristic polynomial "
+              "or step matrix; n/a: the solver does not fit the problem (mechanical solvers on "
+              "dahlquist). " + (harmonic ? criterion_text(*harmonic) : std::string());
+  r.header = {"solver", "harmonic omega dt", "from theory", "real-axis |z|", "from theory",
+              "imaginary-axis |z|", "from theory"};
+  for (const auto& s : solvers) {
+    const auto h = find_row(harmonic, "harmonic", s);
+    const auto re = find_row(dahlquist, real_axis, s);
+    const auto im = find_row(dahlquist, imaginary_axis, s);
+    r.rows.push_back({s, measured_text(h), theory_text(h), measured_text(re), theory_text(re),
+                      measured_text(im), theory_text(im)});
+  }
   return {r};
 }
 
@@ -263,11 +316,11 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 
 Experiment stability_experiment() {
   return {"stability", "Stability: the largest stable step",
-          "Largest stable dt of every fixed-step solver (experiments/metrics/stability.h: blow-up by 1e6, "
-          "energy error above 1, or a failed step; bisection to 0.5 %, repeated at 4T to flag "
-          "horizon-dependent limits) on harmonic (T=50), on rope-chain against its highest "
-          "frequency (n = 4..32, K = 1e2, 1e4, T = 50 periods of the highest mode), and on dahlquist along the negative real "
-          "and the imaginary axis (T = 2000).",
+          "Largest stable dt of every fixed-step solver (experiments/metrics/stability.h: growth per "
+          "step over a fixed number of steps, numerical failures kept apart; bisection to 0.1 %) "
+          "beside the limit from the method's stability function, on harmonic, on rope-chain "
+          "against its highest frequency (n = 4..32, K = 1e2, 1e4), and on dahlquist along the "
+          "negative real and the imaginary axis.",
           cases, figures, {}, report_tables};
 }
 

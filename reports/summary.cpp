@@ -54,7 +54,8 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
               report_number(format_number(worst)) + " " + row.text("energy_class");
           energy_dt[problem] = report_number(row.text("dt"));
         } else if (!drift) {  // stability-harmonic
-          const std::string text = row.text("horizon_dependent") == "1" ? "horizon-dependent"
+          const std::string text = row.text("no_interval") == "1" ? "no interval"
+                                   : row.text("bounded_by_failure") == "1" ? "numerical failure"
                                    : row.text("limit_above_search") == "1"
                                        ? ">= " + report_number(row.text("omega_max_dt"))
                                        : report_number(row.text("omega_max_dt"));

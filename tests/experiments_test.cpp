@@ -12,45 +12,45 @@
 namespace solverlab {
 namespace {
 
-Stability harmonic_stability(const std::string& solver, double t_end) {
-  return stability(StabilityRequest{"harmonic", {}, solver, t_end});
+Stability harmonic_stability(const std::string& solver) {
+  return stability(StabilityRequest{"harmonic", {}, solver});
 }
 
 // Linear stability on x'' = -w^2 x: velocity Verlet's step matrix has |eigenvalues| = 1
 // up to w h = 2; RK4's |R(iy)| <= 1 up to y = 2 sqrt 2 (Hairer & Wanner II, IV.2).
 TEST(Stability, VelocityVerletLimitIsTwo) {
-  const Stability s = harmonic_stability("velocity-verlet", 100);
+  const Stability s = harmonic_stability("velocity-verlet");
   ASSERT_TRUE(s.omega_max_dt);
-  EXPECT_NEAR(*s.omega_max_dt, 2.0, 0.02);
-  EXPECT_FALSE(s.horizon_dependent);
+  EXPECT_NEAR(*s.omega_max_dt, 2.0, 0.005 * 2.0);
+  EXPECT_FALSE(s.no_interval);
 }
 
 TEST(Stability, Rk4LimitIsTwoRootTwo) {
-  const Stability s = harmonic_stability("rk4", 100);
+  const Stability s = harmonic_stability("rk4");
   ASSERT_TRUE(s.omega_max_dt);
-  EXPECT_NEAR(*s.omega_max_dt, 2 * std::sqrt(2.0), 0.01 * 2 * std::sqrt(2.0));
-  EXPECT_FALSE(s.horizon_dependent);
+  EXPECT_NEAR(*s.omega_max_dt, 2 * std::sqrt(2.0), 0.005 * 2 * std::sqrt(2.0));
+  EXPECT_FALSE(s.no_interval);
 }
 
-// Euler multiplies the energy by 1 + h^2 per step (w = 1), so the relative energy error
-// reaches 1 when (T/h) ln(1 + h^2) = ln 2, i.e. h ~ ln 2 / T: the 'limit' scales as 1/T.
-// Midpoint: |R(ih)|^2 = 1 + h^4/4, so h ~ (4 ln 2 / T)^(1/3), scaling as T^(-1/3).
-TEST(Stability, EulerAndMidpointLimitsShrinkWithTheHorizon) {
-  const Stability euler = harmonic_stability("euler", 100);
-  ASSERT_TRUE(euler.max_stable_dt && euler.max_stable_dt_4t);
-  EXPECT_TRUE(euler.horizon_dependent);
-  EXPECT_NEAR(*euler.max_stable_dt, std::log(2.0) / 100, 0.02 * std::log(2.0) / 100);
-  EXPECT_NEAR(*euler.max_stable_dt_4t / *euler.max_stable_dt, 0.25, 0.25 * 0.03);
+// Euler's amplitude grows by sqrt(1 + h^2) per step (w = 1), midpoint's by
+// sqrt(1 + h^4/4): growth at every h, so the bisection ends where ln of it crosses the
+// threshold g, h = sqrt(e^(2g) - 1) and (4 (e^(2g) - 1))^(1/4), and both are flagged.
+TEST(Stability, EulerAndMidpointHaveNoInterval) {
+  const double g = stability_growth_threshold;
+  const Stability euler = harmonic_stability("euler");
+  ASSERT_TRUE(euler.max_stable_dt);
+  EXPECT_TRUE(euler.no_interval);
+  EXPECT_NEAR(*euler.max_stable_dt, std::sqrt(std::exp(2 * g) - 1), 0.01 * std::sqrt(std::exp(2 * g) - 1));
 
-  const Stability midpoint = harmonic_stability("midpoint", 100);
-  ASSERT_TRUE(midpoint.max_stable_dt && midpoint.max_stable_dt_4t);
-  EXPECT_TRUE(midpoint.horizon_dependent);
-  EXPECT_NEAR(*midpoint.max_stable_dt, std::cbrt(4 * std::log(2.0) / 100), 0.03);
-  EXPECT_NEAR(*midpoint.max_stable_dt_4t / *midpoint.max_stable_dt, std::pow(4.0, -1.0 / 3), 0.03);
+  const Stability midpoint = harmonic_stability("midpoint");
+  ASSERT_TRUE(midpoint.max_stable_dt);
+  EXPECT_TRUE(midpoint.no_interval);
+  const double crossing = std::pow(4 * (std::exp(2 * g) - 1), 0.25);
+  EXPECT_NEAR(*midpoint.max_stable_dt, crossing, 0.01 * crossing);
 }
 
 TEST(Stability, ImplicitEulerIsStableEverywhereSearched) {
-  const Stability s = harmonic_stability("implicit-euler", 10);
+  const Stability s = harmonic_stability("implicit-euler");
   EXPECT_TRUE(s.limit_above_search);
 }
 

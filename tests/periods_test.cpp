@@ -90,7 +90,6 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"run kepler --solver rk4 --dt 0.01 --periods 1 --set softening=0.1", "kepler has no natural period"},
         Refusal{"run harmonic --solver rk4 --dt 0.01 --periods 1 --t-end 1", "give --t-end T or --periods N"},
         Refusal{"run harmonic --solver rk4 --dt 0.01", "give --t-end T or --periods N"},
-        Refusal{"stability harmonic --solver rk4 --periods 0", "--periods must be a positive finite number"},
         Refusal{"score harmonic --solver rk4 --dt 0.01 --periods nan", "--periods must be a positive finite number"},
         Refusal{"cheapest harmonic --target-error 1e-6 --solver rk4 --periods -2", "--periods must be a positive finite number"}));
 

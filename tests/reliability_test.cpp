@@ -51,7 +51,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"converge harmonic --solver rk4 --dts 0,0.1 --t-end 1", "--dt must be a positive finite"},
         BadInput{"converge harmonic --solver rk4 --dts -0.1,0.1 --t-end 1", "--dt must be a positive finite"},
         BadInput{"converge harmonic --solver rk4 --dts 0.1,3 --t-end 1", "longer than --t-end"},
-        BadInput{"stability harmonic --solver rk4 --t-end -1", "--t-end must be a positive finite"}));
+        BadInput{"stability harmonic --solver rk4 --steps 10", "--steps='10' must be an integer >= 100"}));
 
 INSTANTIATE_TEST_SUITE_P(
     Tolerance, Refuses,

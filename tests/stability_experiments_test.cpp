@@ -13,34 +13,35 @@ namespace {
 
 using testing::run_case;
 
-// stability rows: scene, solver, family, T, omega_max, max_stable_dt, omega_max_dt,
-// max_stable_dt_4T, horizon_dependent, limit_above_search, dt_max_searched.
+// stability rows: scene, solver, family, steps, omega_max, max_stable_dt, omega_max_dt,
+// theory_omega_max_dt, theory_source, limit_above_search, bounded_by_failure, no_interval,
+// growth_at_half_limit, failure_dt, dt_max_searched, failure, verdict.
 TEST(StabilityExperiment, DahlquistAxesGiveTheTextbookIntervals) {
   const std::string real = "stability/dahlquist_lambda_re=-1_lambda_im=0/";
   const std::string imaginary = "stability/dahlquist_lambda_re=0_lambda_im=1/";
-  // |R(-x)| = 1 at x = 2.7853 for rk4. Over T = 500 the 1e6 growth criterion lets
-  // |R| reach 1 + 14.5 h / T ~ 1 + 0.08: with d|R|/dx ~ 1.9 there, x may exceed 2.7853 by
-  // up to ~0.05 (and the bisection adds 0.5 %).
+  // |R(-x)| = 1 at x = 2.7853 for rk4 (Hairer & Wanner II, IV.2); the growth criterion
+  // puts the measured limit within 0.5 % of it.
   const auto rk4 = run_case("stability", real + "rk4");
   ASSERT_EQ(rk4.size(), 1u);
-  EXPECT_GT(std::stod(rk4[0][6]), 2.7853 * 0.995);
-  EXPECT_LT(std::stod(rk4[0][6]), 2.7853 + 0.08);
-  EXPECT_EQ(rk4[0][8], "0");
+  EXPECT_NEAR(std::stod(rk4[0][6]), 2.785293563, 0.005 * 2.785293563);
+  EXPECT_EQ(rk4[0][11], "0");
   const auto rk4_im = run_case("stability", imaginary + "rk4");
-  EXPECT_NEAR(std::stod(rk4_im[0][6]), 2 * std::sqrt(2.0), 0.05);
+  EXPECT_NEAR(std::stod(rk4_im[0][6]), 2 * std::sqrt(2.0), 0.005 * 2 * std::sqrt(2.0));
   // Euler on the imaginary axis: |R(iy)|^2 = 1 + y^2 for every y, no interval.
-  EXPECT_EQ(run_case("stability", imaginary + "euler")[0][8], "1");
+  EXPECT_EQ(run_case("stability", imaginary + "euler")[0][11], "1");
   EXPECT_EQ(run_case("stability", real + "implicit-euler")[0][9], "1");
 }
 
 TEST(StabilityExperiment, HarmonicLimitIsOmegaDtTwoForVelocityVerlet) {
   const auto rows = run_case("stability", "stability/harmonic/velocity-verlet");
   ASSERT_EQ(rows.size(), 1u);
-  EXPECT_NEAR(std::stod(rows[0][6]), 2.0, 0.02);
+  EXPECT_NEAR(std::stod(rows[0][6]), 2.0, 0.005 * 2.0);
 }
 
 // Rope-chain: the scene's omega_max is the chain's 2 sqrt(k/m) sin((2n-1) pi / (2(2n+1)))
-// with k = n K, m = M/n, and rk4's limit is omega_max dt ~ 2.8 (the linearised chain).
+// with k = n K, m = M/n. rk4 cannot be unstable below its linear limit omega_max dt = 2 sqrt 2
+// on the highest mode; it reads above it (by ~15 % here) because the rope falls from rest
+// and its highest mode starts unexcited, so its growth shows only well past the limit.
 TEST(StabilityExperiment, RopeChainLimitScalesWithTheHighestFrequency) {
   const int n = 16;
   const double K = 1e4;
@@ -48,7 +49,8 @@ TEST(StabilityExperiment, RopeChainLimitScalesWithTheHighestFrequency) {
   ASSERT_EQ(rows.size(), 1u);
   const double omega = 2 * std::sqrt(n * K * n) * std::sin((2 * n - 1) * M_PI / (2.0 * (2 * n + 1)));
   EXPECT_NEAR(std::stod(rows[0][4]), omega, 1e-9 * omega);
-  EXPECT_NEAR(std::stod(rows[0][6]), 2 * std::sqrt(2.0), 0.4);
+  EXPECT_GT(std::stod(rows[0][6]), 2 * std::sqrt(2.0) * 0.995);
+  EXPECT_EQ(rows[0][9], "0");  // a limit below the search top
 }
 
 // backwind-iterations error rows: scene, solver, iterations, dt, error, f_evals, order.

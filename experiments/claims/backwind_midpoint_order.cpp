@@ -2,7 +2,7 @@
 // method. Measure: fitted order (converge()) on harmonic (T=10, dt 1e-3..1e-1) and kepler
 // (e=0.6, T=2 pi, dt 5e-4..2e-2) of backwind-midpoint (k=1), backwind-euler with k=2
 // (the course's implicit method it improves on) and midpoint (its explicit base); and the
-// largest stable dt on harmonic (stability(), T=100) of backwind-midpoint and implicit-euler.
+// largest stable dt on harmonic (stability(), over its fixed number of steps) of backwind-midpoint and implicit-euler.
 // Per scene: the comparison needs its references, backwind-euler k=2's order in kFirst
 // and midpoint's in kSecond, else NOT DECIDED (a failed reference fit decides nothing).
 // Then backwind-midpoint's order above kHigher: CONFIRMED (higher than both); in
@@ -68,7 +68,7 @@ Claim backwind_midpoint_order_claim() {
       o.cases.push_back({s.problem, "backwind-midpoint order", bm, v});
     }
     for (const char* solver : {"backwind-midpoint", "implicit-euler"}) {
-      const Stability st = stability({"harmonic", {}, ctx.solver(solver), 100});
+      const Stability st = stability({"harmonic", {}, ctx.solver(solver)});
       o.evidence.push_back({std::string("harmonic max stable dt ") + solver,
                             st.max_stable_dt ? *st.max_stable_dt : NAN});
     }

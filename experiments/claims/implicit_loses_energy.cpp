@@ -3,7 +3,7 @@
 // backwind method share these properties?
 // Measures (harmonic, omega = 1):
 //   implicit-euler: per-step energy factor at dt = 0.1 (theory 1/(1 + (omega h)^2));
-//     stability at dt = 4 over T = 400 (rk4, the most stable explicit method here, is
+//     stability at dt = 4 over stability.h's fixed number of steps (rk4, the most stable explicit method here, is
 //     unstable beyond omega h = 2 sqrt 2); global error at T=10, dt=0.01 against euler's.
 //   backwind-euler: energy change over T=10 at dt=0.5 with iterations k=1 and k=5; the
 //     contraction factor q(omega h) of its fixed-point iteration, measured as
@@ -37,7 +37,8 @@ Claim implicit_loses_energy_claim() {
   c.quote = "errors lose energy ($E=||mv||$) due to reversed time; friction-like... … "
             "Can be FAR more stable... (but not necessarily more accurate)";
   c.statement = "harmonic: implicit-euler's energy factor per step = 1/(1+(omega h)^2) to " + num(kFactorTol) +
-                " (dt=" + num(kEnergyDt) + "), it is stable at dt=" + num(kStableDt) + " over T=400 where rk4 is "
+                " (dt=" + num(kEnergyDt) + "), it is stable at dt=" + num(kStableDt) + " over " +
+                std::to_string(StabilityRequest{}.steps) + " steps where rk4 is "
                 "not, and its error at T=10, dt=0.01 is >= " + num(kErrorRatio) + "x euler's. Exceptions: "
                 "implicit-midpoint's |E(T)-E0|/E0 < " + num(kConserved) + " (dt=" + num(kEnergyDt) + ", T=10); at dt=" +
                 num(kBackwindDt) + ", T=10 backwind-euler k=1 and backwind-midpoint k=1 gain energy, backwind-euler "
@@ -68,8 +69,8 @@ Claim implicit_loses_energy_claim() {
     const double h = kEnergyDt;
     const double factor = energy_factor_per_step("harmonic", {}, ctx.solver("implicit-euler"), h, 10);
     const bool loses = std::abs(factor * (1 + h * h) - 1) < kFactorTol;
-    const bool ie_stable = is_stable({"harmonic", {}, ctx.solver("implicit-euler"), 400}, kStableDt, 400);
-    const bool rk4_stable = is_stable({"harmonic", {}, ctx.solver("rk4"), 400}, kStableDt, 400);
+    const bool ie_stable = stability_run({"harmonic", {}, ctx.solver("implicit-euler")}, kStableDt).verdict == RunVerdict::stable;
+    const bool rk4_stable = stability_run({"harmonic", {}, ctx.solver("rk4")}, kStableDt).verdict == RunVerdict::stable;
     const double e_ie = global_error("harmonic", {}, ctx.solver("implicit-euler"), 0.01, 10);
     const double e_eu = global_error("harmonic", {}, ctx.solver("euler"), 0.01, 10);
     const double g1 = energy_growth("harmonic", {}, ctx.solver("backwind-euler:iterations=1"), kBackwindDt, 10);

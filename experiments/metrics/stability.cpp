@@ -1,26 +1,50 @@
 #include "experiments/metrics/stability.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
-#include "support/json.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/errors.h"
 #include "support/format.h"
+#include "support/json.h"
 
 namespace solverlab {
 
-bool is_stable(const StabilityRequest& rq, double dt, double t_end) {
+StepVerdict stability_run(const StabilityRequest& rq, double dt) {
   auto problem = make_problem(rq.problem, rq.settings);
   auto solver = make_solver(rq.solver);
   RunOptions options;
   options.dt = dt;
-  options.t_end = t_end;
-  options.shorten_last_step = true;
+  options.t_end = double(rq.steps) * dt;
+  options.shorten_last_step = true;  // N dt / dt may round to N +- 1e-16
   options.blow_up_factor = stability_norm_factor;
-  options.max_rel_energy_error = stability_energy_bound;
-  return !simulate(*problem, *solver, options).failed;
+  const long n = rq.steps;
+  double early = 0, late = 0;  // max a_n over (N/4, N/2] and (3N/4, N]
+  State previous = problem->initial_state();
+  const auto observe = [&](long i, double, const State& s) {
+    if (i == 0) return;
+    const double a = (s - previous).lpNorm<Eigen::Infinity>();
+    previous = s;
+    if (4 * i > n && 2 * i <= n) early = std::max(early, a);
+    if (4 * i > 3 * n) late = std::max(late, a);
+  };
+  const RunResult run = simulate(*problem, *solver, options, observe);
+  StepVerdict v;
+  if (run.failed) {
+    const bool blow_up = run.failure.rfind("blow-up", 0) == 0;
+    v.verdict = blow_up ? RunVerdict::unstable : RunVerdict::failed;
+    v.growth = blow_up ? std::numeric_limits<double>::infinity() : std::nan("");
+    v.failure = run.failure;
+    return v;
+  }
+  // A motion that is exactly 0 early and not late has grown from nothing; 0 and 0 is rest.
+  v.growth = late == 0 ? 0 : early == 0 ? std::numeric_limits<double>::infinity()
+                                        : std::log(late / early) / (0.5 * double(n));
+  v.verdict = v.growth > stability_growth_threshold ? RunVerdict::unstable : RunVerdict::stable;
+  return v;
 }
 
 void validate(const StabilityRequest& rq) {
@@ -29,74 +53,132 @@ void validate(const StabilityRequest& rq) {
   check_fits(*solver, *problem);
   if (solver->is_adaptive())
     throw UsageError("stability searches dt: " + solver->name() + " is adaptive");
-  if (!(rq.t_end > 0) || !std::isfinite(rq.t_end))
-    throw UsageError("--t-end must be a positive finite number");
+  if (rq.steps < 100)
+    throw UsageError("--steps must be at least 100 (the growth is read over the second half), got " +
+                     std::to_string(rq.steps));
 }
 
 namespace {
 
-struct Limit {
-  std::optional<double> dt;
-  bool above_search = false;
+struct Search {
+  Stability& s;
+  const StabilityRequest& rq;
+  bool upper_failed = false;
+
+  // The run's verdict, keeping the smallest dt that failed numerically.
+  RunVerdict run(double dt) {
+    const StepVerdict v = stability_run(rq, dt);
+    if (v.verdict == RunVerdict::failed && (!s.failure_dt || dt < *s.failure_dt)) {
+      s.failure_dt = dt;
+      s.failure = v.failure;
+    }
+    return v.verdict;
+  }
+
+  void largest_stable_dt() {
+    if (run(s.dt_max) == RunVerdict::stable) {
+      s.max_stable_dt = s.dt_max;
+      s.limit_above_search = true;
+      return;
+    }
+    double upper = s.dt_max, stable = 0;
+    upper_failed = s.failure_dt.has_value();
+    for (int halving = 1; halving <= 30; ++halving) {
+      const double dt = s.dt_max * std::ldexp(1.0, -halving);
+      const RunVerdict v = run(dt);
+      if (v == RunVerdict::stable) {
+        stable = dt;
+        break;
+      }
+      upper = dt;
+      upper_failed = v == RunVerdict::failed;
+    }
+    if (stable == 0) return;
+    while (upper - stable > stability_precision * stable) {
+      const double mid = 0.5 * (stable + upper);
+      const RunVerdict v = run(mid);
+      if (v == RunVerdict::stable) {
+        stable = mid;
+      } else {
+        upper = mid;
+        upper_failed = v == RunVerdict::failed;
+      }
+    }
+    s.max_stable_dt = stable;
+    s.bounded_by_failure = upper_failed;
+  }
 };
 
-Limit largest_stable_dt(const StabilityRequest& rq, double dt_max, double t_end) {
-  Limit limit;
-  if (is_stable(rq, dt_max, t_end)) {
-    limit.dt = dt_max;
-    limit.above_search = true;
-    return limit;
-  }
-  double unstable = dt_max, stable = 0;
-  for (double dt = dt_max / 2; dt >= t_end * 1e-7; dt /= 2) {
-    if (is_stable(rq, dt, t_end)) {
-      stable = dt;
-      break;
-    }
-    unstable = dt;
-  }
-  if (stable == 0) return limit;
-  while ((unstable - stable) > stability_precision * stable) {
-    const double mid = 0.5 * (stable + unstable);
-    (is_stable(rq, mid, t_end) ? stable : unstable) = mid;
-  }
-  limit.dt = stable;
-  return limit;
-}
-
 }  // namespace
+
+std::string stability_verdict(const Stability& s) {
+  const auto at = [&](double dt) {
+    return "dt=" + format_significant(dt, 4) +
+           (s.omega_max ? " (omega_max dt=" + format_significant(*s.omega_max * dt, 4) + ")" : "");
+  };
+  const std::string failed = s.failure_dt ? s.failure + " at " + at(*s.failure_dt) : "";
+  const bool a_stable = s.theory && std::isinf(s.theory->value);
+  if (!s.max_stable_dt)
+    return s.failure_dt ? "no stable dt found; " + failed : "unstable at every dt searched";
+  if (s.limit_above_search)
+    return "none found up to " + at(s.dt_max) +
+           (a_stable ? " (A-stable along this ray: |R| <= 1 by " + s.theory->source + ")" : "");
+  if (s.bounded_by_failure)
+    return "no instability found up to " + at(*s.max_stable_dt) + "; " + failed +
+           " (a numerical failure, not an instability)";
+  if (s.no_interval)
+    return "no stability interval: growth crosses " + format_number(stability_growth_threshold) +
+           " per step at " + at(*s.max_stable_dt) + " and is still " +
+           format_significant(*s.growth_at_half, 2) + " at half that dt";
+  return "largest stable " + at(*s.max_stable_dt);
+}
 
 Stability stability(const StabilityRequest& rq) {
   validate(rq);
   auto problem = make_problem(rq.problem, rq.settings);
   Stability s;
   s.solver = make_solver(rq.solver)->spec();
+  s.steps = rq.steps;
   const double omega = problem->highest_frequency();
   if (std::isfinite(omega) && omega > 0) s.omega_max = omega;
-  s.dt_max = s.omega_max ? std::min(8 / omega, rq.t_end) : rq.t_end / 4;
-  s.criterion = "unstable when, anywhere in [0, T]: a non-finite state, |s|_inf > " +
-                format_number(stability_norm_factor) + " (1 + |s0|_inf)" +
-                (problem->has_energy() ? ", |E - E0|/E_scale > " + format_number(stability_energy_bound)
-                                       : std::string()) +
-                ", or a failed step";
-  const Limit at_t = largest_stable_dt(rq, s.dt_max, rq.t_end);
-  const Limit at_4t = largest_stable_dt(rq, s.dt_max, 4 * rq.t_end);
-  s.max_stable_dt = at_t.dt;
-  s.max_stable_dt_4t = at_4t.dt;
-  s.limit_above_search = at_t.above_search;
-  if (at_t.dt && s.omega_max) s.omega_max_dt = *s.omega_max * *at_t.dt;
-  s.horizon_dependent = at_t.dt && (!at_4t.dt || *at_4t.dt < 0.8 * *at_t.dt);
+  s.dt_max = s.omega_max ? 8 / omega : 1.0;
+  s.criterion = "over " + std::to_string(rq.steps) + " steps: unstable when the growth per step of " +
+                "|s_n - s_(n-1)|_inf (window maxima, last quarter against the second) exceeds " +
+                format_number(stability_growth_threshold) + ", or the state is non-finite or |s|_inf > " +
+                format_number(stability_norm_factor) + " (1 + |s0|_inf); a failed step is a numerical "
+                "failure, not an instability";
+  s.theory = theory_limit(rq.solver, rq.problem, rq.settings);
+  Search{s, rq}.largest_stable_dt();
+  if (s.max_stable_dt && s.omega_max) s.omega_max_dt = *s.omega_max * *s.max_stable_dt;
+  if (s.max_stable_dt && !s.limit_above_search && !s.bounded_by_failure) {
+    const StepVerdict half = stability_run(rq, 0.5 * *s.max_stable_dt);
+    const StepVerdict quarter = stability_run(rq, 0.25 * *s.max_stable_dt);
+    if (half.verdict != RunVerdict::failed) s.growth_at_half = half.growth;
+    // Growth from the method, |R| - 1 ~ c h^p with p >= 2, falls by >= 4 from h/2 to h/4;
+    // growth of the motion itself (a falling rope speeding up) is a rate per unit time,
+    // so per step it falls by 2 only.
+    s.no_interval = s.growth_at_half && quarter.verdict != RunVerdict::failed &&
+                    *s.growth_at_half > stability_growth_threshold / 100 &&
+                    *s.growth_at_half > 3 * quarter.growth;
+  }
+  s.verdict = stability_verdict(s);
   return s;
 }
 
 std::string stability_json(const Stability& s) {
   JsonObject o;
-  o.text("solver", s.solver).number("max_stable_dt", s.max_stable_dt);
+  o.text("solver", s.solver).number("steps", double(s.steps)).number("max_stable_dt", s.max_stable_dt);
   o.number("omega_max_dt", s.omega_max_dt).number("omega_max", s.omega_max);
-  o.boolean("horizon_dependent", s.horizon_dependent);
-  o.number("max_stable_dt_at_4T", s.max_stable_dt_4t);
-  o.boolean("limit_above_search", s.limit_above_search).number("dt_max_searched", s.dt_max);
-  o.text("criterion", s.criterion);
+  o.number("theory_omega_max_dt", s.theory && std::isfinite(s.theory->value)
+                                      ? std::optional<double>(s.theory->value) : std::nullopt);
+  o.text("theory", s.theory ? (std::isinf(s.theory->value) ? "none (stable on the whole ray)"
+                                                           : format_number(s.theory->value)) +
+                                  " from " + s.theory->source
+                            : "none known");
+  o.boolean("limit_above_search", s.limit_above_search).boolean("bounded_by_failure", s.bounded_by_failure);
+  o.boolean("no_interval", s.no_interval).number("growth_at_half_limit", s.growth_at_half);
+  o.number("failure_dt", s.failure_dt).text("failure", s.failure);
+  o.number("dt_max_searched", s.dt_max).text("criterion", s.criterion).text("verdict", s.verdict);
   return o.str();
 }
 

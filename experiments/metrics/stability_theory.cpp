@@ -1,0 +1,129 @@
+#include "experiments/metrics/stability_theory.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "problems/registry.h"
+#include "solvers/registry.h"
+
+namespace solverlab {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+double evaluate(const std::vector<double>& c, double s) {
+  double sum = 0;
+  for (auto it = c.rbegin(); it != c.rend(); ++it) sum = sum * s + *it;
+  return sum;
+}
+
+// The positive real roots of c (coefficients from s^0 up, c.back() != 0), ascending.
+std::vector<double> positive_roots(const std::vector<double>& c) {
+  const int n = int(c.size()) - 1;
+  if (n < 1) return {};
+  Eigen::MatrixXcd companion = Eigen::MatrixXcd::Zero(n, n);
+  for (int i = 1; i < n; ++i) companion(i, i - 1) = 1;
+  for (int i = 0; i < n; ++i) companion(i, n - 1) = -c[i] / c[n];
+  std::vector<double> roots;
+  // Named: a range-for over a temporary solver's eigenvalues() would dangle.
+  const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(companion, false);
+  for (const Complex z : solver.eigenvalues()) {
+    if (!(z.real() > 0) || std::abs(z.imag()) > 1e-7 * std::max(1.0, z.real())) continue;
+    double s = z.real();
+    for (int it = 0; it < 4; ++it) {  // Newton: the eigenvalues are not exact
+      double f = 0, df = 0;
+      for (int i = n; i >= 0; --i) df = df * s + f, f = f * s + c[i];
+      if (df == 0) break;
+      s -= f / df;
+    }
+    roots.push_back(s);
+  }
+  std::sort(roots.begin(), roots.end());
+  return roots;
+}
+
+// |A(s)|^2 for A(s) = sum a_k s^k: the coefficient of s^j is sum_{k+l=j} Re(a_k conj(a_l)),
+// and, in `scale`, the sum of |a_k| |a_l| that it cancels from.
+void add_modulus_squared(const std::vector<Complex>& a, double sign, std::vector<double>& e,
+                         std::vector<double>& scale) {
+  for (size_t k = 0; k < a.size(); ++k)
+    for (size_t l = 0; l < a.size(); ++l) {
+      e[k + l] += sign * (a[k] * std::conj(a[l])).real();
+      scale[k + l] += std::abs(a[k]) * std::abs(a[l]);
+    }
+}
+
+// Stable when every root of zeta^2 - (1 + 3z/2) zeta + z/2 has |zeta| <= 1 (ab2).
+bool ab2_root_condition(Complex z) {
+  const Complex b = 1.0 + 1.5 * z, root = std::sqrt(b * b - 2.0 * z);
+  return std::max(std::abs(0.5 * (b + root)), std::abs(0.5 * (b - root))) <= 1 + 1e-12;
+}
+
+// The first s on a grid of 0.01 (up to 8, else infinity) where ab2 fails the root
+// condition, refined by bisection; 0 when the first grid point fails (on the imaginary
+// axis |zeta| = 1 + y^4/4 + ..., 2.5e-9 past 1 at y = 0.01).
+double ab2_extent(Complex d) {
+  for (int j = 1; j <= 800; ++j) {
+    if (ab2_root_condition(0.01 * j * d)) continue;
+    if (j == 1) return 0;
+    double lo = 0.01 * (j - 1), hi = 0.01 * j;
+    while (hi - lo > 1e-12) (ab2_root_condition(0.5 * (lo + hi) * d) ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  }
+  return infinity;
+}
+
+bool symplectic_on_harmonic(const std::string& name) {
+  return name == "symplectic-euler" || name == "velocity-verlet" || name == "position-verlet" ||
+         name == "odeint-velocity-verlet";
+}
+
+}  // namespace
+
+double ray_extent(const RationalFunction& r, Complex d) {
+  const auto along = [&](const Polynomial& p) {
+    std::vector<Complex> a(p.c.size());
+    Complex power = 1;
+    for (size_t k = 0; k < p.c.size(); ++k) a[k] = p.c[k] * power, power *= d;
+    return a;
+  };
+  const size_t n = 2 * std::max(r.p.c.size(), r.q.c.size()) - 1;
+  std::vector<double> e(n, 0.0), scale(n, 0.0);
+  add_modulus_squared(along(r.p), +1, e, scale);
+  add_modulus_squared(along(r.q), -1, e, scale);
+  // A coefficient that cancels to round-off is zero (e.g. y^2 in rk4's |R(iy)|^2 - 1).
+  for (size_t j = 0; j < n; ++j)
+    if (std::abs(e[j]) <= 1e-12 * scale[j]) e[j] = 0;
+  while (!e.empty() && e.back() == 0) e.pop_back();
+  const auto lowest = std::find_if(e.begin(), e.end(), [](double x) { return x != 0; });
+  if (lowest == e.end()) return infinity;  // |R| = 1 on the whole ray
+  const std::vector<double> f(lowest, e.end());  // E / s^m
+  if (f[0] > 0) return 0;
+  for (const double s : positive_roots(f))
+    if (evaluate(f, s * (1 + 1e-6)) > 0) return s;
+  return infinity;
+}
+
+std::optional<TheoryLimit> theory_limit(const std::string& solver, const std::string& problem,
+                                        const std::vector<std::string>& settings) {
+  Complex direction;
+  if (problem == "harmonic") {
+    direction = {0, 1};
+  } else if (problem == "dahlquist") {
+    const auto p = make_problem(problem, settings);
+    const Complex lambda(p->parameters().get("lambda_re"), p->parameters().get("lambda_im"));
+    if (std::abs(lambda) == 0) return std::nullopt;
+    direction = lambda / std::abs(lambda);
+  } else {
+    return std::nullopt;
+  }
+  const std::string name = make_solver(solver)->name();
+  if (problem == "harmonic" && symplectic_on_harmonic(name)) return TheoryLimit{2.0, "step matrix"};
+  if (name == "ab2" || name == "odeint-ab2") return TheoryLimit{ab2_extent(direction), "rho - z sigma"};
+  if (const auto r = known_stability_function(solver)) return TheoryLimit{ray_extent(*r, direction), "R(z)"};
+  return std::nullopt;
+}
+
+}  // namespace solverlab
