@@ -11,7 +11,7 @@
 //     measures it against the exact solution).
 // (b) The stability interval that starts at the origin along the negative real and the
 //     imaginary axis against k, measured from one step on dahlquist (stability_functions.h:
-//     |R| <= 1 + 1e-12 on a grid of 0.01, refined to 1e-6), with the contraction limits as
+//     |R| <= 1 + 1e-12, 1 + 1e-15 at the first point, on a grid of 0.01, refined to 1e-6), with the contraction limits as
 //     reference lines: backwind-euler |1 + z| < 2 gives 3 (real) and sqrt 3 (imaginary);
 //     backwind-midpoint gives sqrt 7 - 1 (real) and sqrt(2 sqrt 7 - 4) (imaginary).
 #include <cmath>

@@ -70,6 +70,8 @@ TEST(StabilityFunctions, ExtentsMatchTheTextbookIntervals) {
   EXPECT_NEAR(stability_extent("rk3", imaginary, 8), std::sqrt(3.0), 1e-5);
   EXPECT_EQ(stability_extent("euler", imaginary, 8), 0);
   EXPECT_EQ(stability_extent("backwind-euler", imaginary, 8), 0);
+  // |R(iy)|^2 = 1 + y^6/8 + y^8/64 > 1 for every y > 0 (backwind-midpoint k = 1).
+  EXPECT_EQ(stability_extent("backwind-midpoint:iterations=1", imaginary, 8), 0);
   EXPECT_EQ(stability_extent("implicit-euler", real, 8), 8);
 }
 

@@ -155,17 +155,21 @@ std::vector<std::string> one_step_solvers() {
 }
 
 double stability_extent(const std::string& spec, Complex direction, double r_max, double resolution) {
-  const auto stable = [&](double s) {
+  const auto stable = [&](double s, double tolerance) {
     const auto r = one_step_factor(spec, s * direction);
-    return r && std::abs(*r) <= 1 + 1e-12;
+    return r && std::abs(*r) <= 1 + tolerance;
   };
+  // The first point is held to a few ulps: |R| - 1 may start as a high power of s
+  // (backwind-midpoint k = 1: |R(iy)|^2 = 1 + y^6/8 + ..., 6e-14 at y = 0.01), which
+  // 1e-12 would pass as an interval (0.0159, issue 13); further out 1e-12 absorbs the
+  // solvers' own tolerances where |R| = 1 exactly (implicit midpoint on the imaginary axis).
   const int points = int(std::ceil(r_max / resolution));
   for (int j = 1; j <= points; ++j) {
     const double s = std::min(j * resolution, r_max);
-    if (stable(s)) continue;
+    if (stable(s, j == 1 ? 1e-15 : 1e-12)) continue;
     if (j == 1) return 0;
     double lo = (j - 1) * resolution, hi = s;
-    while (hi - lo > 1e-6) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    while (hi - lo > 1e-6) (stable(0.5 * (lo + hi), 1e-12) ? lo : hi) = 0.5 * (lo + hi);
     return lo;
   }
   return r_max;

@@ -55,7 +55,8 @@ std::optional<Complex> one_step_factor(const std::string& spec, Complex z);
 // The solvers whose one step on dahlquist is R(z): one-step, fixed-step, not mechanical.
 std::vector<std::string> one_step_solvers();
 
-// The largest r such that |R(s d)| <= 1 + 1e-12 at every s on a grid of spacing `resolution`
+// The largest r such that |R(s d)| <= 1 + 1e-12 (1 + 1e-15 at the first point) at every s
+// on a grid of spacing `resolution`
 // in (0, r] along the direction d (|d| = 1): the stability interval that starts at the
 // origin, refined by bisection to 1e-6 between the last stable and the first unstable grid
 // point. 0 when the first grid point is already unstable; r_max when nothing up to r_max is.
