@@ -267,7 +267,7 @@ std::string measured_text(const std::optional<CsvRecord>& r) {
                                : format_significant(r->number("failure_dt") * r->number("omega_max"), 4));
   if (r->text("max_stable_dt") == missing_value)
     return r->text("failure_dt") == missing_value ? "unstable at every dt searched" : failure;
-  if (r->text("limit_above_search") == "1") return "none up to " + format_significant(r->number("omega_max_dt"), 4);
+  if (r->text("limit_above_search") == "1") return "none found up to " + format_significant(r->number("omega_max_dt"), 4);
   const std::string limit = format_significant(r->number("omega_max_dt"), 4);
   if (r->text("bounded_by_failure") == "1") return "stable up to " + limit + "; " + failure;
   if (r->text("no_interval") == "1") return "no interval (growth at every dt; " + limit + " at 1e-3/step)";
