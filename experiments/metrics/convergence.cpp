@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "support/json.h"
-#include "support/line_fit.h"
 #include "experiments/simulation.h"
+#include "experiments/metrics/order_window.h"
 #include "experiments/metrics/truth.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -75,35 +75,22 @@ Convergence converge(const ConvergenceRequest& rq) {
     c.failures.push_back(r.failed ? r.failure : "");
     c.f_evals.push_back(r.f_evals);
   }
-  // Round-off: from coarse to fine, the first refinement that reduces a small error
-  // less than half as fast as the declared order predicts.
-  size_t usable = c.dts.size();
-  for (size_t i = 0; i + 1 < c.dts.size(); ++i) {
-    const double e0 = c.errors[i], e1 = c.errors[i + 1];
-    if (!std::isfinite(e0) || !std::isfinite(e1) || e0 > 1e-8) continue;
-    const double slope = std::log(e0 / std::max(e1, 1e-300)) / std::log(c.dts[i] / c.dts[i + 1]);
-    if (slope < 0.5 * c.declared_order) {
-      usable = i + 1;
-      c.roundoff_dt = c.dts[i];
-      break;
-    }
-  }
-  if (c.roundoff_dt) {
+  const double scale = truth.state.lpNorm<Eigen::Infinity>();
+  const OrderWindow w = order_window({c.dts, c.errors, c.declared_order, c.reference_error_bar,
+                                      rq.t_end, scale});
+  c.order = w.order;
+  if (w.roundoff_from) {
+    c.roundoff_dt = c.dts[*w.roundoff_from - 1];
     double floor = INFINITY;
     for (double e : c.errors)
       if (std::isfinite(e)) floor = std::min(floor, e);
     c.roundoff_floor = floor;
   }
-  LineFit fit;
-  for (size_t i = 0; i < usable; ++i) {
-    const double e = c.errors[i];
-    if (std::isfinite(e) && e < 1e-1 && e > 100 * c.reference_error_bar && e > 0) {
-      fit.add(std::log(c.dts[i]), std::log(e));
-      c.window_dt_max = c.window_dt_max ? std::max(*c.window_dt_max, c.dts[i]) : c.dts[i];
-      c.window_dt_min = c.window_dt_min ? std::min(*c.window_dt_min, c.dts[i]) : c.dts[i];
-    }
+  for (size_t i = 0; i < c.dts.size(); ++i) {
+    if (!w.in_window[i]) continue;
+    c.window_dt_max = c.window_dt_max ? std::max(*c.window_dt_max, c.dts[i]) : c.dts[i];
+    c.window_dt_min = c.window_dt_min ? std::min(*c.window_dt_min, c.dts[i]) : c.dts[i];
   }
-  if (fit.count() >= 2) c.order = fit.slope();
   return c;
 }
 
