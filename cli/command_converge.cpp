@@ -55,8 +55,8 @@ int command_converge(const Arguments& a) {
               << format_number(*c.window_dt_max) << "]";
   std::cout << "\n";
   if (c.roundoff_dt)
-    std::cout << "round-off takes over below dt=" << format_number(*c.roundoff_dt)
-              << " (floor " << format_number(*c.roundoff_floor) << ")\n";
+    std::cout << "round-off from dt=" << format_number(*c.roundoff_dt)
+              << " down (floor " << format_number(*c.roundoff_floor) << ")\n";
   return 0;
 }
 

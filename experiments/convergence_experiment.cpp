@@ -1,7 +1,7 @@
 // convergence — global error at a fixed horizon T against dt, log-log, per problem,
 // for every fixed-step solver (hand-written and library), with the order fitted by
-// least squares over the asymptotic window (experiments/metrics/convergence.h: errors above
-// 100x the reference error bar, below 1e-1, and above the round-off takeover).
+// least squares over the asymptotic window (experiments/metrics/order_window.h: below 1e-1,
+// down to the truth's or round-off's floor).
 // Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
 // rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
 // chosen per scene so that the errors run from ~1e-1 to round-off.
@@ -40,7 +40,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
         for (size_t i = 0; i < c.dts.size(); ++i) {
           const bool in_window = c.window_dt_max && c.dts[i] <= *c.window_dt_max &&
                                  c.dts[i] >= *c.window_dt_min;
-          const bool roundoff = c.roundoff_dt && c.dts[i] < *c.roundoff_dt;
+          const bool roundoff = c.roundoff_dt && c.dts[i] <= *c.roundoff_dt;
           rows.push_back({s.scene.label(), solver, solver_family(solver),
                           std::to_string(c.declared_order), csv_number(c.dts[i]),
                           csv_number(c.errors[i]), std::to_string(c.f_evals[i]),
@@ -109,8 +109,8 @@ std::vector<Figure> figures(const Tables& tables) {
 Experiment convergence_experiment() {
   return {"convergence", "Convergence: error against step size",
           "Global error at a fixed horizon against dt for every fixed-step solver, with the order "
-          "fitted by least squares over the asymptotic window (errors above 100x the truth's error "
-          "bar and below 1e-1, above where round-off takes over). Horizons: harmonic T=10, kepler "
+          "fitted by least squares over the asymptotic window (errors below 1e-1, down to the first "
+          "within 100x the truth's error bar or below the rounding the run's steps accumulate). Horizons: harmonic T=10, kepler "
           "e=0.6 one orbit, spring-pendulum T=5, rope-chain n=10 T=1.",
           cases, figures};
 }

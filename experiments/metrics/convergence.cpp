@@ -80,7 +80,7 @@ Convergence converge(const ConvergenceRequest& rq) {
                                       rq.t_end, scale});
   c.order = w.order;
   if (w.roundoff_from) {
-    c.roundoff_dt = c.dts[*w.roundoff_from - 1];
+    c.roundoff_dt = c.dts[*w.roundoff_from];
     double floor = INFINITY;
     for (double e : c.errors)
       if (std::isfinite(e)) floor = std::min(floor, e);

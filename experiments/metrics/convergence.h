@@ -1,9 +1,8 @@
 // Convergence of one solver on one problem (`solverlab converge`, the convergence
 // experiment): the global error at T against the truth for each dt, and the order
-// fitted by least squares on log(error) against log(dt) over the asymptotic window:
-//   errors above 100 x the reference error bar and below 1e-1, and not in the
-//   round-off regime (below 1e-8 where halving-type refinement no longer reduces the
-//   error at least half as fast as the declared order predicts).
+// fitted by least squares on log(error) against log(dt) over the asymptotic window
+// (experiments/metrics/order_window.h: below 1e-1, ending at the truth's or round-off's
+// floor, or where a small error stops falling at the declared rate).
 // The round-off floor, when reached, is the smallest error measured.
 #pragma once
 
@@ -32,7 +31,7 @@ struct Convergence {
   std::optional<double> order;      // null with fewer than 2 points in the window
   std::optional<double> window_dt_max, window_dt_min;
   std::optional<double> roundoff_floor;  // the error where round-off takes over
-  std::optional<double> roundoff_dt;
+  std::optional<double> roundoff_dt;     // the largest dt in the round-off regime
   std::string truth;
   double reference_error_bar = 0;
   bool truth_sufficient = true;
