@@ -9,7 +9,9 @@
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/convergence.h"
+#include "experiments/metrics/order_note.h"
 #include "problems/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -27,7 +29,8 @@ std::vector<ConvergenceScene> scenes() {
 }
 
 const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
-                       "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth"};
+                       "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth",
+                       "order_flag", "order_note"};
 
 std::vector<Case> cases(const SuiteConfig& config) {
   return cases_per_scene_and_solver("convergence", scenes(), header,
@@ -36,6 +39,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
         std::vector<double> dts;
         for (int i = 0; i < n; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (n - 1)));
         const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, s.t_end});
+        const std::string note = order_note(c);
         std::vector<CsvRow> rows;
         for (size_t i = 0; i < c.dts.size(); ++i) {
           const bool in_window = c.window_dt_max && c.dts[i] <= *c.window_dt_max &&
@@ -45,7 +49,8 @@ std::vector<Case> cases(const SuiteConfig& config) {
                           std::to_string(c.declared_order), csv_number(c.dts[i]),
                           csv_number(c.errors[i]), std::to_string(c.f_evals[i]),
                           c.order ? csv_number(*c.order) : missing_value, in_window ? "1" : "0",
-                          roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth});
+                          roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth,
+                          note.empty() ? "0" : "1", note});
         }
         return rows;
       });
@@ -63,10 +68,12 @@ std::vector<Figure> figures(const Tables& tables) {
       if (part.rows.empty()) continue;
       std::vector<std::string> titles;
       for (const auto& solver : distinct(part, "solver")) {
+        // The order as every table rounds it, and the declared one where they differ.
         std::string order = "n/a";
         for (const auto& r : part.records())
           if (r.text("solver") == solver && r.text("fitted_order") != missing_value)
-            order = r.text("fitted_order").substr(0, 4);
+            order = format_order(r.number("fitted_order")) +
+                    (r.text("order_flag") == "1" ? ", declared " + r.text("declared_order") : "");
         titles.push_back(solver + " (p = " + order + ")");
       }
       const std::string scene = part.row(0).text("scene");
@@ -77,7 +84,8 @@ std::vector<Figure> figures(const Tables& tables) {
       f.table = name;
       f.title = "Convergence on " + scene + (family == "hand-written" ? ": the course's hand-written solvers" : ": Boost.Odeint and GSL fixed-step references");
       f.caption = "Global error at the horizon against the step size, log-log; the legend gives "
-                  "each solver's order fitted over its asymptotic window. Slopes are the orders: "
+                  "each solver's order fitted over its asymptotic window, and its declared order where "
+                  "they differ by more than " + format_order(order_tolerance) + ". Slopes are the orders: "
                   "a solver whose line flattens at small dt has reached round-off (black rings), " +
                   std::string(exact ? "measured against the exact solution."
                                     : "measured against the odeint-rkf78/gsl-rk8pd reference, whose "

@@ -69,7 +69,7 @@ Convergence start_convergence(const StartScene& s, const std::string& solver, in
 }
 
 std::string order_text(const Convergence& c) {
-  if (c.order) return format_fixed(*c.order, 2);
+  if (c.order) return format_order(*c.order);
   double lo = INFINITY, hi = 0;
   int failed = 0;
   for (double e : c.errors) {

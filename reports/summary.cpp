@@ -4,6 +4,7 @@
 #include <map>
 #include <string>
 
+#include "experiments/metrics/order_note.h"
 #include "experiments/metrics/work_precision.h"
 #include "support/format.h"
 
@@ -16,6 +17,12 @@ std::string problem_of(const std::string& scene) { return scene.substr(0, scene.
 // Three significant digits, or n/a for a run without the number.
 std::string report_number(const std::string& cell) {
   return cell.empty() || cell == missing_value ? "n/a" : csv_significant(cell, 3);
+}
+
+// An order as every figure and table shows it (format_order), or n/a.
+std::string report_order(const std::string& cell) {
+  const auto x = parse_number(cell);
+  return x ? format_order(*x) : "n/a";
 }
 
 // (problem, solver) -> text, and the solvers of each problem in first-seen order.
@@ -35,7 +42,7 @@ struct Summary {
 
 std::vector<ReportTable> summary_tables(const Tables& tables) {
   Summary summary;
-  Column order, energy, stable, cost;
+  Column declared, order, note, energy, stable, cost;
   std::map<std::string, std::string> energy_dt;
   for (const auto& [name, t] : tables) {
     const bool convergence = name.rfind("convergence-", 0) == 0, drift = name.rfind("energy-", 0) == 0;
@@ -44,7 +51,11 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
         const std::string problem = problem_of(row.text("scene")), solver = row.text("solver");
         if (convergence) {
           summary.saw(problem, solver);
-          order.cells[{problem, solver}] = report_number(row.text("fitted_order"));
+          if (!row.text("declared_order").empty()) declared.cells[{problem, solver}] = row.text("declared_order");
+          // Flagged where it differs from the declared order, with the generated reason.
+          const bool flagged = row.text("order_flag") == "1";
+          order.cells[{problem, solver}] = report_order(row.text("fitted_order")) + (flagged ? " (!)" : "");
+          if (flagged) note.cells[{problem, solver}] = row.text("order_note");
         } else if (drift && row.text("last") == "1") {
           const std::string first = row.text("energy_first_half_max");
           const std::string second = row.text("energy_second_half_max");
@@ -79,23 +90,24 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
   for (const auto& [problem, solvers] : summary.solvers) {
     ReportTable t;
     t.title = "Summary: " + problem;
-    t.caption = "Per solver: the order fitted in the convergence experiment (n/a: no asymptotic "
-                "window in the sweep); the largest relative energy error over the energy "
+    t.caption = "Per solver: the declared order and the order fitted in the convergence "
+                "experiment (n/a: no asymptotic window in the sweep; (!): they differ by more than " +
+                format_order(order_tolerance) + ", the order note says which effect the data shows); the largest relative energy error over the energy "
                 "experiment's run" +
                 (energy_dt.count(problem) ? " at dt = " + energy_dt[problem] : std::string()) +
                 " and whether it drifts (GAIN, LOSS) or stays BOUNDED; the largest stable "
                 "omega dt (harmonic only); and the f-evaluations needed to reach an error of "
                 "1e-6 in the work-precision experiment (interpolated, '<=' when the cheapest "
                 "sweep point already reached it). '-' where the experiment did not run it.";
-    t.header = {"solver", "observed order", "max energy error", "largest stable omega dt",
-                "f-evals to 1e-6"};
+    t.header = {"solver", "declared order", "observed order", "order note", "max energy error",
+                "largest stable omega dt", "f-evals to 1e-6"};
     auto cell = [](const Column& c, const std::string& p, const std::string& s) {
       auto it = c.cells.find({p, s});
       return it == c.cells.end() ? std::string("-") : it->second;
     };
     for (const auto& s : solvers)
-      t.rows.push_back({s, cell(order, problem, s), cell(energy, problem, s),
-                        cell(stable, problem, s), cell(cost, problem, s)});
+      t.rows.push_back({s, cell(declared, problem, s), cell(order, problem, s), cell(note, problem, s),
+                        cell(energy, problem, s), cell(stable, problem, s), cell(cost, problem, s)});
     // Leave out the columns no experiment filled for this problem.
     for (size_t c = t.header.size(); c-- > 1;) {
       if (std::all_of(t.rows.begin(), t.rows.end(), [&](const CsvRow& r) { return r[c] == "-"; })) {

@@ -28,6 +28,8 @@ std::string format_fixed(double x, int decimals) {
   return buffer;
 }
 
+std::string format_order(double order) { return format_fixed(order, 2); }
+
 std::optional<double> parse_number(const std::string& text) {
   double x;
   const char* first = text.data();

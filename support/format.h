@@ -13,6 +13,9 @@ std::string format_number(double x);  // round-trip exact; "nan", "inf", "-inf" 
 // "%.<decimals>f" (format_fixed(2.345, 2) is "2.35" or "2.34" as the double rounds).
 std::string format_significant(double x, int digits);
 std::string format_fixed(double x, int decimals);
+// An order of convergence wherever one is shown (legends, tables, notes): two decimals,
+// rounded, so a legend and a table never disagree (4.0196 is "4.02" in both).
+std::string format_order(double order);
 
 // The number a user typed: the whole text must be one (a leading '+' allowed), else nullopt.
 std::optional<double> parse_number(const std::string& text);

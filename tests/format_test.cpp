@@ -9,6 +9,15 @@
 namespace solverlab {
 namespace {
 
+// Issue 13, defect 4: one rounding for orders everywhere (a legend cut 4.0196 to "4.01"
+// while the summary showed "4.02").
+TEST(Format, OrdersAreRoundedToTwoDecimals) {
+  EXPECT_EQ(format_order(4.0196), "4.02");
+  EXPECT_EQ(format_order(1.9996), "2.00");
+  EXPECT_EQ(format_order(3.7502), "3.75");
+  EXPECT_EQ(format_order(0.994), "0.99");
+}
+
 TEST(Format, SignificantDigitsFollowPercentG) {
   EXPECT_EQ(format_significant(2 * std::sqrt(2.0), 4), "2.828");
   EXPECT_EQ(format_significant(1.23456e-5, 3), "1.23e-05");  // exponent below -4: scientific

@@ -67,6 +67,7 @@ Convergence converge(const ConvergenceRequest& rq) {
   c.truth = truth.kind;
   c.reference_error_bar = truth.error_bar;
   c.truth_sufficient = truth.sufficient;
+  if (const auto period = problem->period()) c.horizon_periods = rq.t_end / period->value;
   c.dts = whole_steps(rq.dts, rq.t_end);
   for (double dt : c.dts) {
     auto solver = make_solver(rq.solver);

@@ -35,6 +35,7 @@ struct Convergence {
   std::string truth;
   double reference_error_bar = 0;
   bool truth_sufficient = true;
+  std::optional<double> horizon_periods;  // T in the problem's natural periods, when it has one
 };
 
 void validate(const ConvergenceRequest& request);
