@@ -4,7 +4,8 @@
 // down to the truth's or round-off's floor).
 // Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
 // rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
-// chosen per scene so that the errors run from ~1e-1 to round-off.
+// chosen per scene so that the errors run from ~1e-1 to round-off (rope-chain: to 1e-5,
+// 1e-4 with --quick).
 #include <cmath>
 
 #include "experiments/case_helpers.h"
@@ -19,13 +20,16 @@ namespace {
 struct ConvergenceScene {
   Scene scene;
   double t_end, dt_min, dt_max;
+  double dt_min_full = 0;  // the full run's finest step where it differs (0: dt_min)
 };
 
 std::vector<ConvergenceScene> scenes() {
   return {{{"harmonic", {}}, 10, 1e-3, 0.2},
           {{"kepler", {}}, 2 * M_PI, 2e-4, 0.05},
           {{"spring-pendulum", {}}, 5, 2e-4, 0.02},
-          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3}};
+          // symplectic-euler's O(dt) term overtakes its O(dt^2) one only below dt ~ 1e-4:
+          // the full run goes down to 1e-5 to show it (the quick one stays cheap, 10x less).
+          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3, 1e-5}};
 }
 
 const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
@@ -36,8 +40,9 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return cases_per_scene_and_solver("convergence", scenes(), header,
       [quick = config.quick](const auto& s, const std::string& solver) {
         const int n = quick ? 5 : 10;
+        const double dt_min = quick || s.dt_min_full == 0 ? s.dt_min : s.dt_min_full;
         std::vector<double> dts;
-        for (int i = 0; i < n; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (n - 1)));
+        for (int i = 0; i < n; ++i) dts.push_back(dt_min * std::pow(s.dt_max / dt_min, double(i) / (n - 1)));
         const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, s.t_end});
         const std::string note = order_note(c);
         std::vector<CsvRow> rows;
