@@ -1,15 +1,18 @@
 // convergence — global error at a fixed horizon T against dt, log-log, per problem,
 // for every fixed-step solver (hand-written and library), with the order fitted by
-// least squares over the asymptotic window (experiments/metrics/convergence.h: errors above
-// 100x the reference error bar, below 1e-1, and above the round-off takeover).
+// least squares over the asymptotic window (experiments/metrics/order_window.h: below 1e-1,
+// down to the truth's or round-off's floor).
 // Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
 // rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
-// chosen per scene so that the errors run from ~1e-1 to round-off.
+// chosen per scene so that the errors run from ~1e-1 to round-off (rope-chain: to 1e-5,
+// 1e-4 with --quick).
 #include <cmath>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/convergence.h"
+#include "experiments/metrics/order_note.h"
 #include "problems/registry.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -17,35 +20,42 @@ namespace {
 struct ConvergenceScene {
   Scene scene;
   double t_end, dt_min, dt_max;
+  double dt_min_full = 0;  // the full run's finest step where it differs (0: dt_min)
 };
 
 std::vector<ConvergenceScene> scenes() {
   return {{{"harmonic", {}}, 10, 1e-3, 0.2},
           {{"kepler", {}}, 2 * M_PI, 2e-4, 0.05},
           {{"spring-pendulum", {}}, 5, 2e-4, 0.02},
-          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3}};
+          // symplectic-euler's O(dt) term overtakes its O(dt^2) one only below dt ~ 1e-4:
+          // the full run goes down to 1e-5 to show it (the quick one stays cheap, 10x less).
+          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3, 1e-5}};
 }
 
 const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
-                       "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth"};
+                       "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth",
+                       "order_flag", "order_note"};
 
 std::vector<Case> cases(const SuiteConfig& config) {
   return cases_per_scene_and_solver("convergence", scenes(), header,
       [quick = config.quick](const auto& s, const std::string& solver) {
         const int n = quick ? 5 : 10;
+        const double dt_min = quick || s.dt_min_full == 0 ? s.dt_min : s.dt_min_full;
         std::vector<double> dts;
-        for (int i = 0; i < n; ++i) dts.push_back(s.dt_min * std::pow(s.dt_max / s.dt_min, double(i) / (n - 1)));
+        for (int i = 0; i < n; ++i) dts.push_back(dt_min * std::pow(s.dt_max / dt_min, double(i) / (n - 1)));
         const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, s.t_end});
+        const std::string note = order_note(c);
         std::vector<CsvRow> rows;
         for (size_t i = 0; i < c.dts.size(); ++i) {
           const bool in_window = c.window_dt_max && c.dts[i] <= *c.window_dt_max &&
                                  c.dts[i] >= *c.window_dt_min;
-          const bool roundoff = c.roundoff_dt && c.dts[i] < *c.roundoff_dt;
+          const bool roundoff = c.roundoff_dt && c.dts[i] <= *c.roundoff_dt;
           rows.push_back({s.scene.label(), solver, solver_family(solver),
                           std::to_string(c.declared_order), csv_number(c.dts[i]),
                           csv_number(c.errors[i]), std::to_string(c.f_evals[i]),
                           c.order ? csv_number(*c.order) : missing_value, in_window ? "1" : "0",
-                          roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth});
+                          roundoff ? "1" : "0", csv_number(c.reference_error_bar), c.truth,
+                          note.empty() ? "0" : "1", note});
         }
         return rows;
       });
@@ -63,10 +73,12 @@ std::vector<Figure> figures(const Tables& tables) {
       if (part.rows.empty()) continue;
       std::vector<std::string> titles;
       for (const auto& solver : distinct(part, "solver")) {
+        // The order as every table rounds it, and the declared one where they differ.
         std::string order = "n/a";
         for (const auto& r : part.records())
           if (r.text("solver") == solver && r.text("fitted_order") != missing_value)
-            order = r.text("fitted_order").substr(0, 4);
+            order = format_order(r.number("fitted_order")) +
+                    (r.text("order_flag") == "1" ? ", declared " + r.text("declared_order") : "");
         titles.push_back(solver + " (p = " + order + ")");
       }
       const std::string scene = part.row(0).text("scene");
@@ -77,7 +89,8 @@ std::vector<Figure> figures(const Tables& tables) {
       f.table = name;
       f.title = "Convergence on " + scene + (family == "hand-written" ? ": the course's hand-written solvers" : ": Boost.Odeint and GSL fixed-step references");
       f.caption = "Global error at the horizon against the step size, log-log; the legend gives "
-                  "each solver's order fitted over its asymptotic window. Slopes are the orders: "
+                  "each solver's order fitted over its asymptotic window, and its declared order where "
+                  "they differ by more than " + format_order(order_tolerance) + ". Slopes are the orders: "
                   "a solver whose line flattens at small dt has reached round-off (black rings), " +
                   std::string(exact ? "measured against the exact solution."
                                     : "measured against the odeint-rkf78/gsl-rk8pd reference, whose "
@@ -109,8 +122,8 @@ std::vector<Figure> figures(const Tables& tables) {
 Experiment convergence_experiment() {
   return {"convergence", "Convergence: error against step size",
           "Global error at a fixed horizon against dt for every fixed-step solver, with the order "
-          "fitted by least squares over the asymptotic window (errors above 100x the truth's error "
-          "bar and below 1e-1, above where round-off takes over). Horizons: harmonic T=10, kepler "
+          "fitted by least squares over the asymptotic window (errors below 1e-1, down to the first "
+          "within 100x the truth's error bar or below the rounding the run's steps accumulate). Horizons: harmonic T=10, kepler "
           "e=0.6 one orbit, spring-pendulum T=5, rope-chain n=10 T=1.",
           cases, figures};
 }

@@ -18,6 +18,9 @@ std::string format_fixed(double x, int decimals);
 // "order=1.01; dt=0.0167"); integers, short numbers, version strings ("1.74.0") and digits
 // inside names ("rk4") are left as they are.
 std::string round_numbers_in(const std::string& text, int digits);
+// An order of convergence wherever one is shown (legends, tables, notes): two decimals,
+// rounded, so a legend and a table never disagree (4.0196 is "4.02" in both).
+std::string format_order(double order);
 
 // The number a user typed: the whole text must be one (a leading '+' allowed), else nullopt.
 std::optional<double> parse_number(const std::string& text);
