@@ -81,6 +81,7 @@ std::string round_numbers_in(const std::string& text, int digits) {
   }
   return out;
 }
+
 std::string format_order(double order) { return format_fixed(order, 2); }
 
 std::optional<double> parse_number(const std::string& text) {

@@ -103,13 +103,15 @@ TEST(RegisterSolver, ThePerSolverTestsAreInstantiatedForIt) {
   EXPECT_EQ(found, 3);  // Registry/OnHarmonic, Registry/OnForcedOscillator, Registry/OnDahlquist
 }
 
+// Named "registered-...", as every solver only this test process registers is: the suite
+// tests, which compare with what the solverlab binary wrote, skip those.
 TEST(RegisterSolver, ASolverRegisteredLaterIsFoundFromThenOn) {
-  EXPECT_THROW(find_solver("late-heun"), UsageError);
+  EXPECT_THROW(find_solver("registered-late-heun"), UsageError);
   const auto before = solver_registry().size();
   const SolverEntry& rk4 = find_solver("rk4");
-  register_solver(heun_entry("late-heun"));
+  register_solver(heun_entry("registered-late-heun"));
   EXPECT_EQ(solver_registry().size(), before + 1);
-  EXPECT_EQ(make_solver("late-heun")->order(), 2);
+  EXPECT_EQ(make_solver("registered-late-heun")->order(), 2);
   EXPECT_EQ(&find_solver("rk4"), &rk4);  // earlier entries stay where they were
 }
 
