@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "experiments/metrics/order_note.h"
@@ -65,6 +66,7 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
               report_number(format_number(worst)) + " " + row.text("energy_class");
           energy_dt[problem] = report_number(row.text("dt"));
         } else if (!drift) {  // stability-harmonic
+          summary.saw(problem, solver);  // a run of the stability experiment alone has a summary too
           const std::string text = row.text("no_interval") == "1" ? "no interval"
                                    : row.text("bounded_by_failure") == "1" ? "numerical failure"
                                    : row.text("limit_above_search") == "1"
@@ -83,7 +85,12 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
       for (const auto& [solver, mine] : per_solver) {
         summary.saw(problem, solver);
         const auto c = cost_to_reach(mine, 1e-6);
-        cost.cells[{problem, solver}] = c ? format_cost(*c) : "not reached";
+        // Not reached: the best error the sweep did reach, so the cell still compares.
+        std::optional<double> best;
+        for (const auto& p : mine)
+          if (p.error && (!best || *p.error < *best)) best = p.error;
+        cost.cells[{problem, solver}] =
+            c ? format_cost(*c) : best ? "not reached (best " + format_significant(*best, 2) + ")" : "not reached";
       }
     }
   }
@@ -91,17 +98,22 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
   for (const auto& [problem, solvers] : summary.solvers) {
     ReportTable t;
     t.title = "Summary: " + problem;
-    t.caption = "Per solver: the declared order and the order fitted in the convergence "
-                "experiment (n/a: no asymptotic window in the sweep; (!): they differ by more than " +
-                format_order(order_tolerance) + ", the order note says which effect the data shows); the largest relative energy error over the energy "
-                "experiment's run" +
-                (energy_dt.count(problem) ? " at dt = " + energy_dt[problem] : std::string()) +
-                " and whether it drifts (GAIN, LOSS) or stays BOUNDED; the largest stable "
-                "omega dt (harmonic only); and the f-evaluations needed to reach an error of "
-                "1e-6 in the work-precision experiment (interpolated, '<=' when the cheapest "
-                "sweep point already reached it). '-' where the experiment did not run it.";
-    t.header = {"solver", "declared order", "observed order", "order note", "max energy error",
-                "largest stable omega dt", "f-evals to 1e-6"};
+    // One sentence per column, so that the caption describes exactly the columns shown.
+    const std::vector<std::pair<std::string, std::string>> columns = {
+        {"declared order", "the order the solver declares"},
+        {"observed order", "the order fitted in the convergence experiment (n/a: no asymptotic window in the "
+                           "sweep; (!): it differs from the declared one by more than " +
+                               format_order(order_tolerance) + ")"},
+        {"order note", "which effect the data shows where they differ"},
+        {"max energy error", "the largest relative energy error over the energy experiment's run" +
+                                 (energy_dt.count(problem) ? " at dt = " + energy_dt[problem] : std::string()) +
+                                 " and whether it drifts (GAIN, LOSS) or stays BOUNDED"},
+        {"largest stable omega dt", "the largest stable omega dt from the stability experiment"},
+        {"f-evals to 1e-6", "the f-evaluations needed to reach an error of 1e-6 in the work-precision "
+                            "experiment (interpolated, '<=' when the cheapest sweep point already reached it; "
+                            "where none did, the best error the sweep reached)"}};
+    t.header = {"solver"};
+    for (const auto& [name, what] : columns) t.header.push_back(name);
     auto cell = [](const Column& c, const std::string& p, const std::string& s) {
       auto it = c.cells.find({p, s});
       return it == c.cells.end() ? std::string("-") : it->second;
@@ -109,13 +121,17 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
     for (const auto& s : solvers)
       t.rows.push_back({s, cell(declared, problem, s), cell(order, problem, s), cell(note, problem, s),
                         cell(energy, problem, s), cell(stable, problem, s), cell(cost, problem, s)});
-    // Leave out the columns no experiment filled for this problem.
+    // Leave out the columns no experiment filled for this problem, and say what the rest are.
+    std::string described;
     for (size_t c = t.header.size(); c-- > 1;) {
       if (std::all_of(t.rows.begin(), t.rows.end(), [&](const CsvRow& r) { return r[c] == "-"; })) {
         t.header.erase(t.header.begin() + long(c));
         for (auto& r : t.rows) r.erase(r.begin() + long(c));
+      } else {
+        described = "\"" + columns[c - 1].first + "\": " + columns[c - 1].second + (described.empty() ? "" : "; ") + described;
       }
     }
+    t.caption = "Per solver: " + described + ". '-' where the experiment did not run it.";
     out.push_back(t);
   }
   return out;
