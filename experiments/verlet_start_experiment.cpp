@@ -18,6 +18,7 @@
 #include "experiments/verlet_start_experiment.h"
 
 #include <cmath>
+#include <optional>
 
 #include "experiments/metrics/score.h"
 #include "problems/registry.h"
@@ -68,21 +69,27 @@ Convergence start_convergence(const StartScene& s, const std::string& solver, in
   return converge({s.scene.problem, s.scene.settings, solver, dts, s.t_converge});
 }
 
+// No fitted order: the errors at the finest and the coarsest step that ran, each beside its
+// own dt, and whether the error even falls as dt shrinks.
 std::string order_text(const Convergence& c) {
   if (c.order) return format_order(*c.order);
-  double lo = INFINITY, hi = 0;
+  std::optional<size_t> coarsest, finest;  // dts decrease along the sweep
   int failed = 0;
-  for (double e : c.errors) {
-    if (!std::isfinite(e)) {
+  for (size_t i = 0; i < c.errors.size(); ++i) {
+    if (!std::isfinite(c.errors[i])) {
       ++failed;
       continue;
     }
-    lo = std::min(lo, e), hi = std::max(hi, e);
+    if (!coarsest) coarsest = i;
+    finest = i;
   }
-  if (failed == int(c.errors.size())) return "none (every run stopped: " + c.failures.front() + ")";
-  return "none (error " + format_significant(lo, 2) + " to " + format_significant(hi, 2) + " over dt " +
-         format_significant(c.dts.back(), 2) + " to " + format_significant(c.dts.front(), 2) +
-         (failed ? ", some runs stopped" : "") + ")";
+  if (!coarsest) return "none (every run stopped: " + c.failures.front() + ")";
+  auto at = [&](size_t i) {
+    return format_significant(c.errors[i], 2) + " at dt " + format_significant(c.dts[i], 2);
+  };
+  const bool falls = c.errors[*finest] < c.errors[*coarsest];
+  return "none (error " + at(*finest) + ", " + at(*coarsest) +
+         (falls ? "" : ": it does not fall as dt shrinks") + (failed ? "; some runs stopped" : "") + ")";
 }
 
 namespace {

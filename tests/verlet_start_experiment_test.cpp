@@ -75,5 +75,20 @@ TEST(VerletStartExperiment, FittedOrdersAreTheTheorysOnes) {
   EXPECT_NEAR(std::stod(order_text(rest)), *rest.order, 0.005);
 }
 
+// Without a fitted order the table names each end's error beside its own dt, and says so
+// when the error does not fall as dt shrinks (the motionless start on a moving scene),
+// and not when it does.
+TEST(VerletStart, OrderTextPairsEachErrorWithItsOwnDt) {
+  Convergence grows;
+  grows.dts = {0.02, 0.002, 0.0002};  // decreasing, as converge() returns them
+  grows.errors = {54, 700, 4800};
+  EXPECT_EQ(order_text(grows), "none (error 4.8e+03 at dt 0.0002, 54 at dt 0.02: it does not fall as dt shrinks)");
+  Convergence falls = grows;
+  falls.errors = {0.5, 0.3, 0.2};
+  EXPECT_EQ(order_text(falls), "none (error 0.2 at dt 0.0002, 0.5 at dt 0.02)");
+  falls.errors[2] = std::nan("");
+  EXPECT_EQ(order_text(falls), "none (error 0.3 at dt 0.002, 0.5 at dt 0.02; some runs stopped)");
+}
+
 }  // namespace
 }  // namespace solverlab
