@@ -150,22 +150,25 @@ std::vector<Figure> figures(const Tables& tables) {
     f.name = "backwind-iterations-extent";
     f.table = it->second.name;
     f.title = "Stability intervals of the backwind methods against iterations k";
+    // The dashed lines' colours, named in the caption from the same table the script uses.
+    const std::vector<std::pair<const char*, const char*>> colours = {{"#0077BB", "blue"}, {"#CC3311", "red"}};
     f.caption = "Largest |z| such that |R| <= 1 on the whole segment from 0 along the negative real "
                 "axis (left) and the imaginary axis (right), measured from one step of the code, "
-                "against k. Grey lines: where the fixed-point iteration stops contracting "
+                "against k. Dashed lines, in each method's colour (" + methods[0] + " " + colours[0].second +
+                ", " + methods[1] + " " + colours[1].second + "): where the fixed-point iteration stops contracting "
                 "(backwind-euler |1 + z| < 2, backwind-midpoint |1 - P(z)/2| < 1). The intervals "
                 "oscillate with k and tend to that limit; backwind-midpoint overshoots it at small k "
                 "(outside the disc the divergence starts from a guess error of only O(z^3)).";
-    std::string script = "set multiplot layout 1,2\nset xlabel 'backwind iterations k'\nset xrange [-0.5:" +
+    std::string script = "set multiplot layout 1,2 title " + gnuplot_quote(f.title) +
+                         " font ',14' noenhanced\nset xlabel 'backwind iterations k'\nset xrange [-0.5:" +
                          std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset key inside bottom right box opaque font ',10'\n";
     const std::vector<std::pair<std::string, int>> axes = {{"negative real axis", 3}, {"imaginary axis", 4}};
     for (const auto& [axis, column] : axes) {
       script += "set title " + gnuplot_quote(axis) + "\nset ylabel " +
                 gnuplot_quote("largest stable |z| along the " + axis) + "\nset yrange [0:3.4]\nplot ";
-      const char* colours[] = {"#0077BB", "#CC3311"};
       for (size_t m = 0; m < methods.size(); ++m) {
         const std::string select = "strcol(1) eq " + gnuplot_quote(methods[m]);
-        const std::string colour = std::string("lc rgb '") + colours[m] + "'";
+        const std::string colour = std::string("lc rgb '") + colours[m].first + "'";
         script += std::string(m ? ", \\\n     " : "") + "data using 2:(" + select + " ? $" +
                   std::to_string(column) + " : NaN) with linespoints lw 2 pt 7 " + colour + " title " +
                   gnuplot_quote(methods[m]) + ", \\\n     data using 2:(" + select + " ? $" +

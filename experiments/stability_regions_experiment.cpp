@@ -116,7 +116,7 @@ std::vector<Figure> figures(const Tables& tables) {
     f.script =
         "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
         " margins 0.05, 0.86, 0.08, 0.9 spacing 0.07, 0.12 title " + gnuplot_quote(f.title) +
-        " font ',13'\nunset title\nunset key\n"
+        " font ',13' noenhanced\nunset title\nunset key\n"
         "set size ratio -1\nset xrange [" + std::to_string(box.re_min) + ":" +
         std::to_string(box.re_max) + "]\nset yrange [" + std::to_string(box.im_min) + ":" +
         std::to_string(box.im_max) + "]\nset xtics 2\nset ytics 2\nset xlabel 'Re z' offset 0,0.5\n"

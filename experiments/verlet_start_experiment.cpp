@@ -174,7 +174,7 @@ Figure trace_figure(const std::string& name) {
               "the wrong velocity and keeps that error: O(h) from rest, O(1) when the scene starts moving" +
               std::string(kepler ? " (kepler: the moon, released from rest, falls into the centre and is "
                                    "flung out)." : ".");
-  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' margins 0.09,0.68,0.09,0.91 "
+  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' noenhanced margins 0.09,0.68,0.09,0.91 "
              "spacing 0,0.08\nunset title\nset logscale y\nset format y '10^{%L}'\n"
              "set key outside right top box opaque font ',10'\nset ylabel 'state error, max norm'\nunset xlabel\n" +
              plot_starts("5", "$6", "lines", {}) + "\nset ylabel '|E - E_0| / E_{scale}'\nset xlabel 't (time units; " +

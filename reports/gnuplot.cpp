@@ -38,7 +38,7 @@ std::string gnuplot_script(const Figure& f) {
     << "set datafile separator ','\n"
     << "set datafile missing 'NA'\n"
     << "data = '" << f.table << ".csv'\n"
-    << "set title " << gnuplot_quote(f.title) << " font ',14'\n"
+    << "set title " << gnuplot_quote(f.title) << " font ',14' noenhanced\n"  // plain text: '&' and '_' as written
     << "set key outside right top box opaque\n"
     << "set grid lc rgb '#dddddd'\n"
     << "set colorsequence podo\n"

@@ -115,5 +115,28 @@ TEST(SuiteFigures, EverySeriesOfTheDataIsDrawnAndInTheLegend) {
   EXPECT_GT(checked, 200);
 }
 
+// Every figure's title is drawn as written: it is plain text, not gnuplot's enhanced
+// markup, where '&' swallowed text ("Better-&-Better" drew "Better- Better") and '_' makes
+// a subscript ("lambda_re").
+TEST(SuiteFigures, EveryTitleIsDrawnAsWritten) {
+  const auto s = testing::cached_suite("quick", "--quick");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  int figures = 0;
+  for (const auto& e : experiment_registry()) {
+    const std::string folder = s.dir + "/" + e.name;
+    if (!fs::is_directory(folder)) continue;
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().extension() != ".gp") continue;
+      const std::string name = entry.path().stem().string();
+      const std::string script = testing::read_file(entry.path().string());
+      const std::string title = script.substr(2, script.find('\n') - 2);  // its first line: "# <title>"
+      const auto texts = svg_texts(testing::read_file(folder + "/" + name + ".svg"));
+      EXPECT_NE(std::find(texts.begin(), texts.end(), title), texts.end()) << name << ": title '" << title << "'";
+      ++figures;
+    }
+  }
+  EXPECT_GT(figures, 50);
+}
+
 }  // namespace
 }  // namespace solverlab
