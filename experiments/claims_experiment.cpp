@@ -5,6 +5,7 @@
 // The claims have no size knob: they are already CI-sized (all together ~2 s), so
 // --quick runs them unchanged. The timing claim is NOT DECIDED here (no benchmark file).
 #include <algorithm>
+#include <cmath>
 
 #include "experiments/case_helpers.h"
 #include "experiments/claims/claims_report.h"
@@ -40,6 +41,26 @@ std::vector<Case> cases(const SuiteConfig&) {
   return all;
 }
 
+// The caption's measured sentence, from the figure's own points: each curve's smallest and
+// largest value, so that a reader sees how large every change is, whatever the scale hides.
+std::string curve_ranges(const CsvTable& part, bool logy) {
+  std::string text;
+  bool hidden = false;
+  for (const auto& series : distinct(part, "series")) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& r : part.records()) {
+      const auto y = parse_number(r.text("y"));  // a missing value (a failed run) is no point
+      if (r.text("series") == series && y && std::isfinite(*y)) lo = std::min(lo, *y), hi = std::max(hi, *y);
+    }
+    if (!std::isfinite(lo)) continue;
+    hidden = hidden || (logy && lo <= 0);
+    text += (text.empty() ? "" : "; ") + series + " " + format_significant(lo, 2) + " to " + format_significant(hi, 2);
+  }
+  if (text.empty()) return "";
+  return " Per curve, the smallest and largest value: " + text + "." +
+         (hidden ? " Values at or below 0 are not on the log axis." : "");
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   const auto it = tables.find("claims-evidence");
@@ -52,7 +73,7 @@ std::vector<Figure> figures(const Tables& tables) {
     f.name = "claim-" + claim.id;
     f.table = "claims-evidence";
     f.title = "Claim " + claim.id + ": " + claim.slide;
-    f.caption = claim.plot.caption;
+    f.caption = claim.plot.caption + curve_ranges(part, claim.plot.logy);
     std::string script = "set xlabel " + gnuplot_quote(claim.plot.xlabel) + "\nset ylabel " +
                          gnuplot_quote(claim.plot.ylabel) + "\n";
     if (claim.plot.logx) script += "set logscale x\nset format x '10^{%L}'\n";

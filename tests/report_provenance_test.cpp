@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -169,6 +170,40 @@ TEST(ReportTables, ClaimsTableSaysMismatchWhenTheObservedVerdictIsNotTheExpected
   EXPECT_EQ(tables[0].rows[0].back(), "x=1.23");
   EXPECT_EQ(tables[0].rows[1].back(), "x=0.000123");
   EXPECT_EQ(tables[0].row_figures, (std::vector<std::string>{"", ""}));  // no evidence table: no figure
+}
+
+// Every claim figure's caption says each curve's smallest and largest value, and they are
+// its data's (recomputed here from claims-evidence.csv), so no caption can call a flat
+// curve rising without the numbers beside it.
+TEST(SuiteReport, ClaimCaptionsGiveEachCurvesRangeFromItsData) {
+  const auto& s = claims_suite();
+  const std::string md = read_file(s.dir + "/report.md");
+  const CsvTable evidence = read_csv(s.dir + "/claims/claims-evidence.csv");
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>> range;
+  for (const auto& r : evidence.records()) {
+    if (r.text("y") == "NA") continue;
+    const double y = std::stod(r.text("y"));
+    auto [it, fresh] = range.emplace(std::pair{r.text("id"), r.text("series")}, std::pair{y, y});
+    it->second = {std::min(it->second.first, y), std::max(it->second.second, y)};
+  }
+  ASSERT_FALSE(range.empty());
+  for (const auto& [key, lo_hi] : range) {
+    const auto& [id, series] = key;
+    const size_t caption = md.find("*Claim " + id + ":");
+    ASSERT_NE(caption, std::string::npos) << id;
+    const std::string line = md.substr(caption, md.find('\n', caption) - caption);
+    const size_t from = line.find("Per curve, the smallest and largest value: ");
+    ASSERT_NE(from, std::string::npos) << id << ": " << line;
+    size_t at = line.find(": " + series + " ", from);  // the first entry, or a later one
+    if (at == std::string::npos || at != from + std::string("Per curve, the smallest and largest value").size())
+      at = line.find("; " + series + " ", from);
+    ASSERT_NE(at, std::string::npos) << id << " " << series << ": " << line;
+    at += 2;
+    double lo = 0, hi = 0;
+    ASSERT_EQ(std::sscanf(line.c_str() + at + series.size(), " %lf to %lf", &lo, &hi), 2) << line.substr(at, 80);
+    EXPECT_NEAR(lo, lo_hi.first, 0.05 * std::abs(lo_hi.first) + 1e-300) << id << " " << series;
+    EXPECT_NEAR(hi, lo_hi.second, 0.05 * std::abs(lo_hi.second) + 1e-300) << id << " " << series;
+  }
 }
 
 // The report's errata are exactly the claims this run refuted that carry a correction.

@@ -53,9 +53,9 @@ Claim euler_blows_up_claim() {
                 "k=5 lose energy; implicit midpoint conserves it. Midpoint/Heun: 1 + y^4/4, ab2: "
                 "1 + y^4/2 per step: unbounded as N grows, however small y.";
   c.plot = {"time t (time units)", "max relative energy change so far (log scale)", false, true,
-            "Energy growth on the oscillator at dt = 0.2: Euler's energy explodes within a few "
-            "hundred steps; midpoint and ab2 creep upward without bound; the bounded methods "
-            "never exceed their start (absent from the log axis: their change stays at or below 0)."};
+            "Energy growth on the oscillator at dt = 0.2, per method: the largest relative energy "
+            "change so far, on a log axis (a method whose change never rose above 0 has no curve). "
+            "The claim's verdict comes from the bounds in its statement, per omega h (the table)."};
   c.solvers = {"euler", "rk4", "velocity-verlet", "position-verlet", "symplectic-euler", "implicit-euler",
                "implicit-midpoint", "backwind-euler", "midpoint", "ab2"};
   c.decide = [](const ClaimContext& ctx) {

@@ -39,8 +39,8 @@ Claim midpoint_gains_energy_claim() {
                 "(y = omega h) > 1: a gain every step, far smaller than Euler's 1 + y^2.";
   c.plot = {"time t (time units)", "relative energy change (E - E0)/|E0|", false, false,
             "Midpoint's energy against time on the three scenes (harmonic dt=0.05, kepler e=0.6 "
-            "dt~1e-3, spring-pendulum dt=1e-3). It rises slowly but steadily on every one: less "
-            "error than Euler, still a gain."};
+            "dt~1e-3, spring-pendulum dt=1e-3), on one linear axis: the harmonic change dwarfs the "
+            "others. The claim is decided from each run's trend (per orbit on kepler; the table)."};
   c.solvers = {"midpoint", "euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;

@@ -44,8 +44,8 @@ Claim position_verlet_bounces_claim() {
                 "(contact=event), so there the reversed velocity reaches s0 and the bounce works.";
   c.plot = {"time t (s)", "height y (m)", false, false,
             "Height of the bouncing ball under the state-space (position) Verlet next to "
-            "velocity Verlet (e = 0.8, dt = 1e-3, contact=course): the velocity reversal is "
-            "ignored, and the ball never rises after its first impact."};
+            "velocity Verlet (e = 0.8, dt = 1e-3, contact=course): position Verlet's update never "
+            "reads the velocity, so the repair's reversed velocity does not reach it."};
   c.solvers = {"position-verlet", "velocity-verlet"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
