@@ -17,7 +17,9 @@
 
 #include "experiments/bouncing_ball_helpers.h"
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "problems/registry.h"
+#include "support/names.h"
 #include "solvers/registry.h"
 #include "support/format.h"
 
@@ -104,8 +106,9 @@ std::vector<Case> cases(const SuiteConfig&) {
 // gnuplot: one curve of the bounce table, selected by solver, contact and dt (NA: a reference).
 std::string curve(const std::string& solver, const std::string& contact, std::optional<double> dt,
                   const std::string& y, const std::string& title) {
-  std::string style = solver_style(solver);
-  if (contact == "event" && dt) style.replace(style.find(" dt 1"), 5, " dt 2");
+  LineStyle line = solver_line(solver);
+  if (contact == "event" && dt) line.dash = 4;  // the same solver's event-contact run: dash-dot
+  const std::string style = gnuplot_style(line);
   const std::string select = "strcol(1) eq " + gnuplot_quote(solver) + " && strcol(3) eq " +
                              gnuplot_quote(contact) +
                              (dt ? " && abs($4 - " + format_number(*dt) + ") < 1e-12" : "");
@@ -123,9 +126,90 @@ const std::vector<std::string> figure_solvers = {"euler", "ab2", "rk4", "velocit
                                                  "position-verlet", "symplectic-euler",
                                                  "implicit-midpoint"};
 
+const std::vector<std::string> time_error_solvers = {"euler", "rk4", "velocity-verlet"};
+
+// The curves of the bounce table for `solvers` at one contact mode and dt, named by solver.
+std::vector<Curve> bounce_curves(const CsvTable& t, const std::vector<std::string>& solvers,
+                                 const std::string& contact, double dt, const std::string& y) {
+  std::vector<Curve> curves;
+  for (const auto& solver : solvers) {
+    Curve c{solver, {}};
+    for (const auto& r : t.records())
+      if (r.text("solver") == solver && r.text("contact") == contact && r.text("dt") != missing_value &&
+          std::abs(r.number("dt") - dt) < 1e-12 && r.text("k") != "0" && r.text(y) != missing_value)
+        c.points.emplace_back(r.number("k"), r.number(y));
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
+// Per solver, from the figure's rows: impacts before the horizon, the largest relative
+// departure of E_k from the law e^{2k} and its sign, and which runs came to rest.
+std::string impact_sentence(const CsvTable& t, const std::vector<std::string>& solvers,
+                            const std::string& contact, double dt) {
+  std::string text;
+  std::vector<std::string> rested;
+  for (const auto& solver : solvers) {
+    int impacts = 0;
+    double worst = 0;
+    for (const auto& r : t.records()) {
+      if (r.text("solver") != solver || r.text("contact") != contact || r.text("dt") == missing_value ||
+          std::abs(r.number("dt") - dt) > 1e-12 || r.text("k") == "0")
+        continue;
+      ++impacts;
+      const double e = r.number("energy_ratio") / r.number("energy_ratio_exact") - 1;
+      if (std::abs(e) > std::abs(worst)) worst = e;
+      if (r.text("rested") == "1" && std::find(rested.begin(), rested.end(), solver) == rested.end())
+        rested.push_back(solver);
+    }
+    text += (text.empty() ? "" : "; ") + solver + " " + std::to_string(impacts) + " impacts, " +
+            (std::abs(worst) <= 0.01 ? "within 1 % of the law" : format_significant(100 * worst, 2) + " %");
+  }
+  return " Per solver, impacts before T = " + format_number(horizon) + " s and E_k's largest departure from "
+         "the law (+ gained, - lost): " + text + ". " +
+         (rested.empty() ? std::string("No run came to rest: every curve ends at the horizon.")
+                         : "Came to rest before the horizon: " + join_words(rested) + ".");
+}
+
+// Per solver, the highest point after the first exact impact (the first minimum of y_exact)
+// beside the exact one: how high each rebounds, from the trajectory table.
+std::string rebound_sentence(const CsvTable& t) {
+  double first_impact = INFINITY, exact_apex = 0;
+  std::string text;
+  for (const auto& solver : distinct(t, "solver")) {
+    std::vector<CsvRecord> rows;
+    for (const auto& r : t.records())
+      if (r.text("solver") == solver) rows.push_back(r);
+    for (size_t i = 1; i + 1 < rows.size() && !std::isfinite(first_impact); ++i)
+      if (rows[i].number("y_exact") <= rows[i - 1].number("y_exact") && rows[i].number("y_exact") < rows[i + 1].number("y_exact"))
+        first_impact = rows[i].number("t");
+    double apex = -INFINITY;
+    for (const auto& r : rows)
+      if (r.number("t") > first_impact) {
+        apex = std::max(apex, r.number("y"));
+        exact_apex = std::max(exact_apex, r.number("y_exact"));
+      }
+    if (std::isfinite(apex)) text += (text.empty() ? "" : "; ") + solver + " " + format_significant(apex, 2) + " m";
+  }
+  if (text.empty()) return "";
+  return " Highest point after the first impact (exact " + format_significant(exact_apex, 2) + " m): " + text + ".";
+}
+
+// The impact-time error figure's curves, named as its legend names them ("rk4, event").
+std::vector<Curve> time_error_curves(const CsvTable& t) {
+  std::vector<Curve> all;
+  for (const std::string contact : {"course", "event"})
+    for (auto& c : bounce_curves(t, time_error_solvers, contact, 1e-3, "t_error")) {
+      c.name += ", " + contact;
+      all.push_back(std::move(c));
+    }
+  return all;
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   if (!tables.count("bouncing-ball-bounces")) return all;
+  const CsvTable& bounces = tables.at("bouncing-ball-bounces");
   const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:21.5]\nset key outside right top box opaque font ',10'\n";
   for (const std::string contact : {"course", "event"}) {
     std::vector<std::string> curves;
@@ -133,32 +217,27 @@ std::vector<Figure> figures(const Tables& tables) {
     curves.push_back("0.8**(2*x) with lines lw 3 lc rgb 'black' dt 3 title 'exact e^{2k}'");
     all.push_back({"bouncing-ball-energy-" + contact,
                    "Vertical energy after each impact, contact=" + contact + ", dt = 1e-2",
-                   "E_k/(g h) after impact k against the exact e^{2k} (dotted), e = 0.8, h = 1 m; rk4, "
-                   "velocity-verlet, ab2 and implicit-midpoint coincide (exact in flight). " +
+                   "E_k/(g h) after impact k against the exact e^{2k} (dotted), e = 0.8, h = 1 m. " +
                        std::string(contact == "course"
-                                       ? "The course's repair after the step reflects the overshoot; "
-                                         "a solver whose points leave the line gains or loses energy at "
-                                         "its bounces. A curve that stops early came to rest early."
-                                       : "With the crossing located inside the step the energy after "
-                                         "each impact is set by the solver's error in flight alone: euler "
-                                         "gains, symplectic-euler loses, the rest follow the law. "
-                                         "position-verlet does too: after a split step the loop restarts "
-                                         "it from the repaired state, velocity included."),
+                                       ? "The course's repair after the step reflects the overshoot."
+                                       : "The crossing is located inside the step, so E_k is set by the "
+                                         "solver's error in flight alone.") +
+                       impact_sentence(bounces, figure_solvers, contact, 1e-2) +
+                       coincidence_sentence(bounce_curves(bounces, figure_solvers, contact, 1e-2, "energy_ratio")),
                    "bouncing-ball-bounces",
                    "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
   }
   {
     std::vector<std::string> curves;
-    for (const std::string s : {"euler", "rk4", "velocity-verlet"})
+    for (const auto& s : time_error_solvers)
       for (const std::string contact : {"course", "event"})
         curves.push_back(curve(s, contact, 1e-3, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
     all.push_back({"bouncing-ball-time-error", "Impact-time error |t_k - t_k exact|, dt = 1e-3",
-                   "Solid: contact=course (the impact is recorded at the end of the step that crossed "
-                   "the floor, up to dt late, and the repair reverses the step-end velocity, larger than "
-                   "the impact velocity by g tau: each bounce gains energy, every later flight is longer "
-                   "and the error grows with k); dashed: contact=event (bisected crossing). rk4 and "
-                   "velocity-verlet integrate the parabolas exactly, so with events their error is "
-                   "round-off; euler's remains its O(dt) flight error.",
+                   "Each solver's own line: contact=course (the impact is recorded at the end of the "
+                   "step that crossed the floor, up to dt late); the same colour dash-dotted: "
+                   "contact=event (bisected crossing). Errors of exactly 0 are drawn at 1e-17." +
+                       range_sentence(time_error_curves(bounces), true) +
+                       coincidence_sentence(time_error_curves(bounces)),
                    "bouncing-ball-bounces",
                    "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
                        join(curves)});
@@ -180,11 +259,8 @@ std::vector<Figure> figures(const Tables& tables) {
   if (tables.count("bouncing-ball-trajectory")) {
     const CsvTable& t = tables.at("bouncing-ball-trajectory");
     all.push_back({"bouncing-ball-trajectory", "Height y(t) over the first impacts, dt = 1e-2, contact=course",
-                   "Each solver's height against the exact parabolas (thick grey). ab2, rk4 and "
-                   "velocity-verlet coincide (exact in flight; ab2 restarts its history after each "
-                   "bounce) and all bounce too high: the course's repair gains energy. position-verlet "
-                   "ignores the reversed velocity (it keeps its previous position), rebounds only through "
-                   "the position reflection and soon chatters at the floor.",
+                   "Each solver's height against the exact parabolas (thick grey)." + rebound_sentence(t) +
+                       coincidence_sentence(curves_of(t, "solver", "t", "y")),
                    "bouncing-ball-trajectory",
                    "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [-0.05:1.05]\n"
                    "set key outside right top box opaque font ',10'\n"

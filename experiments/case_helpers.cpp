@@ -38,28 +38,40 @@ std::string Scene::id() const {
   return s;
 }
 
-std::string solver_style(const std::string& spec) {
-  // 13 colours that stay distinct for colour-blind readers (Tol's muted + vibrant sets).
-  static const char* colours[] = {"#332288", "#88CCEE", "#44AA99", "#117733", "#999933", "#DDCC77",
-                                  "#CC6677", "#882255", "#AA4499", "#EE7733", "#0077BB", "#EE3377",
-                                  "#000000"};
+// Seven colours told apart with any colour vision: Okabe & Ito's set ("Color Universal
+// Design", 2008) without its yellow (#F0E442), which vanishes on white; darkest first.
+const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#000000", "#56B4E9", "#E69F00"};
+constexpr int kColours = 7;
+// Point types as the second channel, filled and open in turn (pngcairo and svg numbering).
+const int kPoints[] = {7, 5, 9, 13, 11, 15, 6, 4, 8, 12, 10, 14, 1, 2};
+constexpr int kPointTypes = 14;
+
+LineStyle palette_style(size_t slot) {
+  // dash: solid for the first seven slots, dashed for the next seven, dotted after.
+  // Point (slot + slot/7) mod 14: two slots of one colour (7 apart) never share a point type.
+  return {kPalette[slot % kColours], kPoints[(slot + slot / kColours) % kPointTypes], 1 + int(slot / kColours) % 3};
+}
+
+LineStyle solver_line(const std::string& spec) {
   const std::string name = spec.substr(0, spec.find(':'));
   const auto& registry = solver_registry();
-  size_t index = 0, hand_written = 0;
-  bool reference = false;
+  // Its place in the whole registry: no two solvers share colour and point (42 slots). The
+  // dash says the family: library references dashed, hand-written solvers solid (dotted past
+  // the seventh, whose colour repeats).
   for (size_t i = 0; i < registry.size(); ++i) {
-    if (registry[i].family == "hand-written") ++hand_written;
-    if (registry[i].name == name) {
-      index = i;
-      reference = registry[i].family != "hand-written";
-    }
+    if (registry[i].name != name) continue;
+    LineStyle line = palette_style(i);
+    line.dash = registry[i].family != "hand-written" ? 2 : i < kColours ? 1 : 3;
+    return line;
   }
-  const size_t slot = reference ? index - hand_written : index;
-  // Past 13 solvers of a family the colours repeat: the point type and dash then differ.
-  return std::string("lc rgb '") + colours[slot % 13] + "' pt " +
-         std::to_string(1 + (slot + slot / 13 * 5) % 14) +
-         (slot >= 13 ? " dt 4" : reference ? " dt 2" : " dt 1");
+  return palette_style(registry.size());
 }
+
+std::string gnuplot_style(const LineStyle& s) {
+  return std::string("lc rgb '") + s.colour + "' pt " + std::to_string(s.point) + " dt " + std::to_string(s.dash);
+}
+
+std::string solver_style(const std::string& spec) { return gnuplot_style(solver_line(spec)); }
 
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,

@@ -47,8 +47,18 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
   return all;
 }
 
-// gnuplot line style of a solver, the same in every figure: a colour and point type from
-// its place in the registry; library references dashed, hand-written solvers solid.
+// A curve's look: colour, gnuplot point type and dash type (1 solid, 2 dashed, 3 dotted).
+struct LineStyle {
+  const char* colour;
+  int point, dash;
+};
+// The one palette of every figure: slot k gets one of seven colour-blind-safe colours and a
+// point type; no two of the first 42 slots share both; past seven slots the line is dashed.
+LineStyle palette_style(size_t slot);
+// A solver's style, the same in every figure: the palette slot of its place in the registry;
+// references dashed, hand-written solvers solid (dotted from the eighth on).
+LineStyle solver_line(const std::string& spec);
+std::string gnuplot_style(const LineStyle& s);  // "lc rgb '#0072B2' pt 7 dt 1"
 std::string solver_style(const std::string& spec);
 
 // gnuplot: one curve per value of `column` in the table (styled by solver_style when the

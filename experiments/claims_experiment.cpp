@@ -9,6 +9,8 @@
 
 #include "experiments/case_helpers.h"
 #include "experiments/claims/claims_report.h"
+#include "experiments/curve_facts.h"
+#include "solvers/registry.h"
 #include "support/format.h"
 
 namespace solverlab {
@@ -41,24 +43,22 @@ std::vector<Case> cases(const SuiteConfig&) {
   return all;
 }
 
-// The caption's measured sentence, from the figure's own points: each curve's smallest and
-// largest value, so that a reader sees how large every change is, whatever the scale hides.
-std::string curve_ranges(const CsvTable& part, bool logy) {
-  std::string text;
-  bool hidden = false;
-  for (const auto& series : distinct(part, "series")) {
-    double lo = INFINITY, hi = -INFINITY;
-    for (const auto& r : part.records()) {
-      const auto y = parse_number(r.text("y"));  // a missing value (a failed run) is no point
-      if (r.text("series") == series && y && std::isfinite(*y)) lo = std::min(lo, *y), hi = std::max(hi, *y);
+// A series named after a solver ("midpoint", "kepler midpoint", "harmonic rk4 e=0.6") is drawn
+// in that solver's colour, as in every other figure; others take the palette in order.
+LineStyle series_line(const std::string& series, size_t index) {
+  std::string solver;
+  for (const auto& e : solver_registry()) {
+    const std::string& n = e.name;
+    for (size_t at = series.find(n); at != std::string::npos; at = series.find(n, at + 1)) {
+      const bool starts = at == 0 || series[at - 1] == ' ';
+      const bool ends = at + n.size() == series.size() || series[at + n.size()] == ' ' || series[at + n.size()] == ':';
+      if (starts && ends && n.size() > solver.size()) solver = n;
     }
-    if (!std::isfinite(lo)) continue;
-    hidden = hidden || (logy && lo <= 0);
-    text += (text.empty() ? "" : "; ") + series + " " + format_significant(lo, 2) + " to " + format_significant(hi, 2);
   }
-  if (text.empty()) return "";
-  return " Per curve, the smallest and largest value: " + text + "." +
-         (hidden ? " Values at or below 0 are not on the log axis." : "");
+  if (solver.empty()) return palette_style(index);
+  LineStyle line = solver_line(solver);
+  line.point = palette_style(index).point;  // two series of one solver: told apart by marker
+  return line;
 }
 
 std::vector<Figure> figures(const Tables& tables) {
@@ -73,7 +73,8 @@ std::vector<Figure> figures(const Tables& tables) {
     f.name = "claim-" + claim.id;
     f.table = "claims-evidence";
     f.title = "Claim " + claim.id + ": " + claim.slide;
-    f.caption = claim.plot.caption + curve_ranges(part, claim.plot.logy);
+    const auto curves = curves_of(part, "series", "x", "y");
+    f.caption = claim.plot.caption + range_sentence(curves, claim.plot.logy) + coincidence_sentence(curves);
     std::string script = "set xlabel " + gnuplot_quote(claim.plot.xlabel) + "\nset ylabel " +
                          gnuplot_quote(claim.plot.ylabel) + "\n";
     if (claim.plot.logx) script += "set logscale x\nset format x '10^{%L}'\n";
@@ -87,8 +88,8 @@ std::vector<Figure> figures(const Tables& tables) {
       const long n = std::count_if(part.rows.begin(), part.rows.end(),
                                    [&](const CsvRow& r) { return part.record(r).text("series") == series; });
       script += std::string(i ? ", \\\n     " : "") + "data using (" + in + " ? $3 : NaN):(" + in +
-                " ? $4 : NaN) with " + (n > 40 ? "lines lw 2" : "linespoints lw 2 pt " + std::to_string(5 + i)) +
-                " title " + gnuplot_quote(series);
+                " ? $4 : NaN) with linespoints lw 2 " + gnuplot_style(series_line(series, size_t(i))) +
+                (n > 40 ? " pi " + std::to_string(n / 12) : std::string()) + " title " + gnuplot_quote(series);
       ++i;
     }
     f.script = script;

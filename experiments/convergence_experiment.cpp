@@ -8,7 +8,10 @@
 // 1e-4 with --quick).
 #include <cmath>
 
+#include <algorithm>
+
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/order_note.h"
 #include "problems/registry.h"
@@ -94,23 +97,23 @@ std::vector<Figure> figures(const Tables& tables) {
                   "a solver whose line flattens at small dt has reached round-off (black rings), " +
                   std::string(exact ? "measured against the exact solution."
                                     : "measured against the odeint-rkf78/gsl-rk8pd reference, whose "
-                                      "error bar is the dashed floor.");
-      f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
+                                      "error bar is the dashed floor.") +
+                  coincidence_sentence(curves_of(part, "solver", "dt", "error"));
+      f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
+                 make_problem(name.substr(std::string("convergence-").size()), {})->time_unit() + ")'\n"
                  "set ylabel 'global error at T, max norm'\nset key outside right top box opaque "
                  "font ',10' spacing 0.9\n" +
                  plot_per_value(part, "solver", "5", "$6", "linespoints", titles) +
-                 ", \\\n     data using 5:($10 == 1 ? $6 : NaN) with points pt 6 ps 2 lc rgb 'black' "
-                 "title 'round-off regime'" +
                  (exact ? std::string()
                         : ", \\\n     " + floor + " with lines dt 2 lw 2 lc rgb '#555555' title "
                           "'reference error bar'");
-      // Keep only this family's rows visible: the per-solver filter already does; the
-      // round-off ring uses every row of the table, so restrict it to this family.
+      // Rings on the points at round-off, this family's only, and only when there are some.
       const std::string family_test = family == "hand-written" ? "strcol(3) eq 'hand-written'"
                                                                : "strcol(3) ne 'hand-written'";
-      const std::string ring = "data using 5:($10 == 1 ? $6 : NaN)";
-      f.script.replace(f.script.find(ring), ring.size(),
-                       "data using 5:($10 == 1 && " + family_test + " ? $6 : NaN)");
+      const auto records = part.records();
+      if (std::any_of(records.begin(), records.end(), [](const CsvRecord& r) { return r.text("roundoff") == "1"; }))
+        f.script += ", \\\n     data using 5:($10 == 1 && " + family_test +
+                    " ? $6 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'round-off regime'";
       all.push_back(f);
     }
   }

@@ -35,6 +35,9 @@
 #include <cmath>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
+#include "support/names.h"
+#include "support/format.h"
 #include "problems/registry.h"
 
 namespace solverlab {
@@ -44,15 +47,14 @@ namespace {
 struct EnergyScene {
   Scene scene;
   double dt, t_full, t_quick;
-  std::string dt_label, time_unit;
+  std::string dt_label;
 };
 
 std::vector<EnergyScene> scenes() {
   const double orbit = 2 * M_PI;
-  return {{{"kepler", {}}, orbit / 400, 1000 * orbit, 50 * orbit, "2π/400",
-           "time units; one orbit = 2π"},
-          {{"spring-pendulum", {}}, 0.01, 500, 50, "0.01 s", "s"},
-          {{"rope-chain", {"masses=10"}}, 1e-3, 50, 20, "0.001 s", "s"}};
+  return {{{"kepler", {}}, orbit / 400, 1000 * orbit, 50 * orbit, "2π/400"},
+          {{"spring-pendulum", {}}, 0.01, 500, 50, "0.01 s"},
+          {{"rope-chain", {"masses=10"}}, 1e-3, 50, 20, "0.001 s"}};
 }
 
 constexpr int samples_per_run = 300;
@@ -126,6 +128,15 @@ std::string gp(const std::string& name) {
   return std::to_string(std::find(header.begin(), header.end(), name) - header.begin() + 1);
 }
 
+// The unit of the time axis from the scene, with its period where it has one ("time units;
+// one period = 6.28").
+std::string time_axis_unit(const Scene& scene) {
+  const auto problem = make_problem(scene.problem, scene.settings);
+  const auto period = problem->period();
+  const std::string unit = problem->time_unit();
+  return unit + (period ? "; one period = " + format_significant(period->value, 3) + (unit == "s" ? " s" : "") : std::string());
+}
+
 // The last row of each solver: the run's summary (records of `table`: they live as long).
 std::vector<CsvRecord> last_rows(const CsvTable& table) {
   std::vector<CsvRecord> rows;
@@ -165,17 +176,22 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
   f.caption = (momentum ? "|L - L0|/|L0|" : std::string("|E - E0|/E_scale")) +
               " against time, log-log; each point is the largest error since the previous one, so a "
               "bounded oscillation shows as a flat band and a drift as a rising line (slope 1: linear "
-              "growth). The legend gives each run's class over the horizon: " + drift_rule() +
-              "; a black dot marks where a run stopped early.";
+              "growth). The legend gives each run's class over the horizon: " + drift_rule() + "." +
+              coincidence_sentence(curves_of(part, "solver", "t", momentum ? "momentum_envelope" : "energy_envelope"));
+  std::vector<std::string> stopped;
+  for (const auto& r : last_rows(part))
+    if (!r.text("failure").empty()) stopped.push_back(r.text("solver"));
+  if (!stopped.empty()) f.caption += " A black dot marks where a run stopped early: " + join_words(stopped) + ".";
   // A floor: runs from rest (the rope) start many decades below where anything happens.
   f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset yrange [" +
              std::string(momentum ? "1e-17" : "1e-12") + ":*]\n"
-             "set xlabel 't (" + s.time_unit + ")'\nset ylabel '" +
+             "set xlabel 't (" + time_axis_unit(s.scene) + ")'\nset ylabel '" +
              (momentum ? "|L - L_0| / |L_0|" : "|E - E_0| / E_{scale}") + "'\n"
              "set key outside right top box opaque font ',10' spacing 0.9\n" +
-             plot_per_value(part, "solver", t, y, "lines", titles) + ", \\\n     data using " + t +
-             ":(strcol(" + gp("failure") + ") ne '' && strcol(" + gp(selector) + ") eq '" + group + "' ? " +
-             y + " : NaN) with points pt 7 ps 1.5 lc rgb 'black' title 'run stopped early'";
+             plot_per_value(part, "solver", t, y, "linespoints pi 30", titles);
+  if (!stopped.empty())
+    f.script += ", \\\n     data using " + t + ":(strcol(" + gp("failure") + ") ne '' && strcol(" + gp(selector) +
+                ") eq '" + group + "' ? " + y + " : NaN) with points pt 7 ps 1.5 lc rgb 'black' title 'run stopped early'";
   return f;
 }
 

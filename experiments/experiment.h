@@ -33,6 +33,7 @@ struct Figure {
   std::string caption;  // two or three sentences: what it shows, what to notice
   std::string table;    // the table it plots: `data` in the script is its CSV file
   std::string script;   // gnuplot commands that draw it (terminal and output are set outside)
+  int height = 720;     // of the image in pixels (width 1100): taller for stacked panels
 };
 
 using Tables = std::map<std::string, CsvTable>;

@@ -13,13 +13,17 @@
 //     axis): the limit is the stability interval |z| = h |lambda|.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <functional>
 #include <optional>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/stability.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 namespace {
@@ -126,22 +130,35 @@ std::string solver_positions(const std::vector<std::string>& solvers) {
 // is where it crosses the threshold), 'stable up to the search top' (8), and 'bounded by a
 // numerical failure' (no instability below it); and the limit from theory as a black line
 // across the bar, where the method's stability function (or step matrix) is known.
-std::string bars(const std::string& where, const std::string& offset, const std::string& what,
+// A kind is drawn (and in the legend) only when some row of `t` at `where` is of that kind.
+std::string bars(const CsvTable& t, const std::string& where, const std::string& offset, const std::string& what,
                  const std::string& colour, double width) {
   const std::string x = "(position(strcol(2)) " + offset + ")";
   const std::string prefix = what.empty() ? "" : what + ": ";
   const std::string select = "strcol(1) eq " + gnuplot_quote(where);
-  const auto kind = [&](const std::string& test, const std::string& style, const std::string& title) {
-    return "data using " + x + ":(" + select + " && " + test + " ? $7 : NaN) with boxes " + style +
-           " lc rgb '" + colour + "' title " + gnuplot_quote(prefix + title);
+  const auto any = [&](const std::function<bool(const CsvRecord&)>& of_kind) {
+    for (const auto& r : t.records())
+      if (r.text("scene") == where && of_kind(r)) return true;
+    return false;
   };
-  return kind("$10 == 0 && $11 == 0 && $12 == 0", "fs solid 0.85", "stability limit") + ", \\\n     " +
-         kind("$12 == 1", "fs pattern 4", "no interval (growth at every dt)") + ", \\\n     " +
-         kind("$10 == 1", "fs transparent solid 0.25 border", "stable up to the search top") + ", \\\n     " +
-         kind("$11 == 1", "fs pattern 2", "numerical failure above (not an instability)") +
-         ", \\\n     data using " + x + ":(" + select + " && $8 > 0 ? $8 : NaN):(" +
-         format_number(width / 2) + ") with xerrorbars pt 0 ps 0 lw 2.5 lc rgb 'black' title " +
-         gnuplot_quote(prefix + "limit from R(z) / step matrix");
+  const auto flag = [](const char* column) { return [column](const CsvRecord& r) { return r.text(column) == "1"; }; };
+  std::string plot;
+  const auto kind = [&](bool present, const std::string& test, const std::string& style, const std::string& title) {
+    if (!present) return;
+    plot += std::string(plot.empty() ? "" : ", \\\n     ") + "data using " + x + ":(" + select + " && " + test +
+            " ? $7 : NaN) with boxes " + style + " lc rgb '" + colour + "' title " + gnuplot_quote(prefix + title);
+  };
+  kind(any([](const CsvRecord& r) {
+         return r.text("limit_above_search") == "0" && r.text("bounded_by_failure") == "0" && r.text("no_interval") == "0";
+       }),
+       "$10 == 0 && $11 == 0 && $12 == 0", "fs solid 0.85", "stability limit");
+  kind(any(flag("no_interval")), "$12 == 1", "fs pattern 4", "no interval (growth at every dt)");
+  kind(any(flag("limit_above_search")), "$10 == 1", "fs transparent solid 0.25 border", "stable up to the search top");
+  kind(any(flag("bounded_by_failure")), "$11 == 1", "fs pattern 2", "numerical failure above (not an instability)");
+  if (any([](const CsvRecord& r) { return r.number("theory_omega_max_dt") > 0; }))
+    plot += ", \\\n     data using " + x + ":(" + select + " && $8 > 0 ? $8 : NaN):(" + format_number(width / 2) +
+            ") with xerrorbars pt 0 ps 0 lw 2.5 lc rgb 'black' title " + gnuplot_quote(prefix + "limit from R(z) / step matrix");
+  return plot;
 }
 
 const std::string bar_axes =
@@ -194,7 +211,7 @@ std::vector<Figure> figures(const Tables& tables) {
                 criterion_text(t) + agreement(t);
     f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.7\n" +
                "set ylabel 'omega dt at the limit (dimensionless)'\nset grid ytics\n"
-               "plot " + bars("harmonic", "", "", "#0077BB", 0.7);
+               "plot " + bars(t, "harmonic", "", "", palette_style(0).colour, 0.7);
     all.push_back(f);
   }
   if (auto it = tables.find("stability-rope-chain"); it != tables.end()) {
@@ -209,27 +226,31 @@ std::vector<Figure> figures(const Tables& tables) {
       f.table = part.name;
       f.title = "Largest stable step against the rope's highest frequency" +
                 std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
-      f.caption = "Largest stable dt on rope-chain (n = 4..32 masses, K = 1e2 and 1e4) "
-                  "against its highest frequency omega_max, log-log. Explicit solvers follow the "
+      f.caption = "Largest stable dt on " + join_words(distinct(part, "scene")) +
+                  " against its highest frequency omega_max, log-log. Explicit solvers follow the "
                   "line dt = c / omega_max (omega_max dt constant); ringed points have no interval "
                   "(growth at every dt), triangles were stable up to the top of the search "
                   "(8 / omega_max), squares are bounded by a numerical failure above them. " +
                   criterion_text(part) + "The rope falls from rest: its motion grows by itself and "
                   "its highest mode starts unexcited, so limits and flags here are not held to "
-                  "linear theory.";
+                  "linear theory." + coincidence_sentence(curves_of(part, "solver", "omega_max", "max_stable_dt"));
       // Keep only this family's rows visible in the overlays too.
       const std::string mine = family == "hand-written" ? "strcol(3) eq 'hand-written'"
                                                         : "strcol(3) ne 'hand-written'";
       f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'highest frequency ω_{max} (rad/s)'\n"
                  "set ylabel 'largest stable dt (s)'\nset key outside right top box opaque font ',10'\n" +
-                 plot_per_value(part, "solver", "5", "$6", "linespoints") +
-                 ", \\\n     data using 5:(" + mine + " && $12 == 1 ? $6 : NaN) with points pt 6 ps 2.2 "
-                 "lc rgb 'black' title 'no interval', \\\n     data using 5:(" + mine +
-                 " && $10 == 1 ? $6 : NaN) with points pt 8 ps 2.2 lc rgb 'black' title "
-                 "'stable everywhere searched', \\\n     data using 5:(" + mine +
-                 " && $11 == 1 ? $6 : NaN) with points pt 4 ps 2.2 lc rgb 'black' title "
-                 "'numerical failure above', \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' "
-                 "title 'dt = 2 / ω_{max}'";
+                 plot_per_value(part, "solver", "5", "$6", "linespoints");
+      // Each marker kind only when some run is of that kind (no empty legend entry).
+      for (const auto& [column, point, title] :
+           {std::tuple{"no_interval", "6", "no interval"}, {"limit_above_search", "8", "stable everywhere searched"},
+            {"bounded_by_failure", "4", "numerical failure above"}}) {
+        const int c = part.column(column) + 1;
+        if (std::none_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) { return r[size_t(c - 1)] == "1"; }))
+          continue;
+        f.script += ", \\\n     data using 5:(" + mine + " && $" + std::to_string(c) + " == 1 ? $6 : NaN) with points pt " +
+                    point + " ps 2.2 lc rgb 'black' title '" + title + "'";
+      }
+      f.script += ", \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' title 'dt = 2 / ω_{max}'";
       all.push_back(f);
     }
   }
@@ -244,8 +265,8 @@ std::vector<Figure> figures(const Tables& tables) {
                 "from the method's stability function as a black line. " + criterion_text(t) + agreement(t);
     f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.36\n" +
                "set ylabel 'largest stable |z| = h |lambda|'\nset grid ytics\nplot " +
-               bars(real_axis, "- 0.19", "real axis", "#0077BB", 0.36) + ", \\\n     " +
-               bars(imaginary_axis, "+ 0.19", "imaginary axis", "#EE7733", 0.36);
+               bars(t, real_axis, "- 0.19", "real axis", palette_style(0).colour, 0.36) + ", \\\n     " +
+               bars(t, imaginary_axis, "+ 0.19", "imaginary axis", palette_style(1).colour, 0.36);
     all.push_back(f);
   }
   return all;
@@ -319,7 +340,7 @@ Experiment stability_experiment() {
           "Largest stable dt of every fixed-step solver (experiments/metrics/stability.h: growth per "
           "step over a fixed number of steps, numerical failures kept apart; bisection to 0.1 %) "
           "beside the limit from the method's stability function, on harmonic, on rope-chain "
-          "against its highest frequency (n = 4..32, K = 1e2, 1e4), and on dahlquist along the "
+          "against its highest frequency (n = 4, 8, 16, 32, K = 1e2, 1e4; n = 4, 16 with --quick), and on dahlquist along the "
           "negative real and the imaginary axis.",
           cases, figures, {}, report_tables};
 }

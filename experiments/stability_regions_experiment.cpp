@@ -1,7 +1,8 @@
 // stability-regions — the region |R(z)| <= 1 of every one-step solver (one-step, fixed-step,
 // not mechanical; hand-written and library), MEASURED from the code: one step of the solver
 // on dahlquist with lambda = z, h = 1, y0 = 1 returns R(z) (experiments/metrics/stability_functions.h).
-// Grid: Re z in [-6, 2] x Im z in [-4, 4], 161 x 161 points (81 x 81 with --quick). A point is
+// Grid: Re z in [-6, 2] x Im z in [-6, 6], spacing 0.05 (0.1 with --quick): tall enough for
+// GSL's rk4, whose two half steps reach Im z = +-4 sqrt 2. A point is
 // stable when |R| <= 1 + 1e-12; a failed step (a Newton solve at a pole) counts as unstable.
 // Overlay: the analytic curve |R(z)| = 1 by the boundary-locus method (roots of
 // P(z) - e^(i theta) Q(z), 720 values of theta) for the solvers whose R = P/Q is known
@@ -12,39 +13,45 @@
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/stability_functions.h"
+#include "support/names.h"
 
 namespace solverlab {
 namespace {
 
-const Box box{-6, 2, -4, 4};
+const Box box{-6, 2, -6, 6};
 constexpr int boundary_thetas = 720;
 constexpr double clip = 2;  // log10 |R| shown in [-2, 2]
 
-const CsvRow grid_header = {"re", "im", "abs_R", "log10_abs_R_clipped", "stable"};
+// analytic_stable: |R| <= 1 from the method's formula where it is known (NA otherwise).
+const CsvRow grid_header = {"re", "im", "abs_R", "log10_abs_R_clipped", "stable", "analytic_stable"};
 const CsvRow boundary_header = {"solver", "re", "im"};
 
 std::string grid_table(const std::string& solver) { return "stability-regions-" + solver; }
 
 std::vector<Case> cases(const SuiteConfig& config) {
   std::vector<Case> all;
-  const int n = config.quick ? 81 : 161;
+  const double spacing = config.quick ? 0.1 : 0.05;
+  const int nx = int(std::lround((box.re_max - box.re_min) / spacing)) + 1;
+  const int ny = int(std::lround((box.im_max - box.im_min) / spacing)) + 1;
   for (const auto& solver : one_step_solvers()) {
     Case c;
     c.id = "stability-regions/" + solver;
     c.table = grid_table(solver);
     c.header = grid_header;
-    c.run = [solver, n] {
+    c.run = [solver, nx, ny] {
+      const auto formula = known_stability_function(solver);
       std::vector<CsvRow> rows;
       // Scan order (re fastest, then im) is what gnuplot's `with image` reads as a grid.
-      for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-          const Complex z(box.re_min + (box.re_max - box.re_min) * i / (n - 1),
-                          box.im_min + (box.im_max - box.im_min) * j / (n - 1));
+      for (int j = 0; j < ny; ++j) {
+        for (int i = 0; i < nx; ++i) {
+          const Complex z(box.re_min + (box.re_max - box.re_min) * i / (nx - 1),
+                          box.im_min + (box.im_max - box.im_min) * j / (ny - 1));
           const auto r = one_step_factor(solver, z);
           const double a = r ? std::abs(*r) : INFINITY;
           const double shown = std::isfinite(a) ? std::clamp(std::log10(a), -clip, clip) : clip;
           rows.push_back({csv_number(z.real()), csv_number(z.imag()), csv_number(a),
-                          csv_number(shown), a <= 1 + 1e-12 ? "1" : "0"});
+                          csv_number(shown), a <= 1 + 1e-12 ? "1" : "0",
+                          formula ? (std::abs((*formula)(z)) <= 1 + 1e-12 ? "1" : "0") : missing_value});
         }
       }
       return rows;
@@ -83,6 +90,35 @@ std::string panel(const std::string& solver, bool known, bool colorbox) {
          "\n";
 }
 
+// Where the measured map and the method's formula agree, counted over the grid: the
+// caption's sentence, so that "they coincide" is a measured fact, or says where it is not.
+std::string agreement_sentence(const Tables& tables, const std::vector<std::string>& group) {
+  std::vector<std::string> agree, unknown;
+  std::string differ;
+  size_t points = 0;
+  for (const auto& solver : group) {
+    const CsvTable& t = tables.at(grid_table(solver));
+    long mismatches = 0;
+    bool known = true;
+    for (const auto& r : t.records()) {
+      known = r.text("analytic_stable") != missing_value;
+      if (!known) break;
+      mismatches += r.text("analytic_stable") != r.text("stable");
+    }
+    points = t.rows.size();
+    if (!known) unknown.push_back(solver);
+    else if (mismatches == 0) agree.push_back(solver);
+    else differ += (differ.empty() ? "" : "; ") + solver + " at " + std::to_string(mismatches);
+  }
+  std::string text;
+  if (!agree.empty())
+    text += " Measured and analytic regions agree at every one of the " + std::to_string(points) +
+            " grid points for " + join_words(agree) + ".";
+  if (!differ.empty()) text += " They differ (the code is not its formula) for " + differ + " grid points.";
+  if (!unknown.empty()) text += " No formula is written for " + join_words(unknown) + ": its map alone.";
+  return text;
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<std::string> known;
   if (auto it = tables.find("stability-regions-boundary"); it != tables.end())
@@ -110,9 +146,10 @@ std::vector<Figure> figures(const Tables& tables) {
     f.title = "Stability regions |R(z)| <= 1 measured from one step: " + names;
     f.caption = "Colour: log10 |R(z)| of one step of the code on y' = z y (h = 1), clipped to "
                 "[-2, 2]; blue is stable (|R| < 1), red unstable, the colour break is |R| = 1. "
-                "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus). "
-                "They coincide for every solver with a known formula; GSL's steppers show the "
-                "regions of two half steps (twice as large).";
+                "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus); "
+                "GSL's steppers take two half steps per step (docs/library-traps.md), whose formula is "
+                "R(z/2)^2." + agreement_sentence(tables, group);
+    f.height = 130 + 470 * rows;  // panels are 8 x 12 (Re x Im) at equal scale: no blank band
     f.script =
         "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
         " margins 0.05, 0.86, 0.08, 0.9 spacing 0.07, 0.12 title " + gnuplot_quote(f.title) +

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <optional>
 
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/score.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -145,8 +146,8 @@ const StartScene& scene_of(const std::string& table) {
 // coincides with it.
 std::string start_style(const std::string& solver) {
   if (solver == "velocity-verlet") return "lw 4 dt 2 lc rgb '#000000' pt 6";
-  if (solver.ends_with("extrapolate")) return "lw 2 dt 1 lc rgb '#0077BB' pt 7";
-  return "lw 2 dt 1 lc rgb '#EE7733' pt 5";
+  const LineStyle line = palette_style(solver.ends_with("extrapolate") ? 0 : 1);
+  return "lw 2 " + gnuplot_style(line);
 }
 
 std::string plot_starts(const std::string& x, const std::string& y, const std::string& with,
@@ -160,7 +161,7 @@ std::string plot_starts(const std::string& x, const std::string& y, const std::s
   return plot;
 }
 
-Figure trace_figure(const std::string& name) {
+Figure trace_figure(const std::string& name, const CsvTable& table) {
   const StartScene& s = scene_of(name);
   const bool kepler = s.scene.problem == "kepler";
   Figure f;
@@ -169,11 +170,11 @@ Figure trace_figure(const std::string& name) {
   f.title = "Position Verlet's start on " + s.scene.label() + ", dt = " + s.dt_label +
             ": error and energy error against time";
   f.caption = "Top: max-norm error of the state against the exact solution; bottom: relative energy error "
-              "|E - E0|/E_scale, both on a log axis. With start=extrapolate position Verlet gives velocity "
-              "Verlet's trajectory (the blue curve covers the black dashes); start=motionless begins with "
-              "the wrong velocity and keeps that error: O(h) from rest, O(1) when the scene starts moving" +
-              std::string(kepler ? " (kepler: the moon, released from rest, falls into the centre and is "
-                                   "flung out)." : ".");
+              "|E - E0|/E_scale, both on a log axis; velocity Verlet, the reference, in thick black dashes. "
+              "start=extrapolate takes the position before the first from a Taylor step, start=motionless "
+              "takes the first position itself (velocity 0 before t = 0)." +
+              range_sentence(curves_of(table, "solver", "t", "error"), true) +
+              coincidence_sentence(curves_of(table, "solver", "t", "error"));
   f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' noenhanced margins 0.09,0.68,0.09,0.91 "
              "spacing 0,0.08\nunset title\nset logscale y\nset format y '10^{%L}'\n"
              "set key outside right top box opaque font ',10'\nset ylabel 'state error, max norm'\nunset xlabel\n" +
@@ -207,8 +208,8 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
             (s.scene.problem == "kepler" ? std::string("one orbit") : csv_number(s.t_converge));
   f.caption = "Final error against the exact solution at the horizon, against dt, log-log; the legend gives "
               "the order fitted over errors below 1e-1 ('none' when no error is that small; points missing "
-              "where a run blew up). Grey: slopes 1 and 2. Extrapolate follows velocity Verlet on slope 2; "
-              "motionless follows slope 1 from rest and does not converge at all when the scene starts moving.";
+              "where a run blew up). Grey: slopes 1 and 2." +
+              coincidence_sentence(curves_of(table, "solver", "dt", "error"));
   f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
              "set ylabel 'final error, max norm'\nset key outside right top box opaque font ',10'\n" +
              plot_starts("3", "$4", "linespoints", titles) + ", \\\n     " + guide +
@@ -221,7 +222,7 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& s : start_scenes()) {
     const std::string trace = "verlet-start-trace-" + s.key, sweep = "verlet-start-convergence-" + s.key;
-    if (tables.count(trace)) all.push_back(trace_figure(trace));
+    if (tables.count(trace)) all.push_back(trace_figure(trace, tables.at(trace)));
     if (tables.count(sweep)) all.push_back(convergence_figure(sweep, tables.at(sweep)));
   }
   return all;

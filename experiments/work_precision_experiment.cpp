@@ -23,6 +23,8 @@
 #include <mutex>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
+#include "support/names.h"
 #include "experiments/metrics/score.h"
 #include "experiments/metrics/work_precision.h"
 #include "problems/registry.h"
@@ -196,6 +198,18 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
   // Rows in the order of `solvers`, so that the legend follows it.
   std::stable_sort(part.rows.begin(), part.rows.end(),
                    [&](const CsvRow& a, const CsvRow& b) { return place(a) < place(b); });
+  // A solver none of whose runs has an error has no line: it is drawn by its crosses alone.
+  std::vector<std::string> failing, all_failed;
+  for (const auto& solver : distinct(part, "solver")) {
+    long runs = 0, failed = 0;
+    for (const auto& r : part.records())
+      if (r.text("solver") == solver) ++runs, failed += r.text("error") == missing_value;
+    if (failed > 0) failing.push_back(solver);
+    if (failed == runs) all_failed.push_back(solver);
+  }
+  std::erase_if(part.rows, [&](const CsvRow& r) {
+    return std::find(all_failed.begin(), all_failed.end(), part.record(r).text("solver")) != all_failed.end();
+  });
   std::vector<std::string> titles;
   for (const auto& solver : distinct(part, "solver"))
     titles.push_back(solver + (is_adaptive(solver) ? " (tol sweep)" : ""));
@@ -215,16 +229,19 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
   if (any_below)
     f.script += ", \\\n     data using " + x + ":($" + std::to_string(below + 1) + " == 1 && (" + shown +
                 ") ? $7 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'below 100x truth error bar'";
-  // A failed run has no error: drawn as a cross at 10^3, so it is seen, not missed (selected
-  // by the stable column: gnuplot skips a row whose selected column is the missing 'NA').
-  const bool any_failed = std::any_of(part.rows.begin(), part.rows.end(),
-                                      [&](const CsvRow& r) { return part.record(r).text("error") == missing_value; });
-  if (any_failed) {
-    f.caption += " Red crosses at 10^3 are failed or blown-up runs (error NA; the failure is in the CSV).";
+  // A failed run has no error: drawn as a cross at 10^3 in its solver's colour, so it is
+  // seen and matched to its solver (selected by the stable column: gnuplot skips a row whose
+  // selected column is the missing 'NA').
+  if (!failing.empty())
+    f.caption += " Crosses at 10^3, in their solver's colour, are failed or blown-up runs (error NA; the "
+                 "failure is in the CSV), of " + join_words(failing) + ".";
+  for (const auto& solver : failing)
     f.script += ", \\\n     data using " + x + ":($" + std::to_string(table.column("stable") + 1) +
-               " == 0 && (" + shown + ") ? 1e3 : NaN) with points pt 2 ps 1.5 lw 2 lc rgb "
-               "'#cc0000' title 'failed run (drawn at 10^3)'";
-  }
+                " == 0 && strcol(2) eq " + gnuplot_quote(solver) + " ? 1e3 : NaN) with points lc rgb '" +
+                solver_line(solver).colour + "' pt 2 ps 1.5 lw 2 " +
+                (std::find(all_failed.begin(), all_failed.end(), solver) != all_failed.end()
+                     ? "title " + gnuplot_quote(solver + ": every run failed") : std::string("notitle"));
+  f.caption += coincidence_sentence(curves_of(part, "solver", cost_column, "error"));
   return f;
 }
 

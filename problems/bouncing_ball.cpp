@@ -117,6 +117,7 @@ class BouncingBall final : public Problem {
     exact_y(t, s[1], s[3]);
   }
 
+  std::string time_unit() const override { return "s"; }  // SI: metres, kilograms, seconds
   std::string notes() const override {
     return "A ball in the box -w <= x <= w, y >= 0 under gravity (and drag c_d|v|v). Bounces\n"
            "use the course's velocity-sign test (reverse v_n times e only when past a wall AND\n"

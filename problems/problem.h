@@ -88,6 +88,8 @@ class Problem {
     std::string formula;
   };
   virtual std::optional<Period> period() const { return std::nullopt; }
+  // The unit of t on figure axes: "s" for scenes in SI units, else "time units".
+  virtual std::string time_unit() const { return "time units"; }
   // Free text for `describe`: units, layout, what makes the scene interesting.
   virtual std::string notes() const { return ""; }
 

@@ -159,6 +159,7 @@ class RopeChain final : public Problem {
     return pinned_ ? w * std::sin((n_ - 1) * pi / (2.0 * n_))
                    : w * std::sin((2 * n_ - 1) * pi / (2.0 * (2 * n_ + 1)));
   }
+  std::string time_unit() const override { return "s"; }  // SI: metres, kilograms, seconds
   std::string notes() const override {
     return "A rope of n springs and masses hanging from an anchor at the origin (y up); total\n"
            "length L, mass M, stiffness K and damping C are fixed, so n is resolution: each\n"

@@ -88,6 +88,7 @@ class SpringPendulum final : public Problem {
   double highest_frequency() const override {
     return std::max(std::sqrt(k_ / m_), std::sqrt(g_ / (L0_ + m_ * g_ / k_)));
   }
+  std::string time_unit() const override { return "s"; }  // SI: metres, kilograms, seconds
   std::string notes() const override {
     const double l = L0_ + m_ * g_ / k_;
     const double ratio = std::sqrt(k_ / m_) / std::sqrt(g_ / l);

@@ -12,6 +12,9 @@ namespace solverlab {
 // "a,b,c" -> {"a", "b", "c"}; "" -> {""} (the caller decides whether empty names are valid).
 std::vector<std::string> split_list(const std::string& text, char separator = ',');
 
+// "a", "a and b", "a, b and c": names listed in a sentence.
+std::string join_words(const std::vector<std::string>& names);
+
 // A word of a shell command line that a user can paste: as it is when it holds only safe
 // characters, else in single quotes ("out dir" -> "'out dir'").
 std::string shell_word(const std::string& word);

@@ -9,7 +9,10 @@
 // "summary slide, literal (-sErr/2)" was listed in the legend but had no point.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "experiments/experiment.h"
 #include "tests/suite_helpers.h"
@@ -22,21 +25,34 @@ namespace fs = std::filesystem;
 struct Curve {
   std::string title;
   int in_range = 0;
+  std::vector<std::pair<double, double>> points = {};  // the points in range, as gnuplot read them
 };
 
 // gnuplot's table of what `name`.gp in `folder` plots (the format's output goes nowhere).
+// The script runs from a copy without its `set format` lines, which would also format the
+// table's numbers ("10^{-2}").
 std::vector<Curve> plotted_curves(const std::string& folder, const std::string& name) {
   const std::string table = testing::work_dir() + "/" + name + ".table";
+  const std::string copy = fs::absolute(testing::work_dir() + "/" + name + ".gp").string();
+  {
+    std::istringstream in(testing::read_file(folder + "/" + name + ".gp"));
+    std::ofstream out(copy);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("set format", 0) != 0) out << line << "\n";
+  }
   const std::string command = "cd '" + folder + "' && gnuplot -e \"fmt='svg'; out='/dev/null'; set table '" +
-                              table + "'\" '" + name + ".gp' >/dev/null 2>&1";
+                              fs::absolute(table).string() + "'\" '" + copy + "' >/dev/null 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   std::vector<Curve> curves;
   std::istringstream in(testing::read_file(table));
   for (std::string line; std::getline(in, line);) {
     const std::string key = "# Curve title: \"";
     if (line.rfind(key, 0) == 0) curves.push_back({line.substr(key.size(), line.size() - key.size() - 1)});
-    else if (!curves.empty() && line.size() > 2 && line[0] != '#' && line.substr(line.size() - 2) == " i")
+    else if (!curves.empty() && line.size() > 2 && line[0] != '#' && line.substr(line.size() - 2) == " i") {
       ++curves.back().in_range;
+      double x = 0, y = 0;
+      if (std::sscanf(line.c_str(), " %lf %lf", &x, &y) == 2) curves.back().points.emplace_back(x, y);
+    }
   }
   return curves;
 }
@@ -136,6 +152,110 @@ TEST(SuiteFigures, EveryTitleIsDrawnAsWritten) {
     }
   }
   EXPECT_GT(figures, 50);
+}
+
+}  // namespace
+}  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// Every gnuplot script of the quick suite: its folder and name.
+std::vector<std::pair<std::string, std::string>> figure_scripts(const std::string& dir) {
+  std::vector<std::pair<std::string, std::string>> all;
+  for (const auto& e : experiment_registry()) {
+    const std::string folder = dir + "/" + e.name;
+    if (!fs::is_directory(folder)) continue;
+    for (const auto& entry : fs::directory_iterator(folder))
+      if (entry.path().extension() == ".gp") all.emplace_back(folder, entry.path().stem().string());
+  }
+  return all;
+}
+
+// Issue 13, defect 7: a legend entry with nothing drawn (a "run stopped early" dot when no
+// run stopped) tells the reader of something that is not there.
+TEST(SuiteFigures, EveryLegendEntryHasSomethingDrawn) {
+  const auto s = testing::cached_suite("quick", "--quick");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  int curves = 0;
+  for (const auto& [folder, name] : figure_scripts(s.dir))
+    for (const auto& curve : plotted_curves(folder, name)) {
+      ++curves;
+      EXPECT_GT(curve.in_range, 0) << name << ": legend entry '" << curve.title << "' has no point drawn";
+    }
+  EXPECT_GT(curves, 300);
+}
+
+// The figure's caption in report.md: the line two below its image.
+std::string caption_of(const std::string& md, const std::string& folder, const std::string& name) {
+  const std::string image = "(" + fs::path(folder).filename().string() + "/" + name + ".png)";
+  const size_t at = md.find(image);
+  if (at == std::string::npos) return "";
+  const size_t start = md.find("\n\n", at) + 2;
+  return md.substr(start, md.find('\n', start) - start);
+}
+
+// The legend name a caption uses for a curve: its title up to ": " or " (".
+std::string curve_name(const std::string& title) {
+  return title.substr(0, std::min(title.find(": "), title.find(" (")));
+}
+
+// Whether a sentence names `n` as a word of a list (" n," " n;" " n." " n ").
+bool names(const std::string& sentence, const std::string& n) {
+  for (const char* end : {" ", ",", ";", "."})
+    if (sentence.find(" " + n + end) != std::string::npos) return true;
+  return false;
+}
+
+// Issue 13, defect 7: curves drawn on top of each other are named in the caption, and only
+// those. Coincidence is recomputed here from the points gnuplot itself read (same x, y
+// within 2 %), independently of the C++ that wrote the sentence.
+TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
+  const auto s = testing::cached_suite("quick", "--quick");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string md = testing::read_file(s.dir + "/report.md");
+  int pairs = 0;
+  for (const auto& [folder, name] : figure_scripts(s.dir)) {
+    if (name.rfind("stability-regions", 0) == 0) continue;  // maps, not curves
+    if (testing::read_file(folder + "/" + name + ".gp").find("with boxes") != std::string::npos) continue;  // bars
+    const std::string caption = caption_of(md, folder, name);
+    if (caption.empty()) continue;  // not in the report
+    const size_t said = caption.find("Drawn on top of each other");
+    const std::string sentence =
+        said == std::string::npos ? "" : caption.substr(said, caption.find('.', caption.find("):", said)) - said + 1);
+    const auto curves = plotted_curves(folder, name);
+    for (size_t i = 0; i < curves.size(); ++i)
+      for (size_t j = i + 1; j < curves.size(); ++j) {
+        const auto& a = curves[i].points;
+        const auto& b = curves[j].points;
+        bool same = a.size() == b.size() && a.size() >= 2;
+        for (size_t k = 0; same && k < a.size(); ++k)
+          same = std::abs(a[k].first - b[k].first) <= 1e-9 * std::abs(a[k].first) &&
+                 std::abs(a[k].second - b[k].second) <= 0.02 * std::max(std::abs(a[k].second), std::abs(b[k].second));
+        const std::string na = curve_name(curves[i].title), nb = curve_name(curves[j].title);
+        if (same) {
+          ++pairs;
+          EXPECT_TRUE(names(sentence, na)) << name << ": " << na << " and " << nb << " coincide; caption: " << caption;
+          EXPECT_TRUE(names(sentence, nb)) << name << ": " << na << " and " << nb << " coincide; caption: " << caption;
+        }
+      }
+    // And every curve the sentence names is drawn on top of another one.
+    for (const auto& c : curves) {
+      const std::string n = curve_name(c.title);
+      if (!names(sentence, n)) continue;
+      bool partner = false;
+      for (const auto& d : curves) {
+        if (&d == &c || d.points.size() != c.points.size() || c.points.size() < 2) continue;
+        bool same = true;
+        for (size_t k = 0; same && k < c.points.size(); ++k)
+          same = std::abs(c.points[k].second - d.points[k].second) <=
+                 0.02 * std::max(std::abs(c.points[k].second), std::abs(d.points[k].second));
+        partner = partner || same;
+      }
+      EXPECT_TRUE(partner) << name << ": the caption says " << n << " coincides with another curve; " << sentence;
+    }
+  }
+  EXPECT_GT(pairs, 0);  // the quick suite has such curves (midpoint and the backwind methods on harmonic)
 }
 
 }  // namespace

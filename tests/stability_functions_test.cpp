@@ -86,7 +86,7 @@ bool grid_stable(const std::vector<CsvRow>& rows, Complex z) {
 
 TEST(StabilityRegions, MeasuredGridClassifiesKnownPoints) {
   const auto euler = testing::run_case("stability-regions", "stability-regions/euler");
-  ASSERT_EQ(euler.size(), 81u * 81u);
+  ASSERT_EQ(euler.size(), 81u * 121u);  // --quick: spacing 0.1 over [-6, 2] x [-6, 6]
   EXPECT_TRUE(grid_stable(euler, {-1, 0}));    // R = 0
   EXPECT_TRUE(grid_stable(euler, {-1, 0.9}));  // |R| = 0.9
   EXPECT_FALSE(grid_stable(euler, {-2.5, 0})); // |R| = 1.5

@@ -76,10 +76,7 @@ std::string cases_with(const std::vector<ClaimCase>& cases, Verdict v) {
   std::vector<std::string> names;
   for (const auto& c : cases)
     if (c.verdict == v) names.push_back(c.settings);
-  std::string s;
-  for (size_t i = 0; i < names.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return s.empty() ? "none" : s;
+  return names.empty() ? "none" : join_words(names);
 }
 
 ClaimResult evaluate(const Claim& claim, const ClaimContext& context) {

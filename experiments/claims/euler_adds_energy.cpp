@@ -29,7 +29,7 @@ Claim euler_adds_energy_claim() {
                 "E = (v^2 + omega^2 x^2)/2 to exactly (1 + omega^2 h^2) E: every step adds energy. "
                 "On any conservative oscillation the eigenvalues i omega of the Jacobian give "
                 "|1 + i omega h| > 1, so the same holds to leading order (kepler, spring-pendulum).";
-  c.plot = {"time t (time units)", "relative energy change (E - E0)/|E0|", false, false,
+  c.plot = {"time t (time units; s on spring-pendulum)", "relative energy change (E - E0)/|E0|", false, false,
             "Energy of Euler runs against time on the three conservative scenes. Every curve "
             "rises: the errors add energy."};
   c.solvers = {"euler"};

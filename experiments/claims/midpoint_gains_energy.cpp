@@ -37,7 +37,7 @@ Claim midpoint_gains_energy_claim() {
   c.reasoning = "Midpoint is second order (R = 1 + z + z^2/2), so its error is O(h^2) against "
                 "Euler's O(h). On the oscillator |R(i omega h)|^2 = (1 - y^2/2)^2 + y^2 = 1 + y^4/4 "
                 "(y = omega h) > 1: a gain every step, far smaller than Euler's 1 + y^2.";
-  c.plot = {"time t (time units)", "relative energy change (E - E0)/|E0|", false, false,
+  c.plot = {"time t (time units; s on spring-pendulum)", "relative energy change (E - E0)/|E0|", false, false,
             "Midpoint's energy against time on the three scenes (harmonic dt=0.05, kepler e=0.6 "
             "dt~1e-3, spring-pendulum dt=1e-3), on one linear axis: the harmonic change dwarfs the "
             "others. The claim is decided from each run's trend (per orbit on kepler; the table)."};
