@@ -38,6 +38,10 @@ const Counterexample kCounterexamples[] = {
     {"velocity-sign-test", "velocity-verlet", "position-verlet", "a velocity-only repair cannot bounce it"},
     {"backwind-summary-sign", "backwind-euler", "midpoint", "both arms the same second-order method"},
     {"verlet-velocity-estimate", "position-verlet", "euler", "first-order positions: the correction is first order"},
+    {"backwind-more-stable", "velocity-verlet", "midpoint", "no stability interval on the oscillator: every backwind limit beats it"},
+    {"implicit-larger-steps", "implicit-euler", "implicit-midpoint", "second order against euler: larger steps on the oscillator too"},
+    {"smaller-steps-fix-blowups", "euler", "implicit-euler", "backward Euler divides E by 1 + (wh)^2: no gain at any dt"},
+    {"velocity-scaling-fixes-blowups", "euler", "implicit-midpoint", "conserves E on the oscillator: the scaling does nothing"},
 };
 
 TEST(ClaimCounterexample, EverySolverClaimHasOne) {
