@@ -41,6 +41,10 @@ const std::vector<std::string> kRope = {"masses=8", "stiffness=1e4"};
 constexpr long kSteps = 8000;
 constexpr double kLarger = 1.25;
 
+size_t reference_index(const std::string& name) {
+  return size_t(std::find(kReferences.begin(), kReferences.end(), name) - kReferences.begin());
+}
+
 std::string with_k(const std::string& method, int k) { return method + ":iterations=" + std::to_string(k); }
 
 // The theory's stability interval on the imaginary axis (omega h), 0 when there is none.
@@ -102,11 +106,13 @@ Claim backwind_more_stable_claim() {
                 "the rope's stiff modes) |(1 + iy)/2| < 1 only for y < sqrt 3, and the k-term polynomial's "
                 "interval (theory_limit, R(z)) lies between 1 and sqrt 3. Euler (|R|^2 = 1 + y^2) and midpoint "
                 "(1 + y^4/4) have none; velocity-verlet's step matrix is stable for y <= 2.";
-  c.plot = {"backwind corrections k per step", "largest stable step, omega_max dt (log scale)", false, true,
-            "Largest stable step of the stability measurement (" + std::to_string(kSteps) + " steps), in "
-            "omega_max dt, against the number of backwind corrections k, per scene; euler, midpoint and "
-            "velocity-verlet have no k and are drawn at the same value for every k. Each case compares one "
-            "backwind point with one reference at the same k (the table)."};
+  c.plot = {"backwind corrections k per step (k = 0: the explicit method it starts from)",
+            "largest stable step x highest frequency, omega dt (log scale)", false, true,
+            "Largest stable step of the stability measurement (" + std::to_string(kSteps) + " steps) times the "
+            "scene's highest frequency, against the number of backwind corrections k per step, per scene. At k = 0 "
+            "each backwind line shows the method it starts from (backwind-euler:iterations=0 is euler, "
+            "backwind-midpoint:iterations=0 is midpoint), from the euler and midpoint runs; velocity-verlet has "
+            "no k and is drawn flat. Each case compares one backwind point (k >= 2) with one reference (the table)."};
   c.solvers = {"backwind-euler", "backwind-midpoint", "euler", "midpoint", "velocity-verlet"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
@@ -121,6 +127,8 @@ Claim backwind_more_stable_claim() {
         for (int k : kIterations) {
           const Limit b = measured_limit(scene, ctx.solver(with_k(m, k)));
           o.evidence.push_back({scene.name + " " + m + " k=" + std::to_string(k) + " limit" + b.note, b.omega_dt});
+          if (k == kIterations.front())  // k = 0 is the explicit method the backwind one starts from
+            o.points.push_back({scene.name + " " + m, 0.0, refs[reference_index(m == "backwind-euler" ? "euler" : "midpoint")].omega_dt});
           o.points.push_back({scene.name + " " + m, double(k), b.omega_dt});
           for (size_t i = 0; i < kReferences.size(); ++i) {
             const double ratio = b.omega_dt / refs[i].omega_dt;
@@ -129,8 +137,8 @@ Claim backwind_more_stable_claim() {
                                "stable-step ratio backwind/reference", ratio, v});
           }
         }
-      for (size_t i = 0; i < kReferences.size(); ++i)
-        for (int k : kIterations) o.points.push_back({scene.name + " " + kReferences[i], double(k), refs[i].omega_dt});
+      for (double k : {0.0, double(kIterations.back())})
+        o.points.push_back({scene.name + " " + kReferences.back(), k, refs.back().omega_dt});
     }
     o.verdict = combine_cases(o.cases);
     o.detail = "the backwind step is at least " + num(kLarger) + "x the reference's";

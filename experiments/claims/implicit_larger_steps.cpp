@@ -83,9 +83,8 @@ Claim implicit_larger_steps_claim() {
   c.id = "implicit-larger-steps";
   c.slide = "REVIEW: Implicit Methods:";
   c.quote = "Can enable larger time-steps for the same accuracy,";
-  const Scene stiff = scenes()[1];
-  std::string stiff_settings;
-  for (const auto& s : stiff.settings) stiff_settings += (stiff_settings.empty() ? "" : " ") + s;
+  const std::string stiff_settings = "omega=" + num(kStiffOmega) + ", forcing_omega=" + num(kForcingOmega) +
+                                     ", amplitude=omega^2, x0=amplitude/(omega^2 - forcing_omega^2)";
   c.statement = "the largest dt whose global error at T meets a target (" + num_list(kTargets) + "; the cheapest "
                 "search) of implicit-euler and implicit-midpoint is at least " + num(kLarger) + "x that of euler "
                 "and midpoint (same order), on harmonic (T=" + num(kHarmonicT) + ") and on the stiff forced-"
@@ -101,7 +100,7 @@ Claim implicit_larger_steps_claim() {
                 "euler R = 1 + iy, implicit-euler 1/(1 - iy), same arg, moduli (1 + y^2)^(+-1/2): errors "
                 "e^a - 1 and 1 - e^-a with a = T y/2; midpoint arg R = y - y^3/6 + ..., implicit midpoint "
                 "2 atan(y/2) = y - y^3/12: phase errors T y^2/6 and T y^2/12, dt ratio sqrt 2.";
-  c.plot = {"target global error at T", "largest dt meeting it, implicit / explicit (log scale)", true, true,
+  c.plot = {"target global error at T (max norm, state units)", "largest dt meeting it, implicit / explicit (log scale)", true, true,
             "Ratio of the largest dt meeting each target error (the cheapest search): implicit-euler over "
             "euler and implicit-midpoint over midpoint, on the non-stiff oscillator and the stiff forced "
             "oscillator. A case confirms when its ratio is at least " + num(kLarger) + " (the table)."};

@@ -77,7 +77,7 @@ Claim smaller_steps_fix_blowups_claim() {
       o.evidence.push_back({"dt=" + num(dt) + " energy growth rate per unit time", std::log1p(gain) / kHorizon});
     }
     add_series(o, "euler energy gain", dts, gains);
-    add_series(o, "theory (1+(omega dt)^2)^(T/dt) - 1", dts, theory);
+    add_series(o, "theory (1+(omega dt)**2)**(T/dt) - 1", dts, theory);
     add_series(o, "tolerance", dts, std::vector<double>(dts.size(), kTolerance));
     const double slope = small.size() >= 2 ? log_log_slope(small, small_gains) : std::nan("");
     o.evidence.push_back({"log-log slope of the gain below the tolerance", slope});
