@@ -6,6 +6,13 @@
 // with D = q_j - q_i, d = |D|, u = D/d and stretch rate d' = u . (v_j - v_i):
 //   force on p_j = -(k (d - l0) + c d') u = -(force on p_i);  plus gravity -m g y_hat.
 // With pin_both_ends, pn is pinned at (0.8 L, 0): f gives it q' = 0 and a = 0.
+// With pinned=false there is no anchor spring: a free chain of n masses and n - 1 springs.
+// Its only external force is gravity, so the total momentum P = m sum v_i changes exactly
+// by the impulse -M g t y_hat (conserved when g = 0), and the angular momentum about the
+// centre of mass R, L = m sum (q_i - R) x (v_i - V), is conserved (central pair forces,
+// uniform gravity): the invariants momentum_x, momentum_y (g = 0 only) and
+// angular_momentum_cm. `spin` starts the free chain turning about R at that rate
+// (v_i = spin z_hat x (q_i - R)), so L0 = m spin l0^2 n (n^2 - 1)/12 and P0 = 0.
 // State s = [q; v], q = [x1, y1, ..., xn, yn], v = [vx1, vy1, ...]; dim 4n.
 // Start: at rest, straight along +x, p_i at (i l0, 0) (pinned: evenly spaced to 0.8 L, so
 // the springs start compressed to 0.8 l0 and the slack rope sags).
@@ -32,6 +39,8 @@ class RopeChain final : public Problem {
         K_(p.get("stiffness")),
         g_(p.get("gravity")),
         pinned_(p.get_flag("pin_both_ends")),
+        anchored_(p.get_flag("pinned")),
+        spin_(p.get("spin")),
         l0_(L_ / n_),
         m_(M_ / n_),
         k_(n_ * K_),
@@ -54,6 +63,8 @@ class RopeChain final : public Problem {
     State s = State::Zero(dim());
     const double spacing = pinned_ ? 0.8 * L_ / n_ : l0_;
     for (int i = 0; i < n_; ++i) s[2 * i] = (i + 1) * spacing;
+    const double centre = (n_ + 1) * l0_ / 2;  // spin != 0 only when free: spacing = l0
+    for (int i = 0; i < n_; ++i) s[2 * n_ + 2 * i + 1] = spin_ * (s[2 * i] - centre);
     return s;
   }
 
@@ -65,7 +76,7 @@ class RopeChain final : public Problem {
       a[2 * i + 1] = -g_;
     }
     const double inv_m = 1 / m_;
-    for (int j = 0; j < n_; ++j) {  // spring j joins p(j-1) (the anchor for j = 0) to p(j)
+    for (int j = first_spring(); j < n_; ++j) {  // spring j joins p(j-1) (the anchor for j = 0) to p(j)
       double dx = q[2 * j], dy = q[2 * j + 1], dvx = v[2 * j], dvy = v[2 * j + 1];
       if (j > 0) {
         dx -= q[2 * j - 2], dy -= q[2 * j - 1], dvx -= v[2 * j - 2], dvy -= v[2 * j - 1];
@@ -90,12 +101,34 @@ class RopeChain final : public Problem {
     const Eigen::Index p = 2 * n_;
     double e = 0.5 * m_ * s.tail(p).squaredNorm();
     for (int j = 0; j < n_; ++j) {
+      e += m_ * g_ * s[2 * j + 1];
+      if (j < first_spring()) continue;
       const double dx = s[2 * j] - (j > 0 ? s[2 * j - 2] : 0.0);
       const double dy = s[2 * j + 1] - (j > 0 ? s[2 * j - 1] : 0.0);
       const double stretch = std::sqrt(dx * dx + dy * dy) - l0_;
-      e += 0.5 * k_ * stretch * stretch + m_ * g_ * s[2 * j + 1];
+      e += 0.5 * k_ * stretch * stretch;
     }
     return e;
+  }
+  // The free chain's invariants (none when pinned: the anchor's force is external).
+  std::vector<std::string> invariant_names() const override {
+    if (anchored_) return {};
+    if (g_ > 0) return {"momentum_x", "angular_momentum_cm"};
+    return {"momentum_x", "momentum_y", "angular_momentum_cm"};
+  }
+  double invariant(int index, const State& s) const override {
+    const auto names = invariant_names();
+    if (index < 0 || index >= int(names.size())) return Problem::invariant(index, s);
+    const Eigen::Index p = 2 * n_;
+    double px = 0, py = 0, rx = 0, ry = 0;
+    for (int i = 0; i < n_; ++i) px += s[p + 2 * i], py += s[p + 2 * i + 1], rx += s[2 * i], ry += s[2 * i + 1];
+    if (names[size_t(index)] == "momentum_x") return m_ * px;
+    if (names[size_t(index)] == "momentum_y") return m_ * py;
+    rx /= n_, ry /= n_, px /= n_, py /= n_;  // R and V
+    double l = 0;
+    for (int i = 0; i < n_; ++i)
+      l += (s[2 * i] - rx) * (s[p + 2 * i + 1] - py) - (s[2 * i + 1] - ry) * (s[p + 2 * i] - px);
+    return m_ * l;
   }
   // E0 = 0 for the straight rope at rest: M g L is the scale of the fall (K L^2 if g = 0).
   double energy_scale(const State&) const override { return g_ > 0 ? M_ * g_ * L_ : K_ * L_ * L_; }
@@ -122,7 +155,7 @@ class RopeChain final : public Problem {
           t.emplace_back(p + 2 * row_particle + r, offset + 2 * col_particle + c,
                          sign * B[r][c] / m_);
     };
-    for (int j = 0; j < n_; ++j) {
+    for (int j = first_spring(); j < n_; ++j) {
       const int i = j - 1;  // -1: the anchor, which is not in the state
       const double D[2] = {s[2 * j] - (i >= 0 ? s[2 * i] : 0.0),
                            s[2 * j + 1] - (i >= 0 ? s[2 * i + 1] : 0.0)};
@@ -153,10 +186,11 @@ class RopeChain final : public Problem {
   // Longitudinal modes of the straight chain (the transverse stiffness k (1 - l0/d) is
   // below k whenever the springs are stretched): fixed-free with n masses,
   // 2 sqrt(k/m) sin((2n-1) pi/(2(2n+1))); fixed-fixed with n-1 free masses and n springs,
-  // 2 sqrt(k/m) sin((n-1) pi/(2n)). sqrt(k/m) = n sqrt(K/M), so this grows like n sqrt(K).
+  // 2 sqrt(k/m) sin((n-1) pi/(2n)); free-free (pinned=false) with n masses and n-1 springs,
+  // the same 2 sqrt(k/m) sin((n-1) pi/(2n)). sqrt(k/m) = n sqrt(K/M): grows like n sqrt(K).
   double highest_frequency() const override {
     const double w = 2 * std::sqrt(k_ / m_), pi = std::numbers::pi;
-    return pinned_ ? w * std::sin((n_ - 1) * pi / (2.0 * n_))
+    return pinned_ || !anchored_ ? w * std::sin((n_ - 1) * pi / (2.0 * n_))
                    : w * std::sin((2 * n_ - 1) * pi / (2.0 * (2 * n_ + 1)));
   }
   std::string notes() const override {
@@ -164,22 +198,28 @@ class RopeChain final : public Problem {
            "length L, mass M, stiffness K and damping C are fixed, so n is resolution: each\n"
            "segment has rest length L/n, mass M/n, stiffness n K, dashpot n C. Starts straight\n"
            "along +x at rest and falls; with pin_both_ends the last mass is held at (0.8 L, 0)\n"
-           "(slack rope, springs start at 0.8 of rest length). Highest frequency ~ 2 n sqrt(K/M):\n"
+           "(slack rope, springs start at 0.8 of rest length). pinned=false removes the anchor\n"
+           "spring: a free chain (n - 1 springs) whose momentum changes only by -M g t y_hat and\n"
+           "whose angular momentum about its centre of mass is conserved; spin starts it turning\n"
+           "about that centre (rad/s). Highest frequency ~ 2 n sqrt(K/M):\n"
            "explicit solvers need dt below ~1/(n sqrt(K/M)), the stiff scene for implicit ones.\n"
            "State: x1, y1, ..., xn, yn, then vx1, vy1, ...; energy scale M g L (E0 = 0).";
   }
 
  private:
+  int first_spring() const { return anchored_ ? 0 : 1; }  // spring 0 is the anchor's
+
   int n_;
   double L_, M_, K_, g_;
-  bool pinned_;
+  bool pinned_, anchored_;
+  double spin_;
   double l0_, m_, k_, c_;
 };
 
 }  // namespace
 
 ProblemEntry rope_chain_problem() {
-  return {"rope-chain", "n springs and masses hanging from a pin (stiff, sparse Jacobian)",
+  return {"rope-chain", "n springs and masses hanging from a pin, or free (stiff, sparse Jacobian)",
           [] {
             Parameters p;
             p.integer("masses", 20, 1, 10000000, "number of point masses n (resolution)");
@@ -190,11 +230,19 @@ ProblemEntry rope_chain_problem() {
             p.real("damping", 0, 0, 1e9, "N s/m", "rope damping C on stretch rate (segment: n C)");
             p.real("gravity", 9.81, 0, 1e4, "m/s^2", "gravitational acceleration g");
             p.flag("pin_both_ends", false, "also pin the last mass, at (0.8 L, 0)");
+            p.flag("pinned", true, "hang the first mass from the anchor; false: a free chain");
+            p.real("spin", 0, -1e6, 1e6, "rad/s", "initial spin of the free chain about its centre of mass");
             return p;
           },
           [](const Parameters& p) -> std::unique_ptr<Problem> {
             if (p.get_flag("pin_both_ends") && p.get_integer("masses") < 2)
               throw UsageError("rope-chain pin_both_ends=true needs masses >= 2 (got 1)");
+            if (!p.get_flag("pinned") && p.get_flag("pin_both_ends"))
+              throw UsageError("rope-chain pinned=false frees the chain: pin_both_ends must be false");
+            if (!p.get_flag("pinned") && p.get_integer("masses") < 2)
+              throw UsageError("rope-chain pinned=false needs masses >= 2 (a spring to join them)");
+            if (p.get_flag("pinned") && p.get("spin") != 0)
+              throw UsageError("rope-chain spin needs pinned=false (it turns the free chain about its centre)");
             return std::make_unique<RopeChain>(p);
           }};
 }
