@@ -40,7 +40,7 @@ const Counterexample kCounterexamples[] = {
     {"verlet-velocity-estimate", "position-verlet", "euler", "first-order positions: the correction is first order"},
     {"euler-momentum", "euler", "symplectic-euler", "its kick and drift each keep L for central pair forces"},
     {"verlet-stiff-systems", "velocity-verlet", "implicit-euler", "A-stable: stable at 1/60 s on every chain"},
-    {"verlet-game-winner", "midpoint", "rk4", "order 4 (cheaper at every target here) and stable to omega h = 2 sqrt 2"},
+    {"verlet-game-winner", "midpoint", "rk4", "order 4: T h^4/120 on the oscillator, cheaper at small errors; stable to omega h = 2 sqrt 2"},
 };
 
 TEST(ClaimCounterexample, EverySolverClaimHasOne) {

@@ -94,8 +94,8 @@ Claim verlet_game_winner_claim() {
                 "midpoint (1 + y^4/4) have no stability interval on an undamped oscillator.";
   c.plot = {"f-evaluations", "error of the state at T (max norm)", true, true,
             "Per scene and solver, one point per error target: the cheapest run the search found that reached "
-            "it, its f-evaluations and its error at T (a solver that reached no run within " +
-                std::to_string(kMaxSteps) + " steps shows its run with the smallest error), log-log."};
+            "it, its f-evaluations and its error at T (for a target a solver did not reach within " +
+                std::to_string(kMaxSteps) + " steps: its run with the smallest error), log-log."};
   c.solvers = {"velocity-verlet", "midpoint", "euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
