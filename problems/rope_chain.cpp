@@ -14,8 +14,8 @@
 // angular_momentum_cm. `spin` starts the free chain turning about R at that rate
 // (v_i = spin z_hat x (q_i - R)), so L0 = m spin l0^2 n (n^2 - 1)/12 and P0 = 0.
 // State s = [q; v], q = [x1, y1, ..., xn, yn], v = [vx1, vy1, ...]; dim 4n.
-// Start: at rest, straight along +x, p_i at (i l0, 0) (pinned: evenly spaced to 0.8 L, so
-// the springs start compressed to 0.8 l0 and the slack rope sags).
+// Start: at rest (free: turning at `spin`), straight along +x, p_i at (i l0, 0) (pinned:
+// evenly spaced to 0.8 L, so the springs start compressed to 0.8 l0 and the slack rope sags).
 // Energy E = sum m|v|^2/2 + sum k (d - l0)^2/2 + sum m g y (conserved when C = 0); E0 can
 // be 0, so the energy scale is M g L. Highest frequency ~ 2 n sqrt(K/M): the stiff scene.
 // f is one O(n) pass with no allocation; the Jacobian is block tridiagonal (sparse).

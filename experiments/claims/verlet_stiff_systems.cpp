@@ -34,17 +34,19 @@ StabilityRequest chain(int n, double k, const std::string& solver) {
 
 std::string settings_text(int n, double k) { return "n=" + std::to_string(n) + " K=" + num(k); }
 
-// omega_max dt at the frame step per chain (the scene's highest frequency: the formula in
-// problems/rope_chain.cpp), and the chains where theory puts it below Verlet's limit.
+// omega_max dt at the frame step (the scene's highest frequency: the formula in
+// problems/rope_chain.cpp), per chain, and the chains where theory puts it below Verlet's limit.
+double frame_product(int n, double k) {
+  return make_problem("rope-chain", chain(n, k, "").settings)->highest_frequency() * kFrameDt;
+}
 std::string frame_products() {
-  std::string text;
+  std::string text;  // appended piece by piece: operator+ chains here trip GCC 12's -Wstringop-overflow
   for (int n : kMasses)
-    for (double k : kStiffnesses)
-    {  // appended piece by piece: one long operator+ chain trips GCC 12's -Wstringop-overflow
+    for (double k : kStiffnesses) {
       if (!text.empty()) text += ", ";
       text += settings_text(n, k);
       text += ": ";
-      text += format_significant(make_problem("rope-chain", chain(n, k, "").settings)->highest_frequency() * kFrameDt, 2);
+      text += format_significant(frame_product(n, k), 2);
     }
   return text;
 }
@@ -52,8 +54,10 @@ std::string theory_stable_chains() {
   std::string text;
   for (int n : kMasses)
     for (double k : kStiffnesses)
-      if (make_problem("rope-chain", chain(n, k, "").settings)->highest_frequency() * kFrameDt < kVerletLimit)
-        text += (text.empty() ? "" : ", ") + settings_text(n, k);
+      if (frame_product(n, k) < kVerletLimit) {
+        if (!text.empty()) text += ", ";
+        text += settings_text(n, k);
+      }
   return text.empty() ? std::string("none") : text;
 }
 
