@@ -191,7 +191,7 @@ class RopeChain final : public Problem {
   double highest_frequency() const override {
     const double w = 2 * std::sqrt(k_ / m_), pi = std::numbers::pi;
     return pinned_ || !anchored_ ? w * std::sin((n_ - 1) * pi / (2.0 * n_))
-                   : w * std::sin((2 * n_ - 1) * pi / (2.0 * (2 * n_ + 1)));
+                                 : w * std::sin((2 * n_ - 1) * pi / (2.0 * (2 * n_ + 1)));
   }
   std::string notes() const override {
     return "A rope of n springs and masses hanging from an anchor at the origin (y up); total\n"
