@@ -2,7 +2,7 @@
 // `solverlab claims`: one case per claim, its verdict row in the table "claims" and the
 // data that decided it in "claims-evidence" (claim, series, x, y); a figure per claim
 // with data; the claims table in the report. Thresholds: each claim file's header.
-// The claims have no size knob: they are already CI-sized (all together ~2 s), so
+// The claims have no size knob: they are already CI-sized (all together ~6 s), so
 // --quick runs them unchanged. The timing claim is NOT DECIDED here (no benchmark file).
 #include <algorithm>
 #include <cmath>

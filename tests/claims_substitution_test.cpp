@@ -42,6 +42,9 @@ const Counterexample kCounterexamples[] = {
     {"implicit-larger-steps", "implicit-euler", "implicit-midpoint", "second order against euler: larger steps on the oscillator too"},
     {"smaller-steps-fix-blowups", "euler", "implicit-euler", "backward Euler divides E by 1 + (wh)^2: no gain at any dt"},
     {"velocity-scaling-fixes-blowups", "euler", "implicit-midpoint", "conserves E on the oscillator: the scaling does nothing"},
+    {"euler-momentum", "euler", "symplectic-euler", "its kick and drift each keep L for central pair forces"},
+    {"verlet-stiff-systems", "velocity-verlet", "implicit-euler", "A-stable: stable at 1/60 s on every chain"},
+    {"verlet-game-winner", "midpoint", "rk4", "order 4: T h^4/120 on the oscillator, cheaper at small errors; stable to omega h = 2 sqrt 2"},
 };
 
 TEST(ClaimCounterexample, EverySolverClaimHasOne) {

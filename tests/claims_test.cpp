@@ -129,7 +129,11 @@ TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
       "backwind-first-iteration", "backwind-midpoint-order", "verlet-ghost-friction",
       "verlet-symmetry-order", "velocity-verlet-bounces", "position-verlet-bounces", "verlet-start",
       "ab2-order", "runge-kutta-orders", "euler-blows-up", "velocity-sign-test",
-      "backwind-summary-sign", "inverse-mass-faster"};
+      "backwind-summary-sign", "inverse-mass-faster",
+      // issue 14's new claims
+      "verlet-velocity-estimate", "backwind-more-stable", "verlet-stiff-systems", "euler-momentum",
+      "implicit-larger-steps", "smaller-steps-fix-blowups", "velocity-scaling-fixes-blowups",
+      "verlet-game-winner"};
   for (const auto& id : ids) EXPECT_EQ(find_claim(id).id, id);
   std::set<std::string> seen;
   for (const auto& c : claim_registry()) {
