@@ -144,13 +144,14 @@ std::vector<Figure> figures(const Tables& tables) {
     std::string names;
     for (const auto& s : group) names += (names.empty() ? "" : ", ") + s;
     f.title = "Stability regions |R(z)| <= 1 measured from one step: " + names;
+    const bool has_gsl =
+        std::any_of(group.begin(), group.end(), [](const std::string& s) { return solver_family(s) == "gsl"; });
     f.caption = "Colour: log10 |R(z)| of one step of the code on y' = z y (h = 1), clipped to "
                 "[-2, 2]; blue is stable (|R| < 1), red unstable, the colour break is |R| = 1. "
-                "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus)." +
-                (std::any_of(group.begin(), group.end(), [](const std::string& s) { return solver_family(s) == "gsl"; })
-                     ? " GSL's steppers take two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2."
-                     : "") +
-                agreement_sentence(tables, group);
+                "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus).";
+    if (has_gsl)
+      f.caption += " GSL's steppers take two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2.";
+    f.caption += agreement_sentence(tables, group);
     f.height = 130 + 470 * rows;  // panels are 8 x 12 (Re x Im) at equal scale: no blank band
     f.script =
         "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
