@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/stability_functions.h"
 #include "support/format.h"
@@ -117,12 +118,12 @@ std::vector<Figure> figures(const Tables& tables) {
     f.table = t.name;
     f.title = "Backwind methods on " + s.scene.label() + ": global error at T against iterations k";
     f.caption = "Error at T (max norm, against the exact solution) against the number of backwind "
-                "corrections k, one curve per method and step size. backwind-euler is best at k = 1 "
-                "(Heun, order 2) and worse for every k >= 2, settling on implicit Euler's first-order "
-                "error: the course's 'errors can grow with excess iterations'. backwind-midpoint "
-                "stays second order for every k.";
+                "corrections k, one curve per method and step size. Theory: backwind-euler is Heun "
+                "(order 2) at k = 1 and tends to implicit Euler (order 1) as k grows, where the "
+                "iteration converges; backwind-midpoint tends to implicit midpoint (order 2).";
     std::string plot;
-    const char* colours[] = {"#0077BB", "#EE7733", "#009988"};
+    std::vector<Curve> drawn;  // the figure's curves, for the caption's measured sentence
+    const char* colours[] = {palette_style(0).colour, palette_style(1).colour, palette_style(2).colour};
     for (const auto& method : methods) {
       for (size_t i = 0; i < s.dts.size(); ++i) {
         // The dt as converge() rounded it, read back from the table.
@@ -135,8 +136,14 @@ std::vector<Figure> figures(const Tables& tables) {
                 gnuplot_quote(dt) + " ? $5 : NaN) with linespoints lw 2 pt " +
                 (method == methods[0] ? "7" : "5 dt 2") + " lc rgb '" + colours[i] + "' title " +
                 gnuplot_quote(method + ", dt = " + format_number(s.dts[i]));
+        Curve c{method + ", dt = " + format_number(s.dts[i]), {}};
+        for (const auto& r : t.records())
+          if (r.text("solver") == method && r.text("dt") == dt && r.text("error") != missing_value)
+            c.points.emplace_back(r.number("iterations"), r.number("error"));
+        drawn.push_back(std::move(c));
       }
     }
+    f.caption += range_sentence(drawn, true) + coincidence_sentence(drawn);
     f.script = "set logscale y\nset format y '10^{%L}'\nset xlabel 'backwind iterations k'\n"
                "set ylabel 'global error at T, max norm'\nset xrange [-0.5:" +
                std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset mxtics 2\n"
@@ -151,14 +158,13 @@ std::vector<Figure> figures(const Tables& tables) {
     f.table = it->second.name;
     f.title = "Stability intervals of the backwind methods against iterations k";
     // The dashed lines' colours, named in the caption from the same table the script uses.
-    const std::vector<std::pair<const char*, const char*>> colours = {{"#0077BB", "blue"}, {"#CC3311", "red"}};
+    const std::vector<std::pair<const char*, const char*>> colours = {{palette_style(0).colour, "blue"}, {palette_style(1).colour, "vermillion"}};
     f.caption = "Largest |z| such that |R| <= 1 on the whole segment from 0 along the negative real "
                 "axis (left) and the imaginary axis (right), measured from one step of the code, "
                 "against k. Dashed lines, in each method's colour (" + methods[0] + " " + colours[0].second +
                 ", " + methods[1] + " " + colours[1].second + "): where the fixed-point iteration stops contracting "
-                "(backwind-euler |1 + z| < 2, backwind-midpoint |1 - P(z)/2| < 1). The intervals "
-                "oscillate with k and tend to that limit; backwind-midpoint overshoots it at small k "
-                "(outside the disc the divergence starts from a guess error of only O(z^3)).";
+                "(backwind-euler |1 + z| < 2, backwind-midpoint |1 - P(z)/2| < 1): past it the "
+                "iteration diverges, so large k cannot be stable there.";
     std::string script = "set multiplot layout 1,2 title " + gnuplot_quote(f.title) +
                          " font ',14' noenhanced\nset xlabel 'backwind iterations k'\nset xrange [-0.5:" +
                          std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset key inside bottom right box opaque font ',10'\n";

@@ -127,6 +127,7 @@ const std::vector<std::string> figure_solvers = {"euler", "ab2", "rk4", "velocit
                                                  "implicit-midpoint"};
 
 const std::vector<std::string> time_error_solvers = {"euler", "rk4", "velocity-verlet"};
+constexpr int kDrawnImpacts = 21;  // the impact figures' x range: k = 1..21
 
 // The curves of the bounce table for `solvers` at one contact mode and dt, named by solver.
 std::vector<Curve> bounce_curves(const CsvTable& t, const std::vector<std::string>& solvers,
@@ -136,7 +137,8 @@ std::vector<Curve> bounce_curves(const CsvTable& t, const std::vector<std::strin
     Curve c{solver, {}};
     for (const auto& r : t.records())
       if (r.text("solver") == solver && r.text("contact") == contact && r.text("dt") != missing_value &&
-          std::abs(r.number("dt") - dt) < 1e-12 && r.text("k") != "0" && r.text(y) != missing_value)
+          std::abs(r.number("dt") - dt) < 1e-12 && r.text("k") != "0" && r.number("k") <= kDrawnImpacts &&
+          r.text(y) != missing_value)
         c.points.emplace_back(r.number("k"), r.number(y));
     curves.push_back(std::move(c));
   }
@@ -157,6 +159,7 @@ std::string impact_sentence(const CsvTable& t, const std::vector<std::string>& s
           std::abs(r.number("dt") - dt) > 1e-12 || r.text("k") == "0")
         continue;
       ++impacts;
+      if (r.number("k") > kDrawnImpacts) continue;  // not drawn
       const double e = r.number("energy_ratio") / r.number("energy_ratio_exact") - 1;
       if (std::abs(e) > std::abs(worst)) worst = e;
       if (r.text("rested") == "1" && std::find(rested.begin(), rested.end(), solver) == rested.end())
@@ -166,7 +169,7 @@ std::string impact_sentence(const CsvTable& t, const std::vector<std::string>& s
             (std::abs(worst) <= 0.01 ? "within 1 % of the law" : format_significant(100 * worst, 2) + " %");
   }
   return " Per solver, impacts before T = " + format_number(horizon) + " s and E_k's largest departure from "
-         "the law (+ gained, - lost): " + text + ". " +
+         "the law over the drawn k <= " + std::to_string(kDrawnImpacts) + " (+ gained, - lost): " + text + ". " +
          (rested.empty() ? std::string("No run came to rest: every curve ends at the horizon.")
                          : "Came to rest before the horizon: " + join_words(rested) + ".");
 }
@@ -210,7 +213,7 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   if (!tables.count("bouncing-ball-bounces")) return all;
   const CsvTable& bounces = tables.at("bouncing-ball-bounces");
-  const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:21.5]\nset key outside right top box opaque font ',10'\n";
+  const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:" + std::to_string(kDrawnImpacts) + ".5]\nset key outside right top box opaque font ',10'\n";
   for (const std::string contact : {"course", "event"}) {
     std::vector<std::string> curves;
     for (const auto& s : figure_solvers) curves.push_back(curve(s, contact, 1e-2, "$10", s));

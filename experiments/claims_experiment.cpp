@@ -34,9 +34,17 @@ std::vector<Case> cases(const SuiteConfig&) {
                    }});
     if (c->plot.xlabel.empty()) continue;
     all.push_back({"claims-evidence/" + c->id, "claims-evidence", evidence_header, [c] {
+                     // Each series' points together, in their order: gnuplot draws a line only
+                     // between consecutive rows of one series (interleaved, it draws lone markers).
+                     std::vector<std::string> order;
                      std::vector<CsvRow> rows;
-                     for (const auto& p : cached_observation(*c, {}).points)
+                     for (const auto& p : cached_observation(*c, {}).points) {
+                       if (std::find(order.begin(), order.end(), p.series) == order.end()) order.push_back(p.series);
                        rows.push_back({c->id, p.series, csv_number(p.x), csv_number(p.y)});
+                     }
+                     std::stable_sort(rows.begin(), rows.end(), [&](const CsvRow& a, const CsvRow& b) {
+                       return std::find(order.begin(), order.end(), a[1]) < std::find(order.begin(), order.end(), b[1]);
+                     });
                      return rows;
                    }});
   }

@@ -227,8 +227,8 @@ std::vector<Figure> figures(const Tables& tables) {
       f.title = "Largest stable step against the rope's highest frequency" +
                 std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
       f.caption = "Largest stable dt on " + join_words(distinct(part, "scene")) +
-                  " against its highest frequency omega_max, log-log. Explicit solvers follow the "
-                  "line dt = c / omega_max (omega_max dt constant); ringed points have no interval "
+                  " against its highest frequency omega_max, log-log. The dashed line dt = 2 / omega_max "
+                  "is the limit of a method stable up to omega h = 2 on a linear problem; ringed points have no interval "
                   "(growth at every dt), triangles were stable up to the top of the search "
                   "(8 / omega_max), squares are bounded by a numerical failure above them. " +
                   criterion_text(part) + "The rope falls from rest: its motion grows by itself and "

@@ -178,8 +178,8 @@ std::vector<Figure> figures(const Tables& tables) {
 
 Experiment stability_regions_experiment() {
   return {"stability-regions", "Stability regions measured from the code",
-          "For each one-step solver, |R(z)| on a grid over Re z in [-6, 2], Im z in [-4, 4] "
-          "(161 x 161), measured by one step of the code on y' = z y with h = 1, with the "
+          "For each one-step solver, |R(z)| on a grid over Re z in [-6, 2], Im z in [-6, 6] "
+          "(spacing 0.05: 161 x 241 points; 0.1 and 81 x 121 with --quick), measured by one step of the code on y' = z y with h = 1, with the "
           "analytic curve |R| = 1 (boundary locus of the method's known R = P/Q) overlaid.",
           cases, figures};
 }

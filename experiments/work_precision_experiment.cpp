@@ -69,6 +69,14 @@ long step_budget(const std::string& solver) {
   return solver == "gsl-bsimp" || solver == "odeint-bulirsch-stoer" ? 500 : 100000;
 }
 
+// "1e-03..1e-09": the loosest and tightest tolerance of the table's adaptive runs.
+std::string tolerance_range(const CsvTable& table) {
+  double loosest = 0, tightest = INFINITY;
+  for (const auto& r : table.records())
+    if (r.text("tol") != missing_value) loosest = std::max(loosest, r.number("tol")), tightest = std::min(tightest, r.number("tol"));
+  return std::isfinite(tightest) ? format_number(loosest) + ".." + format_number(tightest) : "none";
+}
+
 // One solver's sweep, cheapest first: dts (whole numbers of steps of T) or tolerances.
 std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool quick) {
   auto probe = make_solver(solver);
@@ -294,7 +302,7 @@ std::vector<Figure> figures(const Tables& tables) {
                          "11-12 f per step (step doubling); implicit solvers' Newton iterations are "
                          "counted as f-evaluations." + floor_note, "f_evals"));
     all.push_back(figure(table, adaptive, name + "-adaptive",
-                         "Work-precision on " + scene + ": adaptive references, rtol = atol = 1e-3..1e-12",
+                         "Work-precision on " + scene + ": adaptive references, rtol = atol = " + tolerance_range(table),
                          "Each point is one tolerance. High-order explicit pairs (rkf78, rk8pd, "
                          "bulirsch-stoer) win at tight tolerances on smooth scenes; the stiff solvers "
                          "(rosenbrock4, msbdf, bsimp) pay for Jacobians (not counted on the x axis)." +
@@ -346,7 +354,8 @@ Experiment work_precision_experiment() {
   return {"work-precision", "Work-precision: error against cost",
           "Error at T against f-evaluations (reproducible) and against wall time (minimum of 3 "
           "repeats after a warm-up; machine-dependent, kept in separate tables) for every solver: "
-          "fixed-step solvers over 8 dts, adaptive references over rtol = atol = 1e-3..1e-12. "
+          "fixed-step solvers over 8 dts, adaptive references over rtol = atol = 1e-3..1e-12 "
+          "(with --quick: the 4 largest dts, and every other tolerance to 1e-9). "
           "Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic "
           "T=10. Failed runs are kept as rows with error NA.",
           cases, figures, timing, report_tables};

@@ -44,6 +44,7 @@ const Counterexample kCounterexamples[] = {
     {"velocity-scaling-fixes-blowups", "euler", "implicit-midpoint", "conserves E on the oscillator: the scaling does nothing"},
     {"euler-momentum", "euler", "symplectic-euler", "its kick and drift each keep L for central pair forces"},
     {"verlet-stiff-systems", "velocity-verlet", "implicit-euler", "A-stable: stable at 1/60 s on every chain"},
+    {"energy-formulas", "rk4", "euler", "its own energy drifts (1 + (omega h)^2 per step): no formula can be judged"},
     {"verlet-game-winner", "midpoint", "rk4", "order 4: T h^4/120 on the oscillator, cheaper at small errors; stable to omega h = 2 sqrt 2"},
 };
 

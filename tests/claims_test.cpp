@@ -133,7 +133,7 @@ TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
       // issue 14's new claims
       "verlet-velocity-estimate", "backwind-more-stable", "verlet-stiff-systems", "euler-momentum",
       "implicit-larger-steps", "smaller-steps-fix-blowups", "velocity-scaling-fixes-blowups",
-      "verlet-game-winner"};
+      "verlet-game-winner", "energy-formulas"};
   for (const auto& id : ids) EXPECT_EQ(find_claim(id).id, id);
   std::set<std::string> seen;
   for (const auto& c : claim_registry()) {

@@ -26,6 +26,7 @@ struct Curve {
   std::string title;
   int in_range = 0;
   std::vector<std::pair<double, double>> points = {};  // the points in range, as gnuplot read them
+  int joined = 0;  // in-range points right after another one: a line is drawn between them
 };
 
 // gnuplot's table of what `name`.gp in `folder` plots (the format's output goes nowhere).
@@ -45,7 +46,11 @@ std::vector<Curve> plotted_curves(const std::string& folder, const std::string& 
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
   std::vector<Curve> curves;
   std::istringstream in(testing::read_file(table));
+  bool previous_in_range = false;
   for (std::string line; std::getline(in, line);) {
+    const bool in_range = line.size() > 2 && line[0] != '#' && line.substr(line.size() - 2) == " i";
+    if (!curves.empty() && in_range && previous_in_range) ++curves.back().joined;
+    previous_in_range = in_range;
     const std::string key = "# Curve title: \"";
     if (line.rfind(key, 0) == 0) curves.push_back({line.substr(key.size(), line.size() - key.size() - 1)});
     else if (!curves.empty() && line.size() > 2 && line[0] != '#' && line.substr(line.size() - 2) == " i") {
@@ -256,6 +261,29 @@ TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
     }
   }
   EXPECT_GT(pairs, 0);  // the quick suite has such curves (midpoint and the backwind methods on harmonic)
+}
+
+}  // namespace
+}  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// A claim figure draws each series as a line through its points: the legend shows a line,
+// so the plot must draw one (rows of two series interleaved in the CSV drew lone markers).
+TEST(SuiteFigures, ClaimSeriesAreDrawnAsLines) {
+  const auto s = testing::cached_suite("quick", "--quick");
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  int checked = 0;
+  for (const auto& [folder, name] : figure_scripts(s.dir)) {
+    if (name.rfind("claim-", 0) != 0) continue;
+    for (const auto& c : plotted_curves(folder, name)) {
+      if (c.in_range < 2) continue;
+      ++checked;
+      EXPECT_GT(c.joined, 0) << name << ": series '" << c.title << "' has " << c.in_range << " points and no line";
+    }
+  }
+  EXPECT_GT(checked, 40);
 }
 
 }  // namespace

@@ -30,8 +30,7 @@ Claim euler_adds_energy_claim() {
                 "On any conservative oscillation the eigenvalues i omega of the Jacobian give "
                 "|1 + i omega h| > 1, so the same holds to leading order (kepler, spring-pendulum).";
   c.plot = {"time t (time units; s on spring-pendulum)", "relative energy change (E - E0)/|E0|", false, false,
-            "Energy of Euler runs against time on the three conservative scenes. Every curve "
-            "rises: the errors add energy."};
+            "Energy of Euler runs against time on the three conservative scenes."};
   c.solvers = {"euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;

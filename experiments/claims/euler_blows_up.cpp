@@ -54,7 +54,9 @@ Claim euler_blows_up_claim() {
                 "1 + y^4/2 per step: unbounded as N grows, however small y.";
   c.plot = {"time t (time units)", "max relative energy change so far (log scale)", false, true,
             "Energy growth on the oscillator at dt = 0.2, per method: the largest relative energy "
-            "change so far, on a log axis (a method whose change never rose above 0 has no curve). "
+            "change so far, on a log axis, of euler and of the methods expected to keep growing "
+            "(midpoint, backwind-euler k=1, ab2), drawn where it is above 0; the bounded methods' "
+            "largest change over their bound is in the evidence. "
             "The claim's verdict comes from the bounds in its statement, per omega h (the table)."};
   c.solvers = {"euler", "rk4", "velocity-verlet", "position-verlet", "symplectic-euler", "implicit-euler",
                "implicit-midpoint", "backwind-euler", "midpoint", "ab2"};
