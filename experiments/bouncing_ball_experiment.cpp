@@ -217,10 +217,11 @@ std::vector<Figure> figures(const Tables& tables) {
   for (const std::string contact : {"course", "event"}) {
     std::vector<std::string> curves;
     for (const auto& s : figure_solvers) curves.push_back(curve(s, contact, 1e-2, "$10", s));
-    curves.push_back("0.8**(2*x) with lines lw 3 lc rgb 'black' dt 3 title 'exact e^{2k}'");
+    // Thick grey under the curves, as the exact parabolas are: no solver's colour.
+    curves.insert(curves.begin(), "0.8**(2*x) with lines lw 6 lc rgb '#bbbbbb' title 'exact e^{2k}'");
     all.push_back({"bouncing-ball-energy-" + contact,
                    "Vertical energy after each impact, contact=" + contact + ", dt = 1e-2",
-                   "E_k/(g h) after impact k against the exact e^{2k} (dotted), e = 0.8, h = 1 m. " +
+                   "E_k/(g h) after impact k against the exact e^{2k} (thick grey), e = 0.8, h = 1 m. " +
                        std::string(contact == "course"
                                        ? "The course's repair after the step reflects the overshoot."
                                        : "The crossing is located inside the step, so E_k is set by the "
