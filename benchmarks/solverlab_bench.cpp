@@ -11,7 +11,7 @@
 //   f/-/-/...    one System::f: the unit of overhead = ns_per_step / (f_per_step * f_ns).
 //   triad/...    STREAM triad a = b + q c on three state-sized arrays, 24 bytes per element
 //                counted (no write-allocate), reported as bytes_per_second.
-//   inverse-mass/{mass,inverse}/-/rope-chain/n   rope-chain's f written dividing by the
+//   inverse-mass/{mass,inverse}/-/rope-chain/n   (n = 10 ... 10^6, every decade) rope-chain's f written dividing by the
 //                mass against multiplying by the stored inverse mass (the claims issue),
 //                two implementations in this file on the same data, checked against the
 //                problem's own f before timing.
@@ -70,6 +70,8 @@ struct Scene {
 };
 
 const std::vector<long> kRopeSizes = {10, 1000, 100000, 1000000};
+// The inverse-mass-faster claim decides from at least six pairs (issue 14): every decade.
+const std::vector<long> kInverseMassSizes = {10, 100, 1000, 10000, 100000, 1000000};
 
 std::string name(const std::string& kind, const std::string& solver, const std::string& library,
                  const Scene& sc) {
@@ -336,7 +338,7 @@ void register_all() {
     register_solver("implicit-midpoint", "hand-written", "implicit-midpoint", sc);
     register_cvode_bdf(sc);
   }
-  for (long n : kRopeSizes) register_inverse_mass<false>(n), register_inverse_mass<true>(n);
+  for (long n : kInverseMassSizes) register_inverse_mass<false>(n), register_inverse_mass<true>(n);
 }
 
 }  // namespace

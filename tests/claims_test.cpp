@@ -146,6 +146,15 @@ TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
   EXPECT_THROW(find_claim("no-such-claim"), UsageError);
 }
 
+// Decide over the range (issue 14): every claim's verdict is combined from a sweep of at
+// least six cases (the timing claim's cases are benchmark pairs: RealBenchmarkFileIsDecided).
+TEST(ClaimRegistry, EveryClaimDecidesFromAtLeastSixCases) {
+  for (const auto& c : claim_registry()) {
+    if (c.timing) continue;
+    EXPECT_GE(cached_observation(c, {}).cases.size(), 6u) << c.id;
+  }
+}
+
 // Every quote is the notes' own words (emphasis markup aside): found in the notes. The
 // notes are the course's, not part of this repository: give their path (the slides as
 // text) in SOLVERLAB_COURSE_NOTES to run this check.
@@ -255,10 +264,11 @@ TEST(ClaimsReport, BenchResultsDecideTheTimingClaim) {
   std::remove(path.c_str());
 }
 
-// A real solverlab_bench output (tests/data/inverse_mass_bench.json, written by
-// `scripts/bench.sh out/bench/b.csv --benchmark_filter='inverse-mass/.*/rope-chain/(10|1000)/'`:
-// context preamble, 5 repetitions and the aggregates) is read and decided, whatever the
-// verdict on the machine that wrote it (there: CONFIRMED, ratios ~0.7).
+// A real solverlab_bench output (tests/data/inverse_mass_bench.json, written 2026-12-16 on
+// this project's 2-core AMD EPYC by `scripts/bench.sh out/bench-im/b.csv
+// --benchmark_filter='inverse-mass/'`: context preamble, six rope sizes, 5 repetitions and
+// the aggregates) is read and decided, whatever the verdict on the machine that wrote it
+// (there: CONFIRMED, median ratios 0.69 to 0.75), from all six pairs.
 TEST(ClaimsReport, RealBenchmarkFileIsDecided) {
   // The source tree: from this file's path as compiled (relative to the test's working
   // directory under ctest) or, run from elsewhere, from the binary's (build/release/solverlab).
@@ -273,7 +283,7 @@ TEST(ClaimsReport, RealBenchmarkFileIsDecided) {
   context.bench_results = dir + "/data/inverse_mass_bench.json";
   const Observation o = find_claim("inverse-mass-faster").decide(context);
   EXPECT_NE(o.verdict, Verdict::not_decided) << o.detail;
-  EXPECT_GE(o.cases.size(), 2u);
+  EXPECT_GE(o.cases.size(), 6u);
   for (const auto& k : o.cases) EXPECT_NE(k.settings.find("(5 repetitions)"), std::string::npos) << k.settings;
 }
 

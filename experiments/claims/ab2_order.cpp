@@ -1,16 +1,28 @@
 // ab2-order — two-step Adams-Bashforth is an explicit second-order method; what does it
-// do to energy? Measure: order fitted by converge() on harmonic (T=10, dt 1e-3..1e-1) and
-// kepler (e=0.6, T=2 pi, dt 5e-4..2e-2); energy gain per step on harmonic at dt=0.1 over
-// T=1000, as log(E_N/E_0)/N, against the theory log(1 + (omega h)^4/2).
-// Threshold: CONFIRMED when both orders are in [1.8, 2.2] and the measured gain per step
-// is within 10 % of theory (it gains energy, twice as fast as midpoint); REFUTED otherwise.
+// do to energy? Measures: the order fitted by converge() on each of the six scenes of
+// experiments/claims/order_sweep.h (6 cases), and the energy gain per step on harmonic
+// over T = 1000 at three step sizes (3 cases), log(E_N/E_0)/N, against the theory
+// log|zeta(i omega h)|^2 of the method's principal root (below).
+// Threshold: CONFIRMED when every order is in kSecond and every measured gain is within
+// kRateTol of theory (it gains energy, at about twice midpoint's rate); REFUTED otherwise.
 #include <cmath>
+#include <complex>
 
-#include "experiments/claims/claim_helpers.h"
+#include "experiments/claims/order_sweep.h"
 
 namespace solverlab {
 namespace {
-constexpr double kOrderLo = 1.8, kOrderHi = 2.2, kRateTol = 0.1;
+constexpr OrderRange kSecond{1.8, 2.2};
+constexpr double kRateTol = 0.1, kEnergyEnd = 1000;
+const std::vector<double> kEnergyDts = {0.05, 0.1, 0.2};  // omega h on the oscillator (omega = 1)
+
+// ab2 on y' = z y/h: zeta^2 = zeta (1 + 3z/2) - z/2, whose principal root (the one -> 1 as
+// z -> 0) is ((1 + 3z/2) + sqrt((1 + 3z/2)^2 - 2z))/2 = 1 + z + z^2/2 - z^3/4 - ...
+// The energy of the oscillator is |y|^2: per step it is multiplied by |zeta(i y)|^2.
+double theory_gain_per_step(double omega_h) {
+  const std::complex<double> z(0, omega_h), b = 1.0 + 1.5 * z;
+  return std::log(std::norm((b + std::sqrt(b * b - 2.0 * z)) / 2.0));
+}
 }  // namespace
 
 Claim ab2_order_claim() {
@@ -18,39 +30,41 @@ Claim ab2_order_claim() {
   c.id = "ab2-order";
   c.slide = "MORE! “2-step” Adams-Bashforth:";
   c.quote = "Another (linear) Explicit Quadratic Method:";
-  c.statement = "ab2's fitted order on harmonic (T=10) and kepler (e=0.6, T=2pi) in [" + num(kOrderLo) + ", " +
-                num(kOrderHi) + "]; on harmonic at dt=0.1 over T=1000 it gains energy, log(E_N/E_0)/N within " +
-                num(100 * kRateTol) + "% of log(1+(omega h)^4/2).";
-  c.experiment = "convergence sweeps; one long energy run";
+  c.statement = "ab2's fitted order on each of " + order_scenes_text() + ": in " + kSecond.text() +
+                "; on harmonic over T=" + num(kEnergyEnd) + " at dt = " + num_list(kEnergyDts) +
+                " it gains energy, log(E_N/E_0)/N within " + num(100 * kRateTol) +
+                "% of log|zeta(i omega h)|^2 = log(1 + (omega h)^4/2 + ...), zeta its principal root.";
+  c.experiment = "convergence sweeps; long energy runs";
   c.expected = Verdict::confirmed;
   c.reasoning = "Local error (5/12) h^3 y''' (Hairer, Norsett & Wanner I, III.1): order 2. On "
                 "y' = i omega y its principal root solves zeta^2 = zeta (1 + 3z/2) - z/2: zeta = "
                 "1 + z + z^2/2 - z^3/4 - z^4/8 + ..., so |zeta(iy)|^2 = 1 + y^4/2 + O(y^6) > 1: "
                 "energy gained each step, at twice midpoint's rate (1 + y^4/4).";
   c.plot = {"time t (time units)", "relative energy change (E - E0)/|E0|", false, false,
-            "Energy of ab2 on the oscillator at dt = 0.1 against the theory (1 + (omega h)^4/2)^N - 1: "
-            "an explicit second-order method that gains energy steadily."};
+            "Energy of ab2 on the oscillator at dt = " + num(kEnergyDts[1]) + " against the theory "
+            "|zeta(i omega h)|^(2N) - 1: an explicit second-order method that gains energy steadily."};
   c.solvers = {"ab2"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    const OrderFit h = fitted_order("harmonic", {}, ctx.solver("ab2"), log_space(1e-3, 1e-1, 6), 10);
-    const OrderFit k = fitted_order("kepler", {}, ctx.solver("ab2"), log_space(5e-4, 2e-2, 6), 2 * M_PI);
-    const double dt = 0.1, t_end = 1000;
+    add_order_cases(o, ctx, "ab2", kSecond, "");  // the figure is the energy run
     auto p = make_problem("harmonic");
-    const EnergySeries t = energy_series(*p, ctx.solver("ab2"), dt, t_end, 100);
-    const double measured = std::log1p(t.final_rel) / double(t.steps);
-    const double theory = std::log1p(std::pow(dt, 4) / 2);
-    add_series(o, "ab2", t.t, t.rel);
-    std::vector<double> th;
-    for (double x : t.t) th.push_back(std::expm1(theory * std::round(x / dt)));
-    add_series(o, "theory", t.t, th);
-    o.evidence = {{"harmonic order", h.order}, {"kepler order", k.order},
-                  {"energy gain per step", measured}, {"theory gain per step", theory}};
-    const bool second = h.order >= kOrderLo && h.order <= kOrderHi && k.order >= kOrderLo && k.order <= kOrderHi;
-    const bool gains = !t.failed && std::abs(measured / theory - 1) < kRateTol;
-    o.verdict = holds_if(second && gains);
-    o.detail = second ? (gains ? "second order; gains energy as 1 + (omega h)^4/2 per step" : "energy not as derived")
-                      : "not second order";
+    for (double dt : kEnergyDts) {
+      const EnergySeries t = energy_series(*p, ctx.solver("ab2"), dt, kEnergyEnd, 100);
+      const double measured = t.failed ? NAN : std::log1p(t.final_rel) / double(t.steps);
+      const double theory = theory_gain_per_step(dt);
+      o.evidence.push_back({"energy gain per step dt=" + num(dt), measured});
+      o.evidence.push_back({"theory gain per step dt=" + num(dt), theory});
+      o.cases.push_back({"harmonic dt=" + num(dt), "energy gain per step / theory", measured / theory,
+                         holds_if(std::abs(measured / theory - 1) < kRateTol)});
+      if (dt != kEnergyDts[1]) continue;
+      add_series(o, "ab2", t.t, t.rel);
+      std::vector<double> th;
+      for (double x : t.t) th.push_back(std::expm1(theory * std::round(x / dt)));
+      add_series(o, "theory", t.t, th);
+    }
+    o.verdict = everywhere(o.cases);
+    o.detail = o.verdict == Verdict::confirmed ? "second order; gains energy as |zeta(i omega h)|^2 per step"
+                                               : "not as derived at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

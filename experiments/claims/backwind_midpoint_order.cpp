@@ -1,6 +1,6 @@
 // backwind-midpoint-order — the backwind midpoint method is a 'higher-order' implicit
-// method. Measure: fitted order (converge()) on harmonic (T=10, dt 1e-3..1e-1) and kepler
-// (e=0.6, T=2 pi, dt 5e-4..2e-2) of backwind-midpoint (k=1), backwind-euler with k=2
+// method. Measure: fitted order (converge()) on each of the six scenes of
+// experiments/claims/order_sweep.h (6 cases) of backwind-midpoint (k=1), backwind-euler with k=2
 // (the course's implicit method it improves on) and midpoint (its explicit base); and the
 // largest stable dt on harmonic (stability(), over its fixed number of steps) of backwind-midpoint and implicit-euler.
 // Per scene: the comparison needs its references, backwind-euler k=2's order in kFirst
@@ -11,15 +11,13 @@
 // scenes' common verdict, else DEPENDS. Stability is reported, not thresholded.
 #include <cmath>
 
-#include "experiments/claims/claim_helpers.h"
+#include "experiments/claims/order_sweep.h"
 #include "experiments/metrics/stability.h"
 
 namespace solverlab {
 namespace {
-struct Window { double lo, hi; bool has(double x) const { return x >= lo && x <= hi; } };
-constexpr Window kFirst{0.8, 1.2}, kSecond{1.8, 2.2};
+constexpr OrderRange kFirst{0.8, 1.2}, kSecond{1.8, 2.2};
 constexpr double kHigher = 2.5;
-std::string text(Window w) { return "[" + num(w.lo) + ", " + num(w.hi) + "]"; }
 }  // namespace
 
 Claim backwind_midpoint_order_claim() {
@@ -27,9 +25,9 @@ Claim backwind_midpoint_order_claim() {
   c.id = "backwind-midpoint-order";
   c.slide = "Midpoint (Quadratic) Inverse Method";
   c.quote = "Try this higher-order implicit or ‘backwind’ method:";
-  c.statement = "fitted order on harmonic (T=10) and kepler (e=0.6, T=2pi), on each: above " + num(kHigher) +
-                " (higher than midpoint) or in " + text(kSecond) + " (order 2) for backwind-midpoint, "
-                "given backwind-euler:iterations=2 in " + text(kFirst) + " and midpoint in " + text(kSecond) +
+  c.statement = "fitted order on each of " + order_scenes_text() + ": above " + num(kHigher) +
+                " (higher than midpoint) or in " + kSecond.text() + " (order 2) for backwind-midpoint, "
+                "given backwind-euler:iterations=2 in " + kFirst.text() + " and midpoint in " + kSecond.text() +
                 "; largest stable dt on harmonic (T=100) reported.";
   c.experiment = "convergence sweeps; stability search";
   c.expected = Verdict::depends;
@@ -40,23 +38,19 @@ Claim backwind_midpoint_order_claim() {
                 "toward R* by a factor (1 - P(z)/2): every k keeps order 2, never 3.";
   c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
             "Convergence of the backwind midpoint method against its explicit base (midpoint) "
-            "and the iterative backwind Euler with two corrections, on kepler (e=0.6, one "
-            "orbit). Backwind midpoint's slope is 2, like midpoint's: higher than backwind "
-            "Euler's 1, not higher than midpoint."};
+            "and the iterative backwind Euler with two corrections, on " + plotted_order_scene_text() +
+                ". Backwind midpoint's slope is 2, like midpoint's: higher than backwind "
+                "Euler's 1, not higher than midpoint."};
   c.solvers = {"backwind-midpoint", "backwind-euler", "midpoint", "implicit-euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    struct Sweep { const char* problem; double lo, hi, t_end; };
-    for (Sweep s : {Sweep{"harmonic", 1e-3, 1e-1, 10}, Sweep{"kepler", 5e-4, 2e-2, 2 * M_PI}}) {
+    for (const auto& scene : order_scenes()) {
       double order[3];
       int i = 0;
       for (const char* solver : {"backwind-midpoint", "backwind-euler:iterations=2", "midpoint"}) {
-        // First-order methods reach the asymptotic window (errors < 0.1) on kepler only at
-        // smaller steps: backwind Euler's sweep is shifted down by a factor 250 there.
-        const double shift = i == 1 && std::string(s.problem) == "kepler" ? 1.0 / 250 : 1.0;
-        const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo * shift, s.hi * shift, 6), s.t_end);
-        o.evidence.push_back({std::string(s.problem) + " order " + solver, f.order});
-        if (std::string(s.problem) == "kepler") add_series(o, solver, f.dts, f.errors);
+        const OrderFit f = scene_order(scene, ctx.solver(solver));
+        o.evidence.push_back({scene.label + " order " + solver, f.order});
+        if (&scene == &plotted_order_scene()) add_series(o, solver, f.dts, f.errors);
         order[i++] = f.order;
       }
       const double bm = order[0];
@@ -65,7 +59,7 @@ Claim backwind_midpoint_order_claim() {
                         : kSecond.has(bm)                                ? Verdict::depends
                         : bm < kSecond.lo                                ? Verdict::refuted
                                                                          : Verdict::not_decided;
-      o.cases.push_back({s.problem, "backwind-midpoint order", bm, v});
+      o.cases.push_back({scene.label, "backwind-midpoint order", bm, v});
     }
     for (const char* solver : {"backwind-midpoint", "implicit-euler"}) {
       const Stability st = stability({"harmonic", {}, ctx.solver(solver)});
@@ -73,7 +67,7 @@ Claim backwind_midpoint_order_claim() {
                             st.max_stable_dt ? *st.max_stable_dt : NAN});
     }
     o.verdict = combine_cases(o.cases);
-    o.detail = o.verdict == Verdict::depends ? "order 2 on both scenes: above backwind Euler k>=2, equal to midpoint"
+    o.detail = o.verdict == Verdict::depends ? "order 2 on every scene: above backwind Euler k>=2, equal to midpoint"
                : o.verdict == Verdict::not_decided ? "a reference order (backwind Euler k=2, midpoint) was not as derived, or the fit is ambiguous"
                                                   : "orders not as derived";
     return o;

@@ -2,19 +2,24 @@
 // backwind correction as sErr = s1 - s3, s2 = s2 - sErr/2, while the detailed slides add
 // (s1 - s3)/2. Claim tested: taken literally, the summary is the same method.
 // Measure: backwind-euler:correction=summary-slide (k=1) against the default
-// (correction=detailed-slides): order fitted by converge() on harmonic (T=10, dt
-// 1e-3..1e-1) and kepler (e=0.6, T=2 pi, dt 5e-4..2e-2; first-order sweeps 250x smaller);
-// harmonic's per-step energy factor at dt=0.1 against |R(i y)|^2 = 1 + 2 y^2 + y^4/4.
-// Threshold: CONFIRMED (same method) when the literal version's orders are in [1.8, 2.2]
-// like the default's; REFUTED when they are in [0.8, 1.2] (an erratum: the summary's sign
-// must be +, or sErr = s3 - s1 as on the next slide).
+// (correction=detailed-slides): order fitted by converge() on each of the six scenes of
+// experiments/claims/order_sweep.h (6 cases), and the per-step energy factor on harmonic
+// at three step sizes (3 cases) against the literal reading's |R(i y)|^2 = 1 + 2 y^2 + y^4/4
+// and Heun's (the detailed slides') 1 + y^4/4.
+// Per case: CONFIRMED (same method) when the literal version's order is in kSecond like
+// the default's, or its energy factor is Heun's; REFUTED when its order is in kFirst while
+// the default's is in kSecond, or its factor is the literal reading's (an erratum: the
+// summary's sign must be +, or sErr = s3 - s1 as on the next slide); NOT DECIDED else.
 #include <cmath>
 
-#include "experiments/claims/claim_helpers.h"
+#include "experiments/claims/order_sweep.h"
 
 namespace solverlab {
 namespace {
-constexpr double kSecondLo = 1.8, kSecondHi = 2.2, kFirstLo = 0.8, kFirstHi = 1.2, kFactorTol = 1e-9;
+constexpr OrderRange kSecond{1.8, 2.2}, kFirst{0.8, 1.2};
+constexpr double kFactorTol = 1e-9, kEnergyEnd = 10;
+const std::vector<double> kEnergyDts = {0.05, 0.1, 0.2};  // omega h on the oscillator (omega = 1)
+bool near(double measured, double theory) { return std::abs(measured / theory - 1) < kFactorTol; }
 }  // namespace
 
 Claim backwind_summary_sign_claim() {
@@ -24,10 +29,10 @@ Claim backwind_summary_sign_claim() {
   c.quote = "Find residue: $s_{\\text{Err}} = s_1 - s_3^{(0)}$; then … Remove half-residue: "
             "$s_2^{(1)} = s_2^{(0)} - s_{\\text{Err}}/2$.";
   c.statement = "backwind-euler:correction=summary-slide is the same method as the detailed slides' "
-                "(default): its fitted order on harmonic (T=10) and kepler (e=0.6, T=2pi) is in [" + num(kSecondLo) +
-                ", " + num(kSecondHi) + "] like the default's (REFUTED when it is in [" + num(kFirstLo) + ", " +
-                num(kFirstHi) + "] and its energy factor per step on harmonic, dt=0.1, is 1+2(omega h)^2+(omega "
-                "h)^4/4 to " + num(kFactorTol) + ").";
+                "(default): on each of " + order_scenes_text() + " its fitted order is in " + kSecond.text() +
+                " like the default's (REFUTED where it is in " + kFirst.text() + "); on harmonic at dt = " +
+                num_list(kEnergyDts) + " (T=" + num(kEnergyEnd) + ") its energy factor per step is Heun's "
+                "1+(omega h)^4/4 (REFUTED where it is 1+2(omega h)^2+(omega h)^4/4), to " + num(kFactorTol) + ".";
   c.experiment = "convergence sweeps and an energy run of both corrections";
   c.expected = Verdict::refuted;
   c.erratum = "the sign of the half-residue is +: s2 = s2(0) + sErr/2, as the detailed slides have it; "
@@ -40,42 +45,40 @@ Claim backwind_summary_sign_claim() {
                 "slides write (or sErr = s3 - s1, as the midpoint slide does).";
   c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
             "The backwind correction as the detailed slides write it (+sErr/2) and as the "
-            "summary slide writes it (-sErr/2), on kepler (e=0.6, one orbit). The literal "
+            "summary slide writes it (-sErr/2), on " + plotted_order_scene_text() + ". The literal "
             "summary converges with slope 1, not 2: a different, lower-order method."};
   c.solvers = {"backwind-euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    struct Sweep { const char* problem; double lo, hi, t_end; };
-    bool literal_second = true, literal_first = true, default_second = true;
-    for (Sweep s : {Sweep{"harmonic", 1e-3, 1e-1, 10}, Sweep{"kepler", 5e-4, 2e-2, 2 * M_PI}})
-      for (const char* solver : {"backwind-euler", "backwind-euler:correction=summary-slide"}) {
-        // First-order methods reach the asymptotic window (errors < 0.1) on kepler only at
-        // smaller steps: their sweep is shifted down by a factor 250.
-        const bool first = std::string(solver).find("iterations=2") != std::string::npos ||
-                           std::string(solver).find("summary") != std::string::npos;
-        const double shift = first && std::string(s.problem) == "kepler" ? 1.0 / 250 : 1.0;
-        const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo * shift, s.hi * shift, 6), s.t_end);
-        const bool literal = std::string(solver).find("summary") != std::string::npos;
-        o.evidence.push_back({std::string(s.problem) + " order " + (literal ? "summary-slide" : "detailed-slides"), f.order});
-        if (std::string(s.problem) == "kepler")
-          add_series(o, literal ? "summary slide as written (-sErr/2)" : "detailed slides (+sErr/2)", f.dts, f.errors);
-        const bool second = f.order >= kSecondLo && f.order <= kSecondHi;
-        if (literal) literal_second = literal_second && second, literal_first = literal_first && f.order >= kFirstLo && f.order <= kFirstHi;
-        else default_second = default_second && second;
+    const std::string detailed = ctx.solver("backwind-euler"),
+                      literal = ctx.solver("backwind-euler:correction=summary-slide");
+    for (const auto& scene : order_scenes()) {
+      const OrderFit d = scene_order(scene, detailed), l = scene_order(scene, literal);
+      o.evidence.push_back({scene.label + " order detailed-slides", d.order});
+      o.evidence.push_back({scene.label + " order summary-slide", l.order});
+      if (&scene == &plotted_order_scene()) {
+        add_series(o, "detailed slides (+sErr/2)", d.dts, d.errors);
+        add_series(o, "summary slide as written (-sErr/2)", l.dts, l.errors);
       }
-    const double h = 0.1;
-    o.evidence.push_back({"summary-slide energy factor per step",
-                          energy_factor_per_step("harmonic", {}, ctx.solver("backwind-euler:correction=summary-slide"), h, 10)});
-    const double factor = o.evidence.back().value, theory = 1 + 2 * h * h + std::pow(h, 4) / 4;
-    o.evidence.push_back({"theory 1+2(omega h)^2+(omega h)^4/4", theory});
-    o.evidence.push_back({"detailed-slides energy factor per step",
-                          energy_factor_per_step("harmonic", {}, ctx.solver("backwind-euler"), h, 10)});
-    if (default_second && literal_second) o.verdict = Verdict::confirmed;
-    else if (default_second && literal_first && std::abs(factor / theory - 1) < kFactorTol) o.verdict = Verdict::refuted;
-    else o.verdict = Verdict::depends;
+      const Verdict v = !kSecond.has(d.order) ? Verdict::not_decided
+                        : kSecond.has(l.order) ? Verdict::confirmed
+                        : kFirst.has(l.order)  ? Verdict::refuted
+                                               : Verdict::not_decided;
+      o.cases.push_back({scene.label, "summary-slide order", l.order, v});
+    }
+    for (double h : kEnergyDts) {
+      const double factor = energy_factor_per_step("harmonic", {}, literal, h, kEnergyEnd);
+      const double as_written = 1 + 2 * h * h + std::pow(h, 4) / 4, heun = 1 + std::pow(h, 4) / 4;
+      o.evidence.push_back({"summary-slide energy factor per step dt=" + num(h), factor});
+      o.evidence.push_back({"theory as written 1+2(omega h)^2+(omega h)^4/4 dt=" + num(h), as_written});
+      const Verdict v = near(factor, heun) ? Verdict::confirmed : near(factor, as_written) ? Verdict::refuted : Verdict::not_decided;
+      o.cases.push_back({"harmonic dt=" + num(h), "summary-slide energy factor per step", factor, v});
+    }
+    o.verdict = combine_cases(o.cases);
     o.detail = o.verdict == Verdict::refuted
-                   ? "ERRATUM: the literal summary is first order; the sign must be s2 + sErr/2"
-                   : "the literal summary behaves like the detailed slides";
+                   ? "ERRATUM: the literal summary is first order and gains energy as 1+2(omega h)^2; the sign must be s2 + sErr/2"
+               : o.verdict == Verdict::confirmed ? "the literal summary behaves like the detailed slides"
+                                                 : "the cases split: refuted at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

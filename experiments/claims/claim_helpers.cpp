@@ -42,12 +42,14 @@ double energy_growth(const std::string& problem, const std::vector<std::string>&
 double energy_factor_per_step(const std::string& problem, const std::vector<std::string>& settings,
                               const std::string& solver, double dt, double t_end) {
   auto p = make_problem(problem, settings);
-  const State s0 = p->initial_state();
-  const double e0 = p->energy(s0);
-  const EnergySeries trace = energy_series(*p, solver, dt, t_end, 1L << 40);
-  if (trace.failed || trace.steps == 0) return NAN;
-  const double e_end = e0 + trace.final_rel * p->energy_scale(s0);
-  return std::pow(e_end / e0, 1.0 / double(trace.steps));
+  auto s = make_solver(solver);
+  check_fits(*s, *p);
+  const RunResult r = simulate(*p, *s, RunOptions{whole(dt, t_end), t_end});
+  if (r.failed || r.steps == 0) return NAN;
+  // E(T) from the final state itself, not E0 + (E(T) - E0): a run that loses nearly all
+  // its energy (backward Euler at omega h = 4 keeps 0.0588 per step) would otherwise
+  // lose the digits of E(T) to the cancellation.
+  return std::pow(p->energy(r.final_state) / p->energy(p->initial_state()), 1.0 / double(r.steps));
 }
 
 EnergyDrift energy_drift(const EnergySeries& trace) {

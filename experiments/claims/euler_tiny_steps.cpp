@@ -1,16 +1,17 @@
 // euler-tiny-steps — smaller Euler steps help only in proportion: first order.
-// Measure: global error of `euler` at T=10 on harmonic (omega=1) for dt = 1e-1 ... 1e-4
-// (7 log-spaced), the order fitted by converge(), and the error ratio between dt=1e-2
-// and dt=1e-3 (10x the f-evaluations).
-// Threshold: CONFIRMED when the fitted order is in [0.9, 1.1] and the error ratio for
-// 10x the work is in [8, 12] (a tenth of the error, not a hundredth); REFUTED otherwise.
+// Measure: the order of `euler` fitted by converge() on each of the six scenes of
+// experiments/claims/order_sweep.h (6 cases). An order p means 10x the steps (10x the
+// f-evaluations) divide the error by 10^p.
+// Threshold: CONFIRMED when every fitted order is in kFirst, so that 10x the work buys
+// between 10^0.9 = 7.9 and 10^1.1 = 12.6 times less error (a tenth of the error, not a
+// hundredth); REFUTED when any is not.
 #include <cmath>
 
-#include "experiments/claims/claim_helpers.h"
+#include "experiments/claims/order_sweep.h"
 
 namespace solverlab {
 namespace {
-constexpr double kOrderLo = 0.9, kOrderHi = 1.1, kRatioLo = 8, kRatioHi = 12;
+constexpr OrderRange kFirst{0.9, 1.1};
 }  // namespace
 
 Claim euler_tiny_steps_claim() {
@@ -18,28 +19,26 @@ Claim euler_tiny_steps_claim() {
   c.id = "euler-tiny-steps";
   c.slide = "Euler + Tiny Timesteps? → Tiny Help";
   c.quote = "b) smaller errors require smaller steps";
-  c.statement = "euler on harmonic, T=10, dt 1e-4..1e-1: fitted order in [" + num(kOrderLo) + ", " + num(kOrderHi) +
-                "], and error(dt=1e-2)/error(dt=1e-3) in [" + num(kRatioLo) + ", " + num(kRatioHi) +
-                "] for 10x the f-evaluations.";
-  c.experiment = "convergence sweep of euler on harmonic";
+  c.statement = "euler's fitted order on each of " + order_scenes_text() + ": in " + kFirst.text() +
+                ", so that 10x the f-evaluations buy " + num(std::round(std::pow(10, kFirst.lo) * 10) / 10) + " to " +
+                num(std::round(std::pow(10, kFirst.hi) * 10) / 10) + " times less error.";
+  c.experiment = "convergence sweeps of euler";
   c.expected = Verdict::confirmed;
   c.reasoning = "Euler's local error is (h^2/2) s'' per step, so over T/h steps the global error "
                 "is O(h): ten times the steps (ten times the work) buys ten times less error "
                 "(Hairer, Norsett & Wanner, Solving ODEs I, II.3).";
-  c.plot = {"step size dt (time units)", "global error at T=10, max norm", true, true,
-            "Euler's global error on the oscillator against the step size, log-log. The slope "
-            "is 1: every tenfold cut of dt (tenfold work) buys only a tenfold smaller error."};
+  c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
+            "Euler's global error against the step size on " + plotted_order_scene_text() +
+                ", log-log. The slope is 1: every tenfold cut of dt (tenfold work) buys only a "
+                "tenfold smaller error."};
   c.solvers = {"euler"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    const OrderFit fit = fitted_order("harmonic", {}, ctx.solver("euler"), log_space(1e-4, 1e-1, 7), 10);
-    add_series(o, "euler", fit.dts, fit.errors);
-    const double ratio = global_error("harmonic", {}, ctx.solver("euler"), 1e-2, 10) /
-                         global_error("harmonic", {}, ctx.solver("euler"), 1e-3, 10);
-    o.evidence = {{"fitted order", fit.order}, {"error ratio for 10x work", ratio}};
-    const bool first_order = fit.order >= kOrderLo && fit.order <= kOrderHi;
-    o.verdict = holds_if(first_order && ratio >= kRatioLo && ratio <= kRatioHi);
-    o.detail = first_order ? "first order: 10x the work for 10x less error" : "not first order";
+    add_order_cases(o, ctx, "euler", kFirst, "euler");
+    o.verdict = everywhere(o.cases);  // an order must hold on every scene
+    o.detail = o.verdict == Verdict::confirmed
+                   ? "first order on every scene: 10x the work for 10x less error"
+                   : "not first order at " + cases_with(o.cases, Verdict::refuted);
     return o;
   };
   return c;

@@ -1,25 +1,26 @@
 // implicit-loses-energy — implicit methods lose energy, are more stable and allow larger
 // steps, but are not necessarily more accurate; and does the course's iterative
 // backwind method share these properties?
-// Measures (harmonic, omega = 1):
-//   implicit-euler: per-step energy factor at dt = 0.1 (theory 1/(1 + (omega h)^2));
-//     stability at dt = 4 over stability.h's fixed number of steps (rk4, the most stable explicit method here, is
-//     unstable beyond omega h = 2 sqrt 2); global error at T=10, dt=0.01 against euler's.
-//   backwind-euler: energy change over T=10 at dt=0.5 with iterations k=1 and k=5; the
-//     contraction factor q(omega h) of its fixed-point iteration, measured as
-//     (d_20/d_10)^(1/10), d_k = |s2 after k corrections - backward Euler's s2| after one
-//     step, and the omega h where q crosses 1 (bisection in [0.5, 3]).
-//   the counterexamples among implicit methods: implicit-midpoint's energy change at
-//     dt = 0.1 over T = 10 (it conserves quadratic invariants exactly), and
-//     backwind-midpoint k=1's at dt = 0.5 over T = 10.
-// Thresholds (named constants below, also printed in the statement): implicit-euler
-// factor within kFactorTol of theory, stable at dt=kStableDt where rk4 is not, error >=
-// kErrorRatio x euler's. Exceptions as derived: implicit-midpoint |change| < kConserved,
-// backwind-euler k=1 and backwind-midpoint k=1 gain (> 0), backwind-euler k=5 loses
-// (< 0), the crossing within kCrossingTol of sqrt(3). Verdict: implicit-euler's part
-// failing: REFUTED; exceptions exactly as derived: DEPENDS; every implicit method losing
-// (no exception): CONFIRMED; other exceptions: NOT DECIDED (the split is not the derived one).
+// Measures (harmonic, omega = 1, T = 40):
+//   the sweep (kCases, 9 cases): for implicit-euler, implicit-midpoint, the iterative
+//     backwind Euler with k = 1 and k = 5 and backwind midpoint k = 1, at omega h from 0.1
+//     to 4, the energy change E(T) - E0 and the per-step energy factor, against the
+//     factor |R(i omega h)|^2 of each method's stability function (written in kCases).
+//     A case CONFIRMS "loses energy" when E(T) < E0 (by more than kConserved), else REFUTES it.
+//   implicit-euler's other two parts: stable at dt = kStableDt over stability.h's fixed
+//     number of steps where rk4 (the most stable explicit method here, unstable beyond
+//     omega h = 2 sqrt 2) is not; global error at T=10, dt=0.01 against euler's.
+//   the backwind iteration's contraction factor q(omega h), (d_20/d_10)^(1/10), d_k =
+//     |s2 after k corrections - backward Euler's s2| after one step, and the omega h
+//     where q crosses 1 (bisection in [0.5, 3]), against sqrt(3).
+// Verdict: implicit-euler failing any part (a sweep case, stability, accuracy): REFUTED;
+// a measured factor off its theory by more than kFactorTol, or the crossing off sqrt(3)
+// by more than kCrossingTol: NOT DECIDED (the split would not be the derived one);
+// otherwise the sweep's combined verdict -- CONFIRMED when every case loses energy,
+// DEPENDS (naming the cases that do not) when some do not.
 #include <cmath>
+#include <complex>
+#include <functional>
 
 #include "experiments/claims/claim_helpers.h"
 #include "experiments/metrics/stability.h"
@@ -27,7 +28,39 @@
 namespace solverlab {
 namespace {
 constexpr double kFactorTol = 1e-9, kStableDt = 4, kErrorRatio = 0.5, kConserved = 1e-12, kCrossingTol = 0.05;
-constexpr double kEnergyDt = 0.1, kBackwindDt = 0.5;
+constexpr double kEnd = 40;  // a whole number of steps of every dt below
+
+using Cx = std::complex<double>;
+// The iterative backwind Euler's R_k: R_0 = 1 + z, R_{k+1} = 1/2 + (1 + z) R_k/2
+// (solvers/backwind_euler.cpp).
+Cx backwind_euler_r(int k, Cx z) {
+  Cx r = 1.0 + z;
+  for (int i = 0; i < k; ++i) r = 0.5 + (1.0 + z) * r / 2.0;
+  return r;
+}
+
+struct EnergyCase {
+  const char* solver;
+  double dt;  // = omega h, omega = 1
+  std::function<Cx(Cx)> r;  // the method's stability function
+};
+const std::vector<EnergyCase> kCases = {
+    {"implicit-euler", 0.1, [](Cx z) { return 1.0 / (1.0 - z); }},
+    {"implicit-euler", 1, [](Cx z) { return 1.0 / (1.0 - z); }},
+    {"implicit-euler", 4, [](Cx z) { return 1.0 / (1.0 - z); }},
+    {"implicit-midpoint", 0.1, [](Cx z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }},
+    {"implicit-midpoint", 1, [](Cx z) { return (1.0 + z / 2.0) / (1.0 - z / 2.0); }},
+    {"backwind-euler:iterations=1", 0.5, [](Cx z) { return backwind_euler_r(1, z); }},
+    {"backwind-euler:iterations=5", 0.5, [](Cx z) { return backwind_euler_r(5, z); }},
+    {"backwind-euler:iterations=5", 2, [](Cx z) { return backwind_euler_r(5, z); }},
+    {"backwind-midpoint:iterations=1", 0.5, [](Cx z) { return 1.0 + z + z * z / 2.0 - z * z * z * z / 8.0; }},
+};
+bool is_implicit_euler(const EnergyCase& c) { return std::string(c.solver) == "implicit-euler"; }
+std::string case_list() {
+  std::string s;
+  for (const auto& c : kCases) s += (s.empty() ? "" : ", ") + std::string(c.solver) + " at " + num(c.dt);
+  return s;
+}
 }  // namespace
 
 Claim implicit_loses_energy_claim() {
@@ -36,13 +69,12 @@ Claim implicit_loses_energy_claim() {
   c.slide = "REVIEW: Implicit Methods:";
   c.quote = "errors lose energy ($E=||mv||$) due to reversed time; friction-like... … "
             "Can be FAR more stable... (but not necessarily more accurate)";
-  c.statement = "harmonic: implicit-euler's energy factor per step = 1/(1+(omega h)^2) to " + num(kFactorTol) +
-                " (dt=" + num(kEnergyDt) + "), it is stable at dt=" + num(kStableDt) + " over " +
-                std::to_string(StabilityRequest{}.steps) + " steps where rk4 is "
-                "not, and its error at T=10, dt=0.01 is >= " + num(kErrorRatio) + "x euler's. Exceptions: "
-                "implicit-midpoint's |E(T)-E0|/E0 < " + num(kConserved) + " (dt=" + num(kEnergyDt) + ", T=10); at dt=" +
-                num(kBackwindDt) + ", T=10 backwind-euler k=1 and backwind-midpoint k=1 gain energy, backwind-euler "
-                "k=5 loses it; the backwind iteration stops converging at omega h = sqrt(3) (+-" +
+  c.statement = "harmonic (T=" + num(kEnd) + "), at omega h = dt: " + case_list() + ": each loses energy "
+                "(E(T) < E0 by more than " + num(kConserved) + " relative) or not, with its energy factor per step "
+                "|R(i omega h)|^2 to " + num(kFactorTol) + "; implicit-euler loses it everywhere, is stable at dt=" +
+                num(kStableDt) + " over " + std::to_string(StabilityRequest{}.steps) +
+                " steps where rk4 is not, and its error at T=10, dt=0.01 is >= " + num(kErrorRatio) +
+                "x euler's; the backwind iteration stops converging at omega h = sqrt(3) (+-" +
                 num(100 * kCrossingTol) + "%).";
   c.experiment = "energy, stability and error runs on harmonic; contraction of the backwind iteration";
   c.expected = Verdict::depends;
@@ -66,17 +98,24 @@ Claim implicit_loses_energy_claim() {
   c.solvers = {"implicit-euler", "rk4", "euler", "backwind-euler", "implicit-midpoint", "backwind-midpoint"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    const double h = kEnergyDt;
-    const double factor = energy_factor_per_step("harmonic", {}, ctx.solver("implicit-euler"), h, 10);
-    const bool loses = std::abs(factor * (1 + h * h) - 1) < kFactorTol;
+    bool as_derived = true, implicit_euler_loses = true;
+    for (const auto& k : kCases) {
+      const std::string solver = ctx.solver(k.solver);
+      const double change = energy_growth("harmonic", {}, solver, k.dt, kEnd);
+      const double factor = energy_factor_per_step("harmonic", {}, solver, k.dt, kEnd);
+      const double theory = std::norm(k.r(Cx(0, k.dt)));
+      const std::string label = std::string(k.solver) + " dt=" + num(k.dt);
+      o.evidence.push_back({label + " energy factor per step", factor});
+      o.evidence.push_back({label + " theory |R(i omega h)|^2", theory});
+      const bool loses = change < -kConserved;
+      o.cases.push_back({label, "relative energy change E(T)/E0 - 1", change, holds_if(loses)});
+      as_derived = as_derived && std::abs(factor / theory - 1) < kFactorTol;
+      if (is_implicit_euler(k)) implicit_euler_loses = implicit_euler_loses && loses;
+    }
     const bool ie_stable = stability_run({"harmonic", {}, ctx.solver("implicit-euler")}, kStableDt).verdict == RunVerdict::stable;
     const bool rk4_stable = stability_run({"harmonic", {}, ctx.solver("rk4")}, kStableDt).verdict == RunVerdict::stable;
     const double e_ie = global_error("harmonic", {}, ctx.solver("implicit-euler"), 0.01, 10);
     const double e_eu = global_error("harmonic", {}, ctx.solver("euler"), 0.01, 10);
-    const double g1 = energy_growth("harmonic", {}, ctx.solver("backwind-euler:iterations=1"), kBackwindDt, 10);
-    const double g5 = energy_growth("harmonic", {}, ctx.solver("backwind-euler:iterations=5"), kBackwindDt, 10);
-    const double gm = energy_growth("harmonic", {}, ctx.solver("backwind-midpoint:iterations=1"), kBackwindDt, 10);
-    const double gi = energy_growth("harmonic", {}, ctx.solver("implicit-midpoint"), h, 10);
     double lo = 0.5, hi = 3;
     for (int i = 0; i < 30; ++i) (backwind_contraction((lo + hi) / 2, ctx) < 1 ? lo : hi) = (lo + hi) / 2;
     const double crossing = (lo + hi) / 2;
@@ -84,28 +123,18 @@ Claim implicit_loses_energy_claim() {
       o.points.push_back({"measured", y, backwind_contraction(y, ctx)});
       o.points.push_back({"theory sqrt(1+(omega h)^2)/2", y, std::sqrt(1 + y * y) / 2});
     }
-    o.evidence = {{"implicit-euler energy factor per step", factor},
-                  {"implicit-euler stable at dt=" + num(kStableDt), double(ie_stable)},
-                  {"rk4 stable at dt=" + num(kStableDt), double(rk4_stable)},
-                  {"implicit-euler error / euler error", e_ie / e_eu},
-                  {"implicit-midpoint energy change", gi},
-                  {"backwind-euler k=1 energy change", g1},
-                  {"backwind-euler k=5 energy change", g5},
-                  {"backwind-midpoint k=1 energy change", gm},
-                  {"backwind iteration stops converging at omega h", crossing}};
-    const bool implicit_ok = loses && ie_stable && !rk4_stable && e_ie >= kErrorRatio * e_eu;
-    const bool as_derived = std::abs(gi) < kConserved && g1 > 0 && gm > 0 && g5 < 0 &&
-                            std::abs(crossing / std::sqrt(3.0) - 1) < kCrossingTol;
-    const bool all_lose = gi < -kConserved && g1 < 0 && gm < 0 && g5 < 0;
-    o.verdict = !implicit_ok ? Verdict::refuted
-                : as_derived ? Verdict::depends
-                : all_lose   ? Verdict::confirmed
-                             : Verdict::not_decided;
+    o.evidence.push_back({"implicit-euler stable at dt=" + num(kStableDt), double(ie_stable)});
+    o.evidence.push_back({"rk4 stable at dt=" + num(kStableDt), double(rk4_stable)});
+    o.evidence.push_back({"implicit-euler error / euler error", e_ie / e_eu});
+    o.evidence.push_back({"backwind iteration stops converging at omega h", crossing});
+    as_derived = as_derived && std::abs(crossing / std::sqrt(3.0) - 1) < kCrossingTol;
+    const bool implicit_ok = implicit_euler_loses && ie_stable && !rk4_stable && e_ie >= kErrorRatio * e_eu;
+    o.verdict = !implicit_ok ? Verdict::refuted : !as_derived ? Verdict::not_decided : combine_cases(o.cases);
     o.detail = !implicit_ok ? "implicit-euler broke the statement"
-               : as_derived ? "implicit-euler: all three; not implicit-midpoint (conserves), backwind k=1 "
-                              "(Euler and midpoint: gain); backwind Euler only for k>=2 and omega h < sqrt 3"
-               : all_lose ? "every implicit method measured lost energy"
-                          : "the exceptions measured are not the derived ones";
+               : !as_derived ? "a measured energy factor or the backwind crossing is not the derived one"
+               : o.verdict == Verdict::depends ? "loses energy: " + cases_with(o.cases, Verdict::confirmed) +
+                                                     "; does not: " + cases_with(o.cases, Verdict::refuted)
+                                               : "every implicit method measured lost energy";
     return o;
   };
   return c;

@@ -1,9 +1,8 @@
 // runge-kutta-orders — RK3 is third order, RK4 fourth order. Measure: order fitted by
-// converge() on harmonic (T=10, dt 1e-2..2e-1) and kepler (e=0.6, T=2 pi, dt 1e-3..2e-2).
-// Threshold: CONFIRMED when rk3's orders are in [2.8, 3.2] and rk4's in [3.8, 4.2].
-#include <cmath>
-
-#include "experiments/claims/claim_helpers.h"
+// converge() on each of the six scenes of experiments/claims/order_sweep.h (12 cases).
+// Threshold: CONFIRMED when every rk3 order is within kTol of 3 and every rk4 order within
+// kTol of 4; REFUTED when any is not.
+#include "experiments/claims/order_sweep.h"
 
 namespace solverlab {
 namespace {
@@ -15,26 +14,20 @@ Claim runge_kutta_orders_claim() {
   c.id = "runge-kutta-orders";
   c.slide = "New: Runge-Kutta RK-3, RK-4";
   c.quote = "RK-3 (Cubic): … RK-4 (Quartic) or 'Standard': SURPRISE! Revised k3 term!";
-  c.statement = "fitted order on harmonic (T=10, dt 1e-2..2e-1) and kepler (e=0.6, T=2pi, dt "
-                "1e-3..2e-2): rk3 within " + num(kTol) + " of 3, rk4 within " + num(kTol) + " of 4.";
+  c.statement = "fitted order on each of " + order_scenes_text() + ": rk3 within " + num(kTol) +
+                " of 3, rk4 within " + num(kTol) + " of 4.";
   c.experiment = "convergence sweeps";
   c.expected = Verdict::confirmed;
   c.reasoning = "Kutta's third-order method (weights 1/6, 4/6, 1/6) and the classical RK4 satisfy "
                 "the order conditions up to order 3 and 4 (Hairer, Norsett & Wanner I, II.1, "
                 "Table 1.1): R(z) agrees with e^z through z^3 and z^4.";
   c.plot = {"step size dt (time units)", "global error at T, max norm", true, true,
-            "Convergence of RK3 and RK4 on kepler (e=0.6, one orbit), log-log: slopes 3 and 4."};
+            "Convergence of RK3 and RK4 on " + plotted_order_scene_text() + ", log-log: slopes 3 and 4."};
   c.solvers = {"rk3", "rk4"};
   c.decide = [](const ClaimContext& ctx) {
     Observation o;
-    struct Sweep { const char* problem; double lo, hi, t_end; };
-    for (Sweep s : {Sweep{"harmonic", 1e-2, 2e-1, 10}, Sweep{"kepler", 1e-3, 2e-2, 2 * M_PI}})
-      for (auto [solver, p] : {std::pair{"rk3", 3.0}, std::pair{"rk4", 4.0}}) {
-        const OrderFit f = fitted_order(s.problem, {}, ctx.solver(solver), log_space(s.lo, s.hi, 6), s.t_end);
-        o.evidence.push_back({std::string(s.problem) + " order " + solver, f.order});
-        if (std::string(s.problem) == "kepler") add_series(o, solver, f.dts, f.errors);
-        o.cases.push_back({std::string(s.problem) + " " + solver, "fitted order", f.order, holds_if(std::abs(f.order - p) <= kTol)});
-      }
+    add_order_cases(o, ctx, "rk3", {3 - kTol, 3 + kTol}, "rk3");
+    add_order_cases(o, ctx, "rk4", {4 - kTol, 4 + kTol}, "rk4");
     o.verdict = everywhere(o.cases);  // must hold in every case
     o.detail = o.verdict == Verdict::confirmed ? "rk3 third order, rk4 fourth order" : "an order off by more than " + num(kTol) + " at " + cases_with(o.cases, Verdict::refuted);
     return o;
