@@ -1,7 +1,9 @@
-// `solverlab converge PROBLEM --solver SPEC [--dts LIST | --dt-range LO:HI:N] --t-end T
-//  [--set k=v]... [--format text|json]`: global error at T per dt and the fitted order
-// (experiments/metrics/convergence.h says how the window and the round-off floor are found).
-#include <iostream>
+// `solverlab converge PROBLEM --solver SPEC [--dts LIST | --dt-range LO:HI:N | --tols LIST |
+//  --tol-range LO:HI:N] --t-end T [--set k=v]... [--format text|json] [--out FILE] [--force]`:
+// global error at T and f-evaluations per dt (or per tolerance, for an adaptive solver)
+// and the fitted order (experiments/metrics/convergence.h says how the window and the
+// round-off floor are found).
+#include <sstream>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -9,21 +11,28 @@
 #include "experiments/metrics/convergence.h"
 #include "support/errors.h"
 #include "support/format.h"
+#include "support/output_file.h"
 
 namespace solverlab {
 
+static std::string convergence_text(const Convergence& c, const ConvergenceRequest& rq);
+
 void define_converge(CLI::App& c) {
   add_problem(c);
-  add_required(c, "--solver", "SPEC", "a fixed-step solver, NAME[:option=value,...] (`solverlab list`)");
-  add_option(c, "--dts", "H1,H2,...", "the steps, a comma-separated list");
+  add_required(c, "--solver", "SPEC", "a solver, NAME[:option=value,...] (`solverlab list`)");
+  add_option(c, "--dts", "H1,H2,...", "the steps (fixed-step solvers), a comma-separated list");
   add_option(c, "--dt-range", "LO:HI:N", "N steps from LO to HI, evenly spaced in log dt");
+  add_option(c, "--tols", "T1,T2,...", "the tolerances (adaptive solvers: rtol = atol), a comma-separated list");
+  add_option(c, "--tol-range", "LO:HI:N", "N tolerances from LO to HI, evenly spaced in log tol");
   add_t_end(c);
   add_settings(c);
   add_choice(c, "--format", {"text", "json"}, "how the result is written");
+  add_output(c, "the result");
   add_max_steps(c);
   add_examples(c, {"solverlab converge harmonic --solver rk4 --dts 0.1,0.05,0.025 --t-end 10",
                    "solverlab converge kepler --solver velocity-verlet --dt-range 1e-3:1e-1:8 --periods 1",
-                   "solverlab converge spring-pendulum --solver midpoint --dt-range 1e-3:1e-2:5 --t-end 5 --format json"});
+                   "solverlab converge spring-pendulum --solver odeint-dopri5 --tol-range 1e-10:1e-4:7 --t-end 5",
+                   "solverlab converge spring-pendulum --solver midpoint --dt-range 1e-3:1e-2:5 --t-end 5 --format json --out c.json"});
 }
 
 int command_converge(const Arguments& a) {
@@ -34,30 +43,48 @@ int command_converge(const Arguments& a) {
   rq.solver = a.required("solver");
   rq.t_end = horizon(a).t_end;  // each dt is then rounded to a whole number of steps of T
   rq.max_steps = a.integer("max-steps", rq.max_steps, 1);
-  if (a.has("dts") == a.has("dt-range")) throw UsageError("converge: give one of --dts, --dt-range");
-  rq.dts = a.has("dts") ? parse_number_list(*a.value("dts"), "dts")
-                        : parse_dt_range(*a.value("dt-range"));
-  const Convergence c = converge(rq);
-  if (format == "json") {
-    std::cout << convergence_json(c) << "\n";
-    return 0;
+  const int sweeps = int(a.has("dts")) + a.has("dt-range") + a.has("tols") + a.has("tol-range");
+  if (sweeps != 1) throw UsageError("converge: give one of --dts, --dt-range (fixed-step), --tols, --tol-range (adaptive)");
+  if (a.has("dts")) rq.dts = parse_number_list(*a.value("dts"), "dts");
+  if (a.has("dt-range")) rq.dts = parse_dt_range(*a.value("dt-range"));
+  if (a.has("tols")) rq.tols = parse_number_list(*a.value("tols"), "tols");
+  if (a.has("tol-range")) {
+    // Log-spaced tolerances as a person would write them: 1e-05, not 1.0000000000000006e-05.
+    for (double tol : parse_dt_range(*a.value("tol-range"), "tol-range"))
+      rq.tols.push_back(std::stod(format_significant(tol, 10)));
   }
-  std::cout << c.solver << " on " << rq.problem << " at T=" << format_number(rq.t_end)
+  validate(rq);
+  const std::string path = a.value("out").value_or("-");
+  check_outputs("converge", {"--out"}, {path}, a.has("force"));
+  const Convergence c = converge(rq);
+  OutputFile out(path);
+  out.stream() << (format == "json" ? convergence_json(c) + "\n" : convergence_text(c, rq));
+  out.commit();
+  return 0;
+}
+
+static std::string convergence_text(const Convergence& c, const ConvergenceRequest& rq) {
+  std::ostringstream out;
+  const bool adaptive = !c.tols.empty();
+  out << c.solver << " on " << rq.problem << " at T=" << format_number(rq.t_end)
             << " (truth: " << c.truth << ", error bar " << format_number(c.reference_error_bar)
             << (c.truth_sufficient ? "" : ", INSUFFICIENT") << ")\n";
   for (size_t i = 0; i < c.dts.size(); ++i)
-    std::cout << "  dt=" << format_number(c.dts[i]) << "  error=" << format_number(c.errors[i])
-              << (c.failures[i].empty() ? "" : "  failed: " + c.failures[i]) << "\n";
-  std::cout << "order " << (c.order ? format_number(*c.order) : "n/a (fewer than 2 points in the window)")
+    out << (adaptive ? "  tol=" + format_number(c.tols[i]) + "  mean dt=" : "  dt=") << format_number(c.dts[i])
+        << "  error=" << format_number(c.errors[i]) << "  f-evals=" << c.f_evals[i]
+        << (c.failures[i].empty() ? "" : "  failed: " + c.failures[i]) << "\n";
+  out << "order " << (c.order ? format_number(*c.order) : "n/a (fewer than 2 points in the window)")
             << " (declared " << c.declared_order << ")";
   if (c.window_dt_max)
-    std::cout << " over dt in [" << format_number(*c.window_dt_min) << ", "
+    out << (adaptive ? " over mean dt in [" : " over dt in [") << format_number(*c.window_dt_min) << ", "
               << format_number(*c.window_dt_max) << "]";
-  std::cout << "\n";
+  out << "\n";
+  if (c.tolerance_slope)
+    out << "error against tolerance: slope " << format_number(*c.tolerance_slope) << " (1: proportional)\n";
   if (c.roundoff_dt)
-    std::cout << "round-off from dt=" << format_number(*c.roundoff_dt)
+    out << (adaptive ? "round-off from mean dt=" : "round-off from dt=") << format_number(*c.roundoff_dt)
               << " down (floor " << format_number(*c.roundoff_floor) << ")\n";
-  return 0;
+  return out.str();
 }
 
 }  // namespace solverlab

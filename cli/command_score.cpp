@@ -89,9 +89,9 @@ int command_score(const Arguments& a) {
   check_outputs("score", {"--out"}, {path}, a.has("force"));
   OutputFile out(path);
   std::ostream& o = out.stream();
-  if (format == "csv") o << score_csv_header() << "\n";
-  for (const auto& r : requests) {
-    const Score s = score(r);
+  for (size_t i = 0; i < requests.size(); ++i) {
+    const Score s = score(requests[i]);
+    if (format == "csv" && i == 0) o << score_csv_header(s) << "\n";
     o << (format == "csv" ? score_csv_row(s) : score_json(s)) << "\n" << std::flush;
   }
   out.commit();

@@ -1,14 +1,16 @@
-// `solverlab stability PROBLEM --solver SPEC [--steps N] [--set k=v]... [--format text|json]`:
+// `solverlab stability PROBLEM --solver SPEC [--steps N] [--set k=v]... [--format text|json]
+//  [--out FILE] [--force]`:
 // the largest stable dt under the documented criterion (experiments/metrics/stability.h),
 // beside the limit from the method's stability function where one is known.
 #include <cmath>
-#include <iostream>
+#include <ostream>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "experiments/metrics/stability.h"
 #include "support/errors.h"
 #include "support/format.h"
+#include "support/output_file.h"
 
 namespace solverlab {
 
@@ -19,6 +21,7 @@ void define_stability(CLI::App& c) {
              std::to_string(StabilityRequest{}.steps));
   add_settings(c);
   add_choice(c, "--format", {"text", "json"}, "how the result is written");
+  add_output(c, "the result");
   add_examples(c, {"solverlab stability harmonic --solver rk3",
                    "solverlab stability rope-chain --solver velocity-verlet --set stiffness=1e4",
                    "solverlab stability dahlquist --solver rk4 --steps 4000 --format json"});
@@ -31,19 +34,26 @@ int command_stability(const Arguments& a) {
   rq.settings = a.all("set");
   rq.solver = a.required("solver");
   rq.steps = a.integer("steps", rq.steps, 100);
+  validate(rq);
+  const std::string path = a.value("out").value_or("-");
+  check_outputs("stability", {"--out"}, {path}, a.has("force"));
   const Stability s = stability(rq);
+  OutputFile file(path);
+  std::ostream& out = file.stream();
   if (format == "json") {
-    std::cout << stability_json(s) << "\n";
+    out << stability_json(s) << "\n";
+    file.commit();
     return 0;
   }
-  std::cout << s.solver << " on " << rq.problem << ", " << s.steps << " steps per run\n"
+  out << s.solver << " on " << rq.problem << ", " << s.steps << " steps per run\n"
             << s.verdict << "\n";
   if (s.theory)
-    std::cout << "from " << s.theory->source << ": "
+    out << "from " << s.theory->source << ": "
               << (std::isinf(s.theory->value) ? "no limit (stable on the whole ray)"
                                               : "omega_max dt = " + format_significant(s.theory->value, 7))
               << "\n";
-  std::cout << "criterion: " << s.criterion << "\n";
+  out << "criterion: " << s.criterion << "\n";
+  file.commit();
   return 0;
 }
 

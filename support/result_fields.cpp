@@ -13,12 +13,16 @@ std::optional<std::string> field_number(std::optional<double> x) {
   return format_number(*x);
 }
 
-std::string field_boolean(bool b) { return b ? "true" : "false"; }
+ResultField boolean_field(std::string key, bool b) {
+  ResultField f{std::move(key), b ? "true" : "false"};
+  f.is_boolean = true;
+  return f;
+}
 
 std::string fields_json(const std::vector<ResultField>& fields) {
   JsonObject o;
   for (const auto& f : fields) {
-    if (f.optional_key) continue;
+    if (f.optional_key || f.in == ResultField::In::csv) continue;
     if (!f.value)
       o.raw(f.key, "null");
     else if (f.is_text)
@@ -31,15 +35,24 @@ std::string fields_json(const std::vector<ResultField>& fields) {
 
 std::string fields_csv_header(const std::vector<ResultField>& fields) {
   std::string r;
-  for (const auto& f : fields) r += (r.empty() ? "" : ",") + f.key;
+  for (const auto& f : fields)
+    if (f.in != ResultField::In::json) r += (r.empty() ? "" : ",") + csv_field(f.key);
   return r;
 }
 
 std::string fields_csv_row(const std::vector<ResultField>& fields) {
   std::string r;
-  for (size_t i = 0; i < fields.size(); ++i) {
-    if (i) r += ',';
-    if (fields[i].value && !fields[i].optional_key) r += csv_field(*fields[i].value);
+  bool first = true;
+  for (const auto& f : fields) {
+    if (f.in == ResultField::In::json) continue;
+    if (!first) r += ',';
+    first = false;
+    if (!f.value || f.optional_key)
+      r += missing_value;
+    else if (f.is_boolean)
+      r += *f.value == "true" ? "1" : "0";
+    else
+      r += csv_field(*f.value);
   }
   return r;
 }

@@ -179,7 +179,6 @@ namespace {
 
 // Every field once, in output order (dt left out for adaptive, tol for fixed-step solvers).
 constexpr auto num = field_number;
-constexpr auto boolean = field_boolean;
 
 std::vector<ResultField> fields(const Cheapest& c) {
   return {{"solver", c.solver, true},
@@ -192,11 +191,11 @@ std::vector<ResultField> fields(const Cheapest& c) {
           {"metric", c.metric, true},
           {"error", num(c.error)},
           {"target", num(c.target)},
-          {"met", boolean(c.met)},
+          boolean_field("met", c.met),
           {"next_dt", num(c.next_dt), false, c.adaptive},
           {"next_tol", num(c.next_tol), false, !c.adaptive},
           {"next_error", num(c.next_error)},
-          {"minimal", boolean(c.minimal)},
+          boolean_field("minimal", c.minimal),
           {"runs", std::to_string(c.runs)}};
 }
 

@@ -108,6 +108,8 @@ Score score(const ScoreRequest& rq) {
   Score s;
   s.problem = problem->name();
   s.params_json = params_json(problem->parameters());
+  for (const auto& q : problem->parameters().all())
+    s.params.emplace_back(q.name, q.choices.empty() ? format_number(q.value) : q.text());
   s.solver = solver->spec();
   s.t_end = rq.t_end;
   if (rq.tol) s.tol = rq.tol;
@@ -174,11 +176,14 @@ namespace {
 // Every score field once, in output order: the JSON object and the CSV row both come
 // from this list.
 constexpr auto num = field_number;
-constexpr auto boolean = field_boolean;
 
 std::vector<ResultField> fields(const Score& s) {
-  return {{"problem", s.problem, true},
-          {"params", s.params_json, false},
+  std::vector<ResultField> f = {{"problem", s.problem, true}};
+  // JSON: one object; CSV: a column per parameter, which gnuplot and spreadsheets can read.
+  f.push_back({"params", s.params_json, false, false, false, ResultField::In::json});
+  for (const auto& [name, value] : s.params)
+    f.push_back({"param." + name, value, false, false, false, ResultField::In::csv});
+  const std::vector<ResultField> rest = {
           {"solver", s.solver, true},
           {"dt", num(s.dt)},
           {"tol", num(s.tol)},
@@ -188,7 +193,7 @@ std::vector<ResultField> fields(const Score& s) {
           {"jac_evals", std::to_string(s.jac_evals)},
           {"truth", s.truth, true},
           {"reference_error_bar", num(s.reference_error_bar)},
-          {"truth_sufficient", boolean(s.truth_sufficient)},
+          boolean_field("truth_sufficient", s.truth_sufficient),
           {"final_error", num(s.final_error)},
           {"position_error", num(s.position_error)},
           {"scd", num(s.scd)},
@@ -196,17 +201,19 @@ std::vector<ResultField> fields(const Score& s) {
           {"final_rel_energy_error", num(s.final_rel_energy_error)},
           {"energy_drift_rate", num(s.energy_drift_rate)},
           {"angular_momentum_error", num(s.angular_momentum_error)},
-          {"stable", boolean(s.stable)},
+          boolean_field("stable", s.stable),
           {"failure", s.failure, true},
           {"blow_up_time", num(s.blow_up_time)},
           {"wall_seconds_median", num(s.wall_seconds_median)},
           {"wall_seconds_min", num(s.wall_seconds_min)}};
+  f.insert(f.end(), rest.begin(), rest.end());
+  return f;
 }
 
 }  // namespace
 
 std::string score_json(const Score& s) { return fields_json(fields(s)); }
-std::string score_csv_header() { return fields_csv_header(fields(Score{})); }
+std::string score_csv_header(const Score& s) { return fields_csv_header(fields(s)); }
 std::string score_csv_row(const Score& s) { return fields_csv_row(fields(s)); }
 
 }  // namespace solverlab

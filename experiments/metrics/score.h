@@ -45,6 +45,8 @@ RunOptions blow_up_checked_run(double dt, double t_end);
 
 struct Score {
   std::string problem, params_json, solver;
+  // The problem's parameters, name and value as text: one CSV column each (param.NAME).
+  std::vector<std::pair<std::string, std::string>> params;
   std::optional<double> dt, tol;
   double t_end = 0;
   long steps = 0, rhs_evals = 0, jac_evals = 0;
@@ -65,7 +67,9 @@ void validate(const ScoreRequest& request);
 Score score(const ScoreRequest& request);  // validates first
 
 std::string score_json(const Score& s);
-std::string score_csv_header();
+// The header names the problem's parameters (param.NAME), so it is taken from a score of
+// that problem: every score of one call has the same problem and the same columns.
+std::string score_csv_header(const Score& s);
 std::string score_csv_row(const Score& s);
 
 // The solver spec with tolerances applied (--tol for adaptive references); throws
