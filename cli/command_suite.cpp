@@ -52,6 +52,7 @@ void define_suite(CLI::App& c) {
   add_option(c, "--shard", "I/N", "run the I-th of N parts (merge them with `solverlab report`)");
   add_required(c, "--out", "DIR", "the output folder (data, figures, report)");
   add_switch(c, "--force", "overwrite an earlier result in --out");
+  add_switch(c, "--quiet", "no progress (on a terminal: one live line with an ETA; else a line per experiment)");
   add_examples(c, {"solverlab suite --out out/suite", "solverlab suite --quick --only convergence,energy --out out/q",
                    "solverlab suite --shard 1/2 --out out/s1"});
 }
@@ -72,6 +73,10 @@ int command_suite(const Arguments& a) {
   o.out = a.required("out");
   list_cases(o.config, o.only);  // unknown experiments are refused before anything is written
   prepare_output(o.out, o.force);
+  o.quiet = a.has("quiet");
+  // One line for the whole suite on a terminal, its cases and then its figures.
+  ProgressLine progress("suite", 0, stderr_is_terminal() && !o.quiet);
+  o.progress = &progress;
   const int errors = run_suite(o);
   if (errors > 0) {
     std::cerr << "solverlab: " << errors << " case(s) failed with internal errors\n";
@@ -85,7 +90,8 @@ int command_suite(const Arguments& a) {
   std::string command = std::string("solverlab suite") + (o.config.quick ? " --quick" : "");
   if (auto only = a.value("only")) command += " --only " + shell_word(*only);
   command += " --out " + shell_word(o.out) + (o.force ? " --force" : "");
-  const int code = build_report({{o.out}, o.out, command});
+  const int code = build_report({{o.out}, o.out, command, &progress});
+  progress.finish();
   std::cerr << "report: " << o.out << "/index.html, " << o.out << "/report.md\n";
   return code;
 }

@@ -109,36 +109,32 @@ void write_case(const std::string& dir, const Case& c, const std::vector<CsvRow>
   out.commit();
 }
 
-// Progress: on a terminal a live line; otherwise one line per finished experiment.
+// Progress: on a terminal the suite's live line (cases done of all, ETA); otherwise one
+// line per finished experiment; nothing with --quiet.
 class Progress {
  public:
-  explicit Progress(const std::vector<ListedCase>& cases) : tty_(::isatty(2)) {
+  Progress(const std::vector<ListedCase>& cases, const SuiteOptions& o) : line_(o.progress), quiet_(o.quiet) {
     for (const auto& c : cases) {
       if (totals_.empty() || totals_.back().first != c.experiment->name)
         totals_.push_back({c.experiment->name, 0});
       totals_.back().second++;
     }
     done_.assign(totals_.size(), 0);
+    if (line_) line_->add_total(long(cases.size()));
   }
   void finished(const std::string& experiment) {
+    if (line_ && line_->live()) return line_->advance(experiment);
     std::lock_guard<std::mutex> lock(mutex_);
     for (size_t i = 0; i < totals_.size(); ++i) {
-      if (totals_[i].first != experiment) continue;
-      ++done_[i];
+      if (totals_[i].first != experiment || ++done_[i] != totals_[i].second || quiet_) continue;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-      const std::string elapsed = format_fixed(s, 1) + " s";
-      if (tty_) {
-        std::cerr << "\r\033[K" << experiment << ": " << done_[i] << "/" << totals_[i].second
-                  << " cases, " << elapsed << std::flush;
-        if (done_[i] == totals_[i].second) std::cerr << "\n";
-      } else if (done_[i] == totals_[i].second) {
-        std::cerr << experiment << ": " << totals_[i].second << " cases done, " << elapsed << "\n";
-      }
+      std::cerr << experiment << ": " << totals_[i].second << " cases done, " << format_fixed(s, 1) << " s\n";
     }
   }
 
  private:
-  bool tty_;
+  ProgressLine* line_;
+  bool quiet_;
   std::vector<std::pair<std::string, int>> totals_;
   std::vector<int> done_;
   std::mutex mutex_;
@@ -163,7 +159,7 @@ int run_suite(const SuiteOptions& o) {
 
   std::vector<ListedCase> selected;
   for (const auto* c : mine) selected.push_back(*c);
-  Progress progress(selected);
+  Progress progress(selected, o);
   std::atomic<size_t> next{0};
   std::atomic<int> errors{0};
   std::mutex error_mutex;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "experiments/experiment.h"
+#include "support/progress.h"
 #include "support/errors.h"
 
 namespace solverlab {
@@ -21,6 +22,8 @@ struct SuiteOptions {
   int shard_index = 1, shard_count = 1;  // 1-based
   std::string out;
   bool force = false;
+  bool quiet = false;               // no progress lines
+  ProgressLine* progress = nullptr;  // the live line (a terminal), which the report continues
 };
 
 struct ListedCase {

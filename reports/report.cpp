@@ -228,8 +228,11 @@ int build_report(const ReportOptions& o) {
       f.commit();
     }
     Drawn d{e, {}, e->report_tables ? e->report_tables(mine) : std::vector<ReportTable>{}};
-    for (const auto& figure : e->figures(mine)) {
+    const std::vector<Figure> figures = e->figures(mine);
+    if (o.progress) o.progress->add_total(long(figures.size()));
+    for (const auto& figure : figures) {
       DrawResult r = draw_figure(dir, figure);
+      if (o.progress) o.progress->advance("drawing " + e->name + "/" + figure.name);
       if (!r.ok) {
         missing_figures = true;
         if (!gnuplot_available()) {

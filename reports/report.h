@@ -4,6 +4,8 @@
 // DIR/index.html and DIR/report.md. It reads result files only; it never runs a solver.
 #pragma once
 
+#include "support/progress.h"
+
 #include <string>
 #include <vector>
 #include "support/errors.h"
@@ -14,6 +16,7 @@ struct ReportOptions {
   std::vector<std::string> from;  // suite output folders (one, or the shards of one suite)
   std::string out;                // where the report goes; default: the first `from`
   std::string command;            // the command that made it, for the footer; default: `report`'s
+  ProgressLine* progress = nullptr;  // a live line to count the figures on (the suite's)
 };
 
 // Exit code when some figure could not be drawn (gnuplot missing or failing): the data,
