@@ -3,7 +3,10 @@
 // of the machine. Google Benchmark; run with scripts/bench.sh (docs/performance.md).
 //
 // Every benchmark is named  kind/solver/library/problem/n  (fields unused by a kind are
-// "-") so that reports/performance.cpp can parse the CSV:
+// "-") so that reports/performance.cpp can parse the CSV. A step's solver is the
+// hand-written solver it is paired with (a library stepper's row names its pair), and a
+// library stepper that is not itself a registered solver adds its own name to the library,
+// library:stepper (step/midpoint/gsl:rk2/...): the report reads the pairs from the names.
 //   step/...     one step, repeated from the same s1 (the steady-state cost, no drift to
 //                blow-up on an unstable h); counter f_per_step = counted f (or
 //                acceleration) evaluations per step, from System. One warm-up step before
@@ -148,8 +151,9 @@ void register_solver(const std::string& solver, const std::string& library, cons
       ->MinTime(min_time(sc));
 }
 
-void register_gsl(const std::string& solver, const gsl_odeiv2_step_type* type, const Scene& sc) {
-  benchmark::RegisterBenchmark(name("step", solver, "gsl", sc).c_str(),
+void register_gsl(const std::string& pair, const std::string& stepper, const gsl_odeiv2_step_type* type,
+                  const Scene& sc) {
+  benchmark::RegisterBenchmark(name("step", pair, "gsl:" + stepper, sc).c_str(),
                                [=](benchmark::State& st) {
                                  auto p = sc.make();
                                  System sys(*p);
@@ -168,7 +172,7 @@ void register_gsl(const std::string& solver, const gsl_odeiv2_step_type* type, c
 }
 
 void register_rosenbrock4(const Scene& sc) {
-  benchmark::RegisterBenchmark(name("step", "rosenbrock4", "odeint", sc).c_str(),
+  benchmark::RegisterBenchmark(name("step", "implicit-euler", "odeint:rosenbrock4", sc).c_str(),
                                [=](benchmark::State& st) {
                                  auto p = sc.make();
                                  System sys(*p);
@@ -313,7 +317,7 @@ void register_all() {
     register_solver("euler", "hand-written", "euler", sc);
     register_solver("euler", "odeint", "odeint-euler", sc);
     register_solver("midpoint", "hand-written", "midpoint", sc);
-    register_gsl("rk2", gsl_odeiv2_step_rk2, sc);
+    register_gsl("midpoint", "rk2", gsl_odeiv2_step_rk2, sc);
     register_solver("rk4", "hand-written", "rk4", sc);
     register_solver("rk4", "odeint", "odeint-rk4", sc);
     register_solver("rk4", "gsl", "gsl-rk4", sc);
@@ -327,7 +331,7 @@ void register_all() {
     if (sc.n == 100) register_f(sc), register_triad(sc);  // not in the explicit sizes
     register_solver("implicit-euler", "hand-written", "implicit-euler", sc);
     register_rosenbrock4(sc);
-    register_gsl("rk1imp", gsl_odeiv2_step_rk1imp, sc);
+    register_gsl("implicit-euler", "rk1imp", gsl_odeiv2_step_rk1imp, sc);
   }
   for (long n : {1000L, 10000L, 100000L}) {
     const Scene sc{"rope-chain", n};

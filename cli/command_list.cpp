@@ -18,10 +18,10 @@ int command_list(const Arguments&) {
   std::cout << "problems:\n";
   for (const auto& p : problem_registry())
     std::cout << "  " << std::left << std::setw(22) << p.name << "  " << p.summary << "\n";
-  std::cout << "solvers (name, family, order, f-evaluations per step, options):\n";
+  std::cout << "solvers (name, family, order, f-evaluations per step, options, declared properties):\n";
   for (const auto& e : solver_registry()) {
     const Parameters defaults = e.options();
-    auto solver = e.make(defaults);
+    auto solver = make_solver(e.name);
     const int evals = solver->f_evals_per_step();
     std::string options;
     for (const auto& o : defaults.all())
@@ -34,7 +34,8 @@ int command_list(const Arguments&) {
                                         : std::to_string(evals))
               << (solver->needs_mechanical() ? "  mechanical-only" : "")
               << (solver->needs_position_only_forces() ? "  position-only-forces" : "")
-              << (options.empty() ? "" : "  options:" + options) << "  " << e.summary << "\n";
+              << (options.empty() ? "" : "  options:" + options) << "  [" << property_words(e.properties)
+              << "]  " << e.summary << "\n";
   }
   return 0;
 }

@@ -21,13 +21,26 @@
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/stability_functions.h"
+#include "solvers/registry.h"
 #include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 namespace {
 
 constexpr int max_iterations = 20;
-const std::vector<std::string> methods = {"backwind-euler", "backwind-midpoint"};
+// The methods studied: every solver that declares a fixed-point iteration
+// (SolverProperties::iteration, the course's backwind corrections), in registry order.
+std::vector<std::string> methods() {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry())
+    if (e.properties.iteration) names.push_back(e.name);
+  return names;
+}
+
+const FixedPointIteration& iteration_of(const std::string& method) {
+  return *find_solver(method).properties.iteration;
+}
 
 struct ErrorScene {
   Scene scene;
@@ -41,7 +54,7 @@ std::vector<ErrorScene> scenes() {
 }
 
 std::string spec(const std::string& method, int k) {
-  return method + ":iterations=" + std::to_string(k);
+  return method + ":" + iteration_of(method).option + "=" + std::to_string(k);
 }
 
 // Where the iteration stops contracting along each axis (closed forms in the header).
@@ -49,8 +62,27 @@ struct Contraction {
   double real, imaginary;
 };
 Contraction contraction(const std::string& method) {
-  if (method == "backwind-euler") return {3, std::sqrt(3.0)};
-  return {std::sqrt(7.0) - 1, std::sqrt(2 * std::sqrt(7.0) - 4)};
+  const FixedPointIteration& it = iteration_of(method);
+  return {it.real_extent, it.imaginary_extent};
+}
+
+std::string comma_list(const std::vector<std::string>& parts) {
+  std::string text;
+  for (const auto& p : parts) text += (text.empty() ? "" : ", ") + p;
+  return text;
+}
+
+// The caption's theory, from each method's declaration: what one correction gives and
+// what the iteration tends to.
+std::string theory_sentence() {
+  std::string text;
+  for (const auto& method : methods()) {
+    const FixedPointIteration& it = iteration_of(method);
+    text += (text.empty() ? " Theory: " : "; ") + method +
+            (it.first.empty() ? "" : " is " + it.first + " at k = 1 and") + " tends to " + it.limit +
+            " as k grows, where the iteration converges (" + it.contraction + ")";
+  }
+  return text.empty() ? text : text + ".";
 }
 
 const CsvRow error_header = {"scene", "solver", "iterations", "dt", "error", "f_evals", "fitted_order"};
@@ -64,7 +96,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
   for (int k = 0; k <= max_iterations; ++k)
     if (k % step == 0 || k == 1) ks.push_back(k);
   for (const auto& s : scenes()) {
-    for (const auto& method : methods) {
+    for (const auto& method : methods()) {
       Case c;
       c.id = "backwind-iterations/" + s.scene.id() + "/" + method;
       c.table = "backwind-iterations-error-" + s.scene.problem;
@@ -86,7 +118,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
       all.push_back(std::move(c));
     }
   }
-  for (const auto& method : methods) {
+  for (const auto& method : methods()) {
     Case c;
     c.id = "backwind-iterations/extent/" + method;
     c.table = "backwind-iterations-extent";
@@ -118,13 +150,12 @@ std::vector<Figure> figures(const Tables& tables) {
     f.table = t.name;
     f.title = "Backwind methods on " + s.scene.label() + ": global error at T against iterations k";
     f.caption = "Error at T (max norm, against the exact solution) against the number of backwind "
-                "corrections k, one curve per method and step size. Theory: backwind-euler is Heun "
-                "(order 2) at k = 1 and tends to implicit Euler (order 1) as k grows, where the "
-                "iteration converges; backwind-midpoint tends to implicit midpoint (order 2).";
+                "corrections k, one curve per method and step size." + theory_sentence();
     std::string plot;
     std::vector<Curve> drawn;  // the figure's curves, for the caption's measured sentence
     const char* colours[] = {palette_style(0).colour, palette_style(1).colour, palette_style(2).colour};
-    for (const auto& method : methods) {
+    const auto studied = methods();
+    for (const auto& method : studied) {
       for (size_t i = 0; i < s.dts.size(); ++i) {
         // The dt as converge() rounded it, read back from the table.
         std::string dt;
@@ -134,7 +165,7 @@ std::vector<Figure> figures(const Tables& tables) {
         plot += std::string(plot.empty() ? "plot " : ", \\\n     ") +
                 "data using 3:(strcol(2) eq " + gnuplot_quote(method) + " && strcol(4) eq " +
                 gnuplot_quote(dt) + " ? $5 : NaN) with linespoints lw 2 pt " +
-                (method == methods[0] ? "7" : "5 dt 2") + " lc rgb '" + colours[i] + "' title " +
+                (method == studied[0] ? "7" : "5 dt 2") + " lc rgb '" + colours[i] + "' title " +
                 gnuplot_quote(method + ", dt = " + format_number(s.dts[i]));
         Curve c{method + ", dt = " + format_number(s.dts[i]), {}};
         for (const auto& r : t.records())
@@ -158,13 +189,17 @@ std::vector<Figure> figures(const Tables& tables) {
     f.table = it->second.name;
     f.title = "Stability intervals of the backwind methods against iterations k";
     // The dashed lines' colours, named in the caption from the same table the script uses.
-    const std::vector<std::pair<const char*, const char*>> colours = {{palette_style(0).colour, "blue"}, {palette_style(1).colour, "vermillion"}};
+    const auto studied = methods();
+    std::vector<std::string> coloured, contracting;
+    for (size_t m = 0; m < studied.size(); ++m) {
+      coloured.push_back(studied[m] + " " + palette_colour_name(m));
+      contracting.push_back(studied[m] + " " + iteration_of(studied[m]).contraction);
+    }
     f.caption = "Largest |z| such that |R| <= 1 on the whole segment from 0 along the negative real "
                 "axis (left) and the imaginary axis (right), measured from one step of the code, "
-                "against k. Dashed lines, in each method's colour (" + methods[0] + " " + colours[0].second +
-                ", " + methods[1] + " " + colours[1].second + "): where the fixed-point iteration stops contracting "
-                "(backwind-euler |1 + z| < 2, backwind-midpoint |1 - P(z)/2| < 1): past it the "
-                "iteration diverges, so large k cannot be stable there.";
+                "against k. Dashed lines, in each method's colour (" + comma_list(coloured) +
+                "): where the fixed-point iteration stops contracting (" + comma_list(contracting) +
+                "): past it the iteration diverges, so large k cannot be stable there.";
     std::string script = "set multiplot layout 1,2 title " + gnuplot_quote(f.title) +
                          " font ',14' noenhanced\nset xlabel 'backwind iterations k'\nset xrange [-0.5:" +
                          std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset key inside bottom right box opaque font ',10'\n";
@@ -172,14 +207,14 @@ std::vector<Figure> figures(const Tables& tables) {
     for (const auto& [axis, column] : axes) {
       script += "set title " + gnuplot_quote(axis) + "\nset ylabel " +
                 gnuplot_quote("largest stable |z| along the " + axis) + "\nset yrange [0:3.4]\nplot ";
-      for (size_t m = 0; m < methods.size(); ++m) {
-        const std::string select = "strcol(1) eq " + gnuplot_quote(methods[m]);
-        const std::string colour = std::string("lc rgb '") + colours[m].first + "'";
+      for (size_t m = 0; m < studied.size(); ++m) {
+        const std::string select = "strcol(1) eq " + gnuplot_quote(studied[m]);
+        const std::string colour = std::string("lc rgb '") + palette_style(m).colour + "'";
         script += std::string(m ? ", \\\n     " : "") + "data using 2:(" + select + " ? $" +
                   std::to_string(column) + " : NaN) with linespoints lw 2 pt 7 " + colour + " title " +
-                  gnuplot_quote(methods[m]) + ", \\\n     data using 2:(" + select + " ? $" +
+                  gnuplot_quote(studied[m]) + ", \\\n     data using 2:(" + select + " ? $" +
                   std::to_string(column + 2) + " : NaN) with lines lw 1.5 dt 2 " + colour + " title " +
-                  gnuplot_quote(methods[m] + ": contraction limit");
+                  gnuplot_quote(studied[m] + ": contraction limit");
       }
       script += "\n";
     }
@@ -199,7 +234,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
   for (const auto& s : scenes()) {
     auto it = tables.find("backwind-iterations-error-" + s.scene.problem);
     if (it == tables.end()) continue;
-    for (const auto& method : methods) {
+    for (const auto& method : methods()) {
       for (const auto& dt : distinct(it->second, "dt")) {
         std::optional<CsvRecord> best;
         std::string at1 = missing_value, at20 = missing_value;
@@ -223,7 +258,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                        "axis (measured from one step), and where the iteration stops contracting.",
                        {"solver", "k=0", "k=1", "k=2", "k=5", "k=20", "contraction limit"},
                        {}};
-    for (const auto& method : methods) {
+    for (const auto& method : methods()) {
       CsvRow row = {method};
       const auto pair = [](double real, double imaginary) {
         return format_significant(real, 4) + " / " + format_significant(imaginary, 4);
@@ -245,7 +280,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 
 Experiment backwind_iterations_experiment() {
   return {"backwind-iterations", "Backwind methods: how many iterations?",
-          "backwind-euler and backwind-midpoint with k = 0..20 corrections: global error at T "
+          join_words(methods()) + " with k = 0..20 corrections: global error at T "
           "against k on harmonic (T=10) and kepler (one orbit) at three step sizes, and the "
           "stability interval along the negative real and imaginary axes against k, measured from "
           "one step on dahlquist, with the fixed-point iteration's contraction limit.",

@@ -29,8 +29,9 @@ namespace {
 const std::vector<std::string> ball_settings = {"vx0=0", "drag=0"};
 constexpr double horizon = 5, trajectory_horizon = 2, reference_tol = 1e-10;
 const std::vector<double> dts = {1e-2, 1e-3};
-const std::vector<std::string> trajectory_solvers = {"euler", "ab2", "rk4", "velocity-verlet",
-                                                     "position-verlet"};
+// The course's headline one- and two-step methods (SolverProperties::showcase <= 2): what
+// position-verlet and ab2 do at a bounce beside the one-step ones.
+std::vector<std::string> trajectory_solvers() { return showcase_solvers(2); }
 
 const CsvRow bounce_header = {"solver", "family", "contact", "dt", "tol", "k", "t", "t_exact",
                               "t_error", "energy_ratio", "energy_ratio_exact", "energy_rel_error",
@@ -88,7 +89,7 @@ std::vector<Case> cases(const SuiteConfig&) {
   for (const auto& solver : solvers_for(*ball, SolverKind::adaptive))
     all.push_back({"bouncing-ball/" + solver, "bouncing-ball-bounces", bounce_header,
                    [solver] { return bounce_rows(solver, "event", std::nullopt, reference_tol); }});
-  for (const auto& solver : trajectory_solvers)
+  for (const auto& solver : trajectory_solvers())
     all.push_back({"bouncing-ball-trajectory/" + solver, "bouncing-ball-trajectory", trajectory_header, [solver] {
                      auto ball = make_problem("bouncing-ball", with_contact("course"));
                      auto s = make_solver(solver);
@@ -122,11 +123,10 @@ std::string join(const std::vector<std::string>& curves) {
   return plot;
 }
 
-const std::vector<std::string> figure_solvers = {"euler", "ab2", "rk4", "velocity-verlet",
-                                                 "position-verlet", "symplectic-euler",
-                                                 "implicit-midpoint"};
-
-const std::vector<std::string> time_error_solvers = {"euler", "rk4", "velocity-verlet"};
+// The energy figures: every headline method (showcase <= 3, the symplectic ones with them);
+// the impact-time figure, two curves each: the three headline ones (showcase 1).
+std::vector<std::string> figure_solvers() { return showcase_solvers(3); }
+std::vector<std::string> time_error_solvers() { return showcase_solvers(1); }
 constexpr int kDrawnImpacts = 21;  // the impact figures' x range: k = 1..21
 
 // The curves of the bounce table for `solvers` at one contact mode and dt, named by solver.
@@ -202,7 +202,7 @@ std::string rebound_sentence(const CsvTable& t) {
 std::vector<Curve> time_error_curves(const CsvTable& t) {
   std::vector<Curve> all;
   for (const std::string contact : {"course", "event"})
-    for (auto& c : bounce_curves(t, time_error_solvers, contact, 1e-3, "t_error")) {
+    for (auto& c : bounce_curves(t, time_error_solvers(), contact, 1e-3, "t_error")) {
       c.name += ", " + contact;
       all.push_back(std::move(c));
     }
@@ -216,7 +216,7 @@ std::vector<Figure> figures(const Tables& tables) {
   const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:" + std::to_string(kDrawnImpacts) + ".5]\nset key outside right top box opaque font ',10'\n";
   for (const std::string contact : {"course", "event"}) {
     std::vector<std::string> curves;
-    for (const auto& s : figure_solvers) curves.push_back(curve(s, contact, 1e-2, "$10", s));
+    for (const auto& s : figure_solvers()) curves.push_back(curve(s, contact, 1e-2, "$10", s));
     // Thick grey under the curves, as the exact parabolas are: no solver's colour.
     curves.insert(curves.begin(), "0.8**(2*x) with lines lw 6 lc rgb '#bbbbbb' title 'exact e^{2k}'");
     all.push_back({"bouncing-ball-energy-" + contact,
@@ -226,14 +226,14 @@ std::vector<Figure> figures(const Tables& tables) {
                                        ? "The course's repair after the step reflects the overshoot."
                                        : "The crossing is located inside the step, so E_k is set by the "
                                          "solver's error in flight alone.") +
-                       impact_sentence(bounces, figure_solvers, contact, 1e-2) +
-                       coincidence_sentence(bounce_curves(bounces, figure_solvers, contact, 1e-2, "energy_ratio")),
+                       impact_sentence(bounces, figure_solvers(), contact, 1e-2) +
+                       coincidence_sentence(bounce_curves(bounces, figure_solvers(), contact, 1e-2, "energy_ratio")),
                    "bouncing-ball-bounces",
                    "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
   }
   {
     std::vector<std::string> curves;
-    for (const auto& s : time_error_solvers)
+    for (const auto& s : time_error_solvers())
       for (const std::string contact : {"course", "event"})
         curves.push_back(curve(s, contact, 1e-3, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
     all.push_back({"bouncing-ball-time-error", "Impact-time error |t_k - t_k exact|, dt = 1e-3",
@@ -268,8 +268,9 @@ std::vector<Figure> figures(const Tables& tables) {
                    "bouncing-ball-trajectory",
                    "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [-0.05:1.05]\n"
                    "set key outside right top box opaque font ',10'\n"
-                   "plot data using 2:(strcol(1) eq 'euler' ? $4 : NaN) with lines lw 6 lc rgb '#bbbbbb' "
-                   "title 'exact', \\\n     " +
+                   // The exact parabolas once, from the first run's rows (every run has them).
+                   "plot data using 2:(strcol(1) eq " + gnuplot_quote(t.rows.empty() ? std::string() : t.row(0).text("solver")) +
+                       " ? $4 : NaN) with lines lw 6 lc rgb '#bbbbbb' title 'exact', \\\n     " +
                        plot_per_value(t, "solver", "2", "$3", "lines").substr(5)});
   }
   return all;

@@ -21,6 +21,13 @@ std::vector<std::string> solvers_for(const Problem& problem, SolverKind kind) {
   return names;
 }
 
+std::vector<std::string> showcase_solvers(int level) {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry())
+    if (e.properties.showcase >= 1 && e.properties.showcase <= level) names.push_back(e.name);
+  return names;
+}
+
 std::string solver_family(const std::string& spec) {
   return find_solver(spec.substr(0, spec.find(':'))).family;
 }
@@ -45,6 +52,12 @@ constexpr int kColours = 7;
 // Point types as the second channel, filled and open in turn (pngcairo and svg numbering).
 const int kPoints[] = {7, 5, 9, 13, 11, 15, 6, 4, 8, 12, 10, 14, 1, 2};
 constexpr int kPointTypes = 14;
+
+const char* palette_colour_name(size_t slot) {
+  static const char* const names[] = {"blue", "vermillion", "bluish green", "reddish purple",
+                                      "black", "sky blue", "orange"};
+  return names[slot % kColours];
+}
 
 LineStyle palette_style(size_t slot) {
   // dash: solid for the first seven slots, dashed for the next seven, dotted after.

@@ -17,6 +17,10 @@ enum class SolverKind { fixed_step, adaptive, any };
 // order), with their default options.
 std::vector<std::string> solvers_for(const Problem& problem, SolverKind kind);
 std::string solver_family(const std::string& spec);  // "hand-written", "odeint", "gsl"
+// The course's headline methods up to a level (SolverProperties::showcase: 1 Euler, RK4,
+// velocity Verlet; 2 with AB2 and position Verlet; 3 with symplectic Euler and implicit
+// midpoint), in registry order: how a crowded figure is thinned for the lecture.
+std::vector<std::string> showcase_solvers(int level);
 
 // A problem with settings, as the experiments name it: "kepler" or "rope-chain n=10".
 struct Scene {
@@ -55,6 +59,8 @@ struct LineStyle {
 // The one palette of every figure: slot k gets one of seven colour-blind-safe colours and a
 // point type; no two of the first 42 slots share both; past seven slots the line is dashed.
 LineStyle palette_style(size_t slot);
+// The colour of palette slot k in words ("blue", "vermillion", ...), for captions.
+const char* palette_colour_name(size_t slot);
 // A solver's style, the same in every figure: the palette slot of its place in the registry;
 // references dashed, hand-written solvers solid (dotted from the eighth on).
 LineStyle solver_line(const std::string& spec);

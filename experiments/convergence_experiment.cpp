@@ -14,6 +14,7 @@
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/order_note.h"
+#include "experiments/metrics/truth.h"
 #include "problems/registry.h"
 #include "support/format.h"
 
@@ -95,9 +96,9 @@ std::vector<Figure> figures(const Tables& tables) {
                   "each solver's order fitted over its asymptotic window, and its declared order where "
                   "they differ by more than " + format_order(order_tolerance) + ". Slopes are the orders: "
                   "a solver whose line flattens at small dt has reached round-off (black rings), " +
-                  std::string(exact ? "measured against the exact solution."
-                                    : "measured against the odeint-rkf78/gsl-rk8pd reference, whose "
-                                      "error bar is the dashed floor.") +
+                  (exact ? std::string("measured against the exact solution.")
+                         : "measured against the " + truth_label() + " reference, whose error bar is the "
+                           "dashed floor.") +
                   coincidence_sentence(curves_of(part, "solver", "dt", "error"));
       f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
                  make_problem(name.substr(std::string("convergence-").size()), {})->time_unit() + ")'\n"

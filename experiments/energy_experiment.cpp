@@ -11,8 +11,8 @@
 // moves e over the run by no more than its oscillation amplitude about the fitted line and
 // max |e| < 0.1, or when max |e| <= 1e-10 (round-off); else GAIN or LOSS by the sign of the
 // slope (drift_rule() says it with the constants, in every caption). Geometric integration predicts BOUNDED for the symplectic
-// methods (velocity/position Verlet, symplectic Euler, implicit midpoint; Hairer, Lubich &
-// Wanner, "Geometric Numerical Integration", IX.8) and a drift for the others.
+// methods (those whose SolverProperties declare it; Hairer, Lubich & Wanner, "Geometric
+// Numerical Integration", IX.8) and a drift for the others.
 // Step sizes, one per scene, common to every solver:
 //   kepler (e = 0.6), dt = 2 pi/400 (400 steps an orbit), T = 1000 orbits (quick 50): the
 //     highest frequency, radial at pericentre, is 5.6 rad/time (highest_frequency()), so
@@ -39,6 +39,7 @@
 #include "support/names.h"
 #include "support/format.h"
 #include "problems/registry.h"
+#include "solvers/registry.h"
 
 namespace solverlab {
 
@@ -59,17 +60,18 @@ std::vector<EnergyScene> scenes() {
 
 constexpr int samples_per_run = 300;
 
-// The methods that preserve a modified energy (hand-written ones; figure grouping only).
-bool symplectic(const std::string& solver) {
-  for (const char* s : {"velocity-verlet", "position-verlet", "symplectic-euler", "implicit-midpoint"})
-    if (solver == s) return true;
-  return false;
+}  // namespace
+
+// The methods that preserve a modified energy are those that declare themselves
+// symplectic (SolverProperties): figure grouping only.
+std::string energy_group(const std::string& solver) {
+  if (solver_family(solver) != "hand-written") return "library";
+  return make_solver(solver)->properties().symplectic ? "symplectic" : "other";
 }
 
-std::string group_of(const std::string& solver) {
-  if (solver_family(solver) != "hand-written") return "library";
-  return symplectic(solver) ? "symplectic" : "other";
-}
+namespace {
+
+std::string group_of(const std::string& solver) { return energy_group(solver); }
 
 const CsvRow header = {"scene", "solver", "family", "group", "dt", "t_end", "step", "t",
                        "energy_error", "energy_envelope", "momentum_error", "momentum_envelope",

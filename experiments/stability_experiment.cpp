@@ -7,8 +7,8 @@
 //     rk4 2 sqrt 2, rk3 sqrt 3; euler and midpoint have none, Hairer & Wanner II, IV.2);
 //   rope-chain over n in {4, 8, 16, 32} x K in {1e2, 1e4} ({4, 16} with --quick): the limit
 //     against the highest frequency omega_max, where explicit methods follow
-//     dt = c / omega_max (gsl-rk2imp and gsl-rk4imp left out there for cost, see
-//     skipped_on_rope_chain);
+//     dt = c / omega_max (the fixed-step solvers with a dense Jacobian left out there for
+//     cost, see skipped_on_rope_chain);
 //   dahlquist y' = lambda y with lambda = -1 (negative real axis) and lambda = i (imaginary
 //     axis): the limit is the stability interval |z| = h |lambda|.
 #include <algorithm>
@@ -37,10 +37,10 @@ const std::string real_axis = "dahlquist lambda_re=-1 lambda_im=0";
 const std::string imaginary_axis = "dahlquist lambda_re=0 lambda_im=1";
 
 // Left out on rope-chain, where their searches cost far more than all the others together:
-// GSL's implicit steppers refactor a dense Jacobian every step (both are measured on
-// harmonic and dahlquist).
+// the steppers that factor a dense Jacobian every step (SolverProperties::dense_jacobian;
+// GSL's implicit ones). They are measured on harmonic and dahlquist.
 bool skipped_on_rope_chain(const std::string& solver) {
-  return solver == "gsl-rk2imp" || solver == "gsl-rk4imp";
+  return make_solver(solver)->properties().dense_jacobian;
 }
 
 struct StabilityScene {

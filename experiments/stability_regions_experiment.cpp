@@ -6,13 +6,14 @@
 // stable when |R| <= 1 + 1e-12; a failed step (a Newton solve at a pole) counts as unstable.
 // Overlay: the analytic curve |R(z)| = 1 by the boundary-locus method (roots of
 // P(z) - e^(i theta) Q(z), 720 values of theta) for the solvers whose R = P/Q is known
-// (stability_functions.cpp cites each formula's solver file). Where the map's colour break
+// (each solver declares it in its own file: SolverProperties::stability_function). Where the map's colour break
 // and the black curve part, the code is not the method its header describes.
 #include <algorithm>
 #include <cmath>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/stability_functions.h"
+#include "solvers/registry.h"
 #include "support/names.h"
 
 namespace solverlab {
@@ -144,13 +145,15 @@ std::vector<Figure> figures(const Tables& tables) {
     std::string names;
     for (const auto& s : group) names += (names.empty() ? "" : ", ") + s;
     f.title = "Stability regions |R(z)| <= 1 measured from one step: " + names;
-    const bool has_gsl =
-        std::any_of(group.begin(), group.end(), [](const std::string& s) { return solver_family(s) == "gsl"; });
+    std::vector<std::string> doubling;  // the steppers that declare step doubling
+    for (const auto& s : group)
+      if (make_solver(s)->properties().step_doubling) doubling.push_back(s);
     f.caption = "Colour: log10 |R(z)| of one step of the code on y' = z y (h = 1), clipped to "
                 "[-2, 2]; blue is stable (|R| < 1), red unstable, the colour break is |R| = 1. "
                 "Black dots: the analytic curve |R| = 1 from the method's formula (boundary locus).";
-    if (has_gsl)
-      f.caption += " GSL's steppers take two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2.";
+    if (!doubling.empty())
+      f.caption += " " + join_words(doubling) + (doubling.size() == 1 ? " takes" : " take") +
+                   " two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2.";
     f.caption += agreement_sentence(tables, group);
     f.height = 130 + 470 * rows;  // panels are 8 x 12 (Re x Im) at equal scale: no blank band
     f.script =

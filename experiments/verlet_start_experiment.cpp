@@ -17,6 +17,7 @@
 //     with |v| = 2: from rest the moon falls straight into the centre).
 #include "experiments/verlet_start_experiment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -25,6 +26,7 @@
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -36,7 +38,31 @@ std::vector<StartScene> start_scenes() {
 }
 
 std::vector<std::string> start_solvers() {
-  return {"velocity-verlet", "position-verlet:start=extrapolate", "position-verlet:start=motionless"};
+  std::vector<std::string> specs;
+  for (const auto& e : solver_registry()) {
+    if (e.properties.one_step_twin.empty()) continue;
+    const Parameters options = e.options();  // named: all() refers into it
+    for (const auto& o : options.all()) {
+      if (o.name != "start") continue;
+      specs.push_back(e.properties.one_step_twin);
+      for (const auto& c : o.choices) specs.push_back(e.name + ":start=" + c);
+    }
+  }
+  return specs;
+}
+
+// The reference lines: the one-step twins, among the multistep methods' starts.
+bool is_reference(const std::string& spec) { return make_solver(spec)->is_one_step(); }
+
+// The names of the studied methods, or of their references, for titles and captions.
+std::string start_names(bool references) {
+  std::vector<std::string> names;
+  for (const auto& spec : start_solvers()) {
+    const std::string name = spec.substr(0, spec.find(':'));
+    if (is_reference(spec) == references && std::find(names.begin(), names.end(), name) == names.end())
+      names.push_back(name);
+  }
+  return join_words(names);
 }
 
 StartTrace trace_against_exact(const Problem& problem, const std::string& spec, double dt,
@@ -142,12 +168,16 @@ const StartScene& scene_of(const std::string& table) {
   return all.front();
 }
 
-// Velocity Verlet is the reference: thick black dashes, under start=extrapolate, which
-// coincides with it.
+// The one-step twin is the reference: thick black dashes, under start=extrapolate, which
+// coincides with it; the starts take the palette in their option's order.
 std::string start_style(const std::string& solver) {
-  if (solver == "velocity-verlet") return "lw 4 dt 2 lc rgb '#000000' pt 6";
-  const LineStyle line = palette_style(solver.ends_with("extrapolate") ? 0 : 1);
-  return "lw 2 " + gnuplot_style(line);
+  if (is_reference(solver)) return "lw 4 dt 2 lc rgb '#000000' pt 6";
+  size_t slot = 0;
+  for (const auto& s : start_solvers()) {
+    if (s == solver) break;
+    if (!is_reference(s)) ++slot;
+  }
+  return "lw 2 " + gnuplot_style(palette_style(slot));
 }
 
 std::string plot_starts(const std::string& x, const std::string& y, const std::string& with,
@@ -167,11 +197,11 @@ Figure trace_figure(const std::string& name, const CsvTable& table) {
   Figure f;
   f.name = name;
   f.table = name;
-  f.title = "Position Verlet's start on " + s.scene.label() + ", dt = " + s.dt_label +
+  f.title = start_names(false) + "'s start on " + s.scene.label() + ", dt = " + s.dt_label +
             ": error and energy error against time";
   f.caption = "Top: max-norm error of the state against the exact solution; bottom: relative energy error "
-              "|E - E0|/E_scale, both on a log axis; velocity Verlet, the reference, in thick black dashes. "
-              "start=extrapolate takes the position before the first from a Taylor step, start=motionless "
+              "|E - E0|/E_scale, both on a log axis; " + start_names(true) +
+              ", the reference, in thick black dashes. start=extrapolate takes the position before the first from a Taylor step, start=motionless "
               "takes the first position itself (velocity 0 before t = 0)." +
               range_sentence(curves_of(table, "solver", "t", "error"), true) +
               coincidence_sentence(curves_of(table, "solver", "t", "error"));
@@ -195,7 +225,7 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
   // Slope guides, 3x above velocity Verlet's coarsest point so as not to hide it.
   std::string anchor_dt = "1", anchor_error = "1";
   for (const auto& r : table.records())
-    if (r.text("solver") == "velocity-verlet" && r.text("error") != missing_value) {
+    if (is_reference(r.text("solver")) && r.text("error") != missing_value) {
       anchor_dt = r.text("dt"), anchor_error = r.text("error");
       break;
     }
@@ -231,9 +261,13 @@ std::vector<Figure> figures(const Tables& tables) {
 std::vector<ReportTable> report_tables(const Tables& tables) {
   ReportTable t;
   t.title = "Fitted order of each start";
+  std::string declared;  // each spec's declared order (Solver::order())
+  for (const auto& solver : start_solvers())
+    declared += (declared.empty() ? "" : ", ") + solver + " " + std::to_string(make_solver(solver)->order());
   t.caption = "Order fitted by least squares over the asymptotic window (errors in [100 x truth error bar, "
-              "1e-1]) of the final error against dt. Theory: velocity Verlet and start=extrapolate 2 on "
-              "every scene; start=motionless 1 on harmonic from rest, none when the scene starts moving.";
+              "1e-1]) of the final error against dt. Theory, the declared orders: " + declared +
+              " (a start of order 1 is so only on a scene from rest: with a velocity it makes an O(1) "
+              "error and converges to none).";
   t.header = {"solver"};
   std::vector<const CsvTable*> present;
   for (const auto& s : start_scenes()) {
@@ -258,9 +292,12 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 }  // namespace
 
 Experiment verlet_start_experiment() {
-  Experiment e{"verlet-start", "Position Verlet: how the start sets the order",
-               "Position Verlet with start=extrapolate against start=motionless, velocity Verlet as the "
-               "reference: error and energy error against time against the exact solution (harmonic from "
+  std::vector<std::string> starts;
+  for (const auto& spec : start_solvers())
+    if (!is_reference(spec)) starts.push_back(spec);
+  Experiment e{"verlet-start", start_names(false) + ": how the start sets the order",
+               start_names(false) + " with each start (" + join_words(starts) + "), " +
+                   start_names(true) + " as the reference: error and energy error against time against the exact solution (harmonic from "
                "rest and with v0=1, kepler e=0.6), and the final error against dt with the fitted order.",
                cases, figures};
   e.report_tables = report_tables;

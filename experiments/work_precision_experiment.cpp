@@ -26,6 +26,7 @@
 #include "experiments/curve_facts.h"
 #include "support/names.h"
 #include "experiments/metrics/score.h"
+#include "experiments/metrics/truth.h"
 #include "experiments/metrics/work_precision.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -66,7 +67,7 @@ const CsvRow time_header = {"scene", "solver", "family", "kind", "dt", "tol", "e
 // gsl-bsimp stalls on rope-chain (steps of ~1e-9 from t = 0), so their budget is smaller
 // to keep such a failure cheap. Exhausting it is a recorded failure.
 long step_budget(const std::string& solver) {
-  return solver == "gsl-bsimp" || solver == "odeint-bulirsch-stoer" ? 500 : 100000;
+  return make_solver(solver)->properties().extrapolation ? 500 : 100000;
 }
 
 // "1e-03..1e-09": the loosest and tightest tolerance of the table's adaptive runs.
@@ -253,6 +254,18 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
   return f;
 }
 
+// What the step-doubling steppers among `solvers` cost (SolverProperties::step_doubling).
+std::string doubling_sentence(const std::vector<std::string>& solvers) {
+  std::string text;
+  for (const auto& s : solvers) {
+    const auto solver = make_solver(s);
+    if (!solver->properties().step_doubling || solver->f_evals_per_step() < 0) continue;
+    text += (text.empty() ? " " : "; ") + s + " costs " + std::to_string(solver->f_evals_per_step()) +
+            " f per step (step doubling)";
+  }
+  return text.empty() ? text : text + ".";
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& [name, table] : tables) {
@@ -282,7 +295,7 @@ std::vector<Figure> figures(const Tables& tables) {
     const bool exact = table.row(0).text("truth") == "exact";
     const std::string floor_note =
         exact ? " Errors are against the exact solution."
-              : " Errors are against the odeint-rkf78/gsl-rk8pd truth; black rings mark errors below "
+              : " Errors are against the " + truth_label() + " truth; black rings mark errors below "
                 "100x its error bar (" + table.row(0).text("reference_error_bar") + "), which only bound the error.";
     const auto landmarks = best(points, adaptive, 2);
     auto with_landmarks = [&](std::vector<std::string> v) {
@@ -298,9 +311,9 @@ std::vector<Figure> figures(const Tables& tables) {
     all.push_back(figure(table, with_landmarks(library), name + "-library-fixed",
                          "Work-precision on " + scene + ": Boost.Odeint and GSL fixed-step solvers",
                          "The library fixed-step peers of the course's solvers over the same dt sweep, "
-                         "with the two cheapest adaptive references (tolerance sweep). gsl-rk4 costs "
-                         "11-12 f per step (step doubling); implicit solvers' Newton iterations are "
-                         "counted as f-evaluations." + floor_note, "f_evals"));
+                         "with the two cheapest adaptive references (tolerance sweep)." +
+                             doubling_sentence(library) + " Implicit solvers' Newton iterations are "
+                             "counted as f-evaluations." + floor_note, "f_evals"));
     all.push_back(figure(table, adaptive, name + "-adaptive",
                          "Work-precision on " + scene + ": adaptive references, rtol = atol = " + tolerance_range(table),
                          "Each point is one tolerance. High-order explicit pairs (rkf78, rk8pd, "

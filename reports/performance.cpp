@@ -11,6 +11,7 @@
 #include <map>
 #include <tuple>
 
+#include "solvers/registry.h"
 #include "support/csv.h"
 #include "support/format.h"
 #include "support/names.h"
@@ -18,14 +19,11 @@
 namespace solverlab {
 
 double state_passes_per_step(const std::string& solver) {
-  // euler: f 2 + (s2 = s1 + h k1) 3. midpoint: 2 f 4 + sM 3 + s2 3. rk4: 4 f 8 +
-  // 3 stages x 3 + (s2 = s1 + h/6 (k1 + 2 k2 + 2 k3 + k4)) 6. ab2: f 2 + (s1, f1, f0 -> s2)
-  // 4. velocity-verlet on half-sized arrays: acceleration 3 + q2 4 + v_predicted 3 + v2 4
-  // halves = 7 states.
-  static const std::map<std::string, double> passes = {
-      {"euler", 5}, {"midpoint", 10}, {"rk4", 23}, {"ab2", 6}, {"velocity-verlet", 7}};
-  auto it = passes.find(solver);
-  return it == passes.end() ? 0 : it->second;
+  // The hand-written method's own model (SolverProperties::state_passes, counted in its
+  // file); a library stepper paired under another name has none.
+  for (const auto& e : solver_registry())
+    if (e.name == solver) return e.properties.state_passes;
+  return 0;
 }
 
 namespace {
@@ -47,11 +45,18 @@ double number(const CsvTable& table, const CsvRecord& row, const std::string& co
   }
 }
 
-// The hand-written solver a library stepper is paired with (solverlab_bench.cpp).
-std::string counterpart(const std::string& solver) {
-  if (solver == "rk2") return "midpoint";
-  if (solver == "rosenbrock4" || solver == "rk1imp") return "implicit-euler";
-  return solver;
+// Whether the registered solver of that name declares itself implicit (false when none).
+bool implicit(const std::string& solver) {
+  for (const auto& e : solver_registry())
+    if (e.name == solver) return e.properties.implicit;
+  return false;
+}
+
+// "odeint", "GSL", "SUNDIALS": a library as a caption names it.
+std::string library_label(const std::string& library) {
+  if (library == "gsl") return "GSL";
+  if (library == "sundials") return "SUNDIALS";
+  return library;
 }
 
 struct Measured {
@@ -79,9 +84,12 @@ std::optional<CsvTable> performance_table(const std::string& path) {
   if (raw.column("name") < 0 || raw.column("cpu_time") < 0 || raw.column("time_unit") < 0) return std::nullopt;
   const bool has_errors = raw.column("error_occurred") >= 0;
 
-  // key (kind, solver, library, problem, n) -> median (or the single run).
+  // key (kind, solver, library, problem, n) -> median (or the single run). The solver is
+  // the stepper's own name: the library field's "library:stepper" when it has one, else
+  // the name field, which is also the hand-written solver it is paired with.
   using Key = std::tuple<std::string, std::string, std::string, std::string, long>;
   std::map<Key, Measured> m;
+  std::map<std::string, std::string> pair_of;  // stepper -> its hand-written pair
   for (const auto& row : raw.records()) {
     if (has_errors && row.text("error_occurred") == "true") continue;
     std::string name = row.text("name");
@@ -97,7 +105,11 @@ std::optional<CsvTable> performance_table(const std::string& path) {
     auto f = split_list(name, '/');  // "" (a _mean row) is one empty part: skipped below
     if (!f.empty() && f.back().rfind("min_time:", 0) == 0) f.pop_back();  // MinTime() adds it
     if (f.size() != 5) continue;
-    const Key key{f[0], f[1], f[2], f[3], std::stol(f[4])};
+    std::string stepper = f[1], library = f[2];
+    if (const auto colon = library.find(':'); colon != std::string::npos)
+      stepper = library.substr(colon + 1), library.resize(colon);
+    if (f[0] == "step") pair_of[stepper] = f[1];
+    const Key key{f[0], stepper, library, f[3], std::stol(f[4])};
     if (!median && m.count(key)) continue;  // a median already read wins over single runs
     m[key] = {to_ns(number(raw, row, "cpu_time"), row.text("time_unit")), number(raw, row, "bytes_per_second"),
               number(raw, row, "dim"), number(raw, row, "f_per_step")};
@@ -124,15 +136,14 @@ std::optional<CsvTable> performance_table(const std::string& path) {
     if (kind != "step") continue;
     const Measured* fm = get("f", "-", "-", problem, n);
     const Measured* tm = get("triad", "-", "-", problem, n);
-    const std::string pair = counterpart(solver);
+    const std::string pair = pair_of.count(solver) ? pair_of.at(solver) : solver;
     const Measured* hw = get("step", pair, "hand-written", problem, n);
     const double f_ns = fm ? fm->ns : NAN;
     const double ns_per_f = v.ns / v.f_per_step;
     double ratio = NAN;
     if (hw) {
       // Implicit steps are Jacobian and LU work, not f: always per step.
-      const bool per_step =
-          pair == "implicit-euler" || std::abs(hw->f_per_step - v.f_per_step) < 1e-9;
+      const bool per_step = implicit(pair) || std::abs(hw->f_per_step - v.f_per_step) < 1e-9;
       ratio = per_step ? v.ns / hw->ns : ns_per_f / (hw->ns / hw->f_per_step);
     }
     // The byte model is the hand-written method's (also odeint's, same algorithm); GSL's
@@ -161,22 +172,23 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                     col_fps = std::to_string(bench.column("f_per_step") + 1),
                     col_fns = std::to_string(bench.column("f_ns") + 1),
                     col_bound = std::to_string(bench.column("bound_ns") + 1);
-  const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"euler", "odeint euler"},
-      {"midpoint", "GSL rk2"},
-      {"rk4", "odeint rk4 and GSL rk4"},
-      {"ab2", "odeint adams-bashforth 2"},
-      {"velocity-verlet", "odeint velocity-verlet"},
-      {"implicit-euler", "odeint rosenbrock4 and GSL rk1imp"}};
+  // One figure per hand-written solver that a library stepper is paired with (the table's
+  // pair column, from the benchmark's names), in registry order.
+  std::vector<std::string> paired;
+  for (const auto& e : solver_registry())
+    for (const auto& row : bench.records())
+      if (row.text("pair") == e.name && row.text("library") != "hand-written" && row.text("problem") == "rope-chain") {
+        paired.push_back(e.name);
+        break;
+      }
   std::vector<Figure> figures;
-  for (const auto& [solver, against] : pairs) {
+  for (const auto& solver : paired) {
     // Which (solver, library) rows this figure draws.
     std::vector<std::pair<std::string, std::string>> curves;
     for (const auto& row : bench.records()) {
       if (row.text("problem") != "rope-chain") continue;
       const std::string& s = row.text("solver");
-      const bool mine = s == solver || (solver == "midpoint" && s == "rk2") ||
-                        (solver == "implicit-euler" && (s == "rosenbrock4" || s == "rk1imp"));
+      const bool mine = row.text("pair") == solver;
       std::pair<std::string, std::string> c{s, row.text("library")};
       if (mine && std::find(curves.begin(), curves.end(), c) == curves.end()) curves.push_back(c);
     }
@@ -205,6 +217,10 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
       plot += ", \\\n     " + select(solver, "hand-written", "$" + col_bound) +
               " with lines lw 2 dt 3 lc rgb 'black' title 'bandwidth bound (" +
               format_number(state_passes_per_step(solver)) + " state passes at triad speed)'";
+    std::vector<std::string> libraries;  // "odeint rk4", "GSL rk4": the compared steppers
+    for (const auto& [s, lib] : curves)
+      if (lib != "hand-written") libraries.push_back(library_label(lib) + " " + s);
+    const std::string against = join_words(libraries);
     Figure f;
     f.name = "performance-" + solver;
     f.table = bench.name;
@@ -218,7 +234,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                         ? "the dotted black line is the time to move the method's state arrays "
                           "at the triad bandwidth of this machine, a floor for large n."
                         : "the implicit pairs stop at n = 100 because the libraries' Jacobian "
-                          "and LU are dense (implicit-euler's is sparse).");
+                          "and LU are dense (" + solver + "'s is sparse).");
     f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
                "set xlabel 'rope-chain masses n'\nset ylabel 'time per step (ns, CPU)'\n"
                "set key outside right top box opaque font ',10'\n" + plot;

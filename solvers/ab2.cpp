@@ -7,17 +7,27 @@
 // It keeps f(s0) as history and assumes a constant h.
 // Source: course notes, 'MORE! "2-step" Adams-Bashforth': "s2 = s1 + (3/2)h*s1dot -
 // (h/2)*s0dot"; Hairer, Norsett & Wanner, Solving ODEs I, III.1.
+// Properties: explicit, two-step, linear multistep with rho(zeta) = zeta^2 - zeta and
+// sigma(zeta) = (3 zeta - 1)/2 (Hairer, Norsett & Wanner I, III.1-3): no stability
+// interval on the imaginary axis.
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.steps = 2,
+          .rho = {{0.0, -1.0, 1.0}},
+          .sigma = {{-0.5, 1.5}},
+          .showcase = 2,
+          .state_passes = 6};  // f 2 + (s1, f1, f0 -> s2) 4
+}
 
 class Ab2 final : public Solver {
  public:
   explicit Ab2(bool euler_start) : euler_start_(euler_start) {}
   int order() const override { return 2; }
   int f_evals_per_step() const override { return 1; }
-  bool is_one_step() const override { return false; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&f0_, &f1_, &sM_}) v->resize(sys.dim());
     started_ = false;
@@ -55,7 +65,8 @@ SolverEntry ab2_solver() {
             p.choice("start", {"midpoint", "euler"}, "the one-step method of the first step");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<Ab2>(p.get_choice("start") == "euler"); }};
+          [](const Parameters& p) { return std::make_unique<Ab2>(p.get_choice("start") == "euler"); },
+          properties()};
 }
 
 }  // namespace solverlab

@@ -21,10 +21,37 @@
 //   the iteration multiplies the distance to backward Euler by (3 - z)/2, |.| > 1 near
 //   z = 0: it is repelled from the implicit fixed point, so more corrections diverge.
 // Claim backwind-summary-sign (experiments/claims/) measures it; default detailed-slides.
+// Properties: explicit (a fixed number of explicit corrections), one-step; R(z) from the
+// recursions above, for both corrections; a polynomial, so not A-stable. The iteration
+// (FixedPointIteration) tends to backward Euler where |1 + z| < 2: on the negative real
+// axis up to z = -3, on the imaginary axis up to |z| = sqrt 3.
+#include <cmath>
+
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+// R_k for the options: R_0 = 1 + z; detailed slides R_{j+1} = 1/2 + (1 + z) R_j / 2,
+// summary slide R_{j+1} = (3 - z) R_j / 2 - 1/2.
+RationalFunction stability_function(const Parameters& p) {
+  const bool summary = p.get_choice("correction") == "summary-slide";
+  Polynomial r{{1.0, 1.0}};
+  for (long j = 0; j < p.get_integer("iterations"); ++j)
+    r = summary ? Polynomial{{-0.5}} + Polynomial{{1.5, -0.5}} * r
+                : Polynomial{{0.5}} + 0.5 * (Polynomial{{1.0, 1.0}} * r);
+  return {r};
+}
+
+SolverProperties properties() {
+  return {.stability_function = stability_function,
+          .iteration = FixedPointIteration{.option = "iterations",
+                                           .limit = "backward Euler, R = 1/(1 - z) (order 1)",
+                                           .contraction = "|1 + z| < 2",
+                                           .real_extent = 3,
+                                           .imaginary_extent = std::sqrt(3.0),
+                                           .first = "Heun (order 2)"}};
+}
 
 class BackwindEuler final : public Solver {
  public:
@@ -69,7 +96,8 @@ SolverEntry backwind_euler_solver() {
             return std::make_unique<BackwindEuler>(
                 int(p.get_integer("iterations")),
                 p.get_choice("correction") == "summary-slide");
-          }};
+          },
+          properties()};
 }
 
 }  // namespace solverlab

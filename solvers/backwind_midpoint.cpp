@@ -10,10 +10,34 @@
 // f-evaluations per step: 2 + 2k. iterations=0 is explicit midpoint.
 // Source: course notes, "Midpoint (Quadratic) Inverse Method": "Find residue: sErr =
 // s3(0) - s1; Remove half-residue: s2(1) = s2(0) - sErr/2. Done!" 
+// Properties: explicit (a fixed number of explicit corrections), one-step; R(z) from
+// R_0 = 1 + z + z^2/2, R_{j+1} = (1 - P/2) R_j + 1/2; a polynomial, so not A-stable. The
+// iteration contracts where |1 - P(z)/2| < 1: on the negative real axis up to
+// z = 1 - sqrt 7, on the imaginary axis up to |z| = sqrt(2 sqrt 7 - 4).
+#include <cmath>
+
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+RationalFunction stability_function(const Parameters& p) {
+  Polynomial r = taylor_exp(2);
+  const Polynomial contraction{{0.5, 0.5, -0.25}};  // 1 - P/2, P = 1 - z + z^2/2
+  for (long j = 0; j < p.get_integer("iterations"); ++j) r = contraction * r + Polynomial{{0.5}};
+  return {r};
+}
+
+SolverProperties properties() {
+  return {.stability_function = stability_function,
+          .iteration = FixedPointIteration{
+              .option = "iterations",
+              .limit = "the inverse of a backward midpoint step, R = 1/(1 - z + z^2/2) (order 2)",
+              .contraction = "|1 - P(z)/2| < 1",
+              .real_extent = std::sqrt(7.0) - 1,
+              .imaginary_extent = std::sqrt(2 * std::sqrt(7.0) - 4),
+              .first = ""}};
+}
 
 class BackwindMidpoint final : public Solver {
  public:
@@ -55,7 +79,8 @@ SolverEntry backwind_midpoint_solver() {
           },
           [](const Parameters& p) {
             return std::make_unique<BackwindMidpoint>(int(p.get_integer("iterations")));
-          }};
+          },
+          properties()};
 }
 
 }  // namespace solverlab

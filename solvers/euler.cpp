@@ -3,10 +3,18 @@
 // Order 1. 1 f-evaluation per step. Stability function R(z) = 1 + z.
 // Source: course notes, "LIST of Better-&-Better Solvers(1)", Method 1: "'Euler' or
 // 'Explicit' Solver: easy, but prone to energetic errors"; RK-1 (Euler-Cauchy).
+// Properties: explicit, one-step, R(z) = 1 + z (Hairer & Wanner, Solving ODEs II, IV.2);
+// not A-stable, not symplectic, not symmetric (R(z) R(-z) = 1 - z^2 != 1).
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; },
+          .showcase = 1,
+          .state_passes = 5};  // f 2 + (s2 = s1 + h k1) 3
+}
 
 class Euler final : public Solver {
  public:
@@ -27,7 +35,7 @@ class Euler final : public Solver {
 
 SolverEntry euler_solver() {
   return {"euler", "forward Euler, s2 = s1 + h f(s1)", "hand-written", [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<Euler>(); }};
+          [](const Parameters&) { return std::make_unique<Euler>(); }, properties()};
 }
 
 }  // namespace solverlab

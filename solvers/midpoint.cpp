@@ -3,10 +3,17 @@
 // Order 2. 2 f-evaluations per step. R(z) = 1 + z + z^2/2.
 // Source: course notes, "Euler -> Midpoint Method" / "You Already know Runge-Kutta 1,2":
 // "Midpoint: s2 = s1 + h*sMdot where sM = s1 + (h/2)s1dot".
+// Properties: explicit, one-step, R(z) = 1 + z + z^2/2, the Taylor polynomial as for every
+// explicit RK method with order = stages <= 4 (Hairer & Wanner, Solving ODEs II, IV.2).
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; },
+          .state_passes = 10};  // 2 f 4 + sM 3 + s2 3
+}
 
 class Midpoint final : public Solver {
  public:
@@ -33,7 +40,7 @@ class Midpoint final : public Solver {
 
 SolverEntry midpoint_solver() {
   return {"midpoint", "explicit midpoint (RK2), s2 = s1 + h f(s1 + h/2 f(s1))", "hand-written",
-          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<Midpoint>(); }};
+          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<Midpoint>(); }, properties()};
 }
 
 }  // namespace solverlab

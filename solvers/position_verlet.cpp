@@ -18,10 +18,22 @@
 // positions as q1, ignoring the reversed velocity (the course: "Verlet solver ignores
 // all velocity values ... simple 'bouncy balls' walls still won't work").
 // Source: course notes, "Verlet Integration: How (2)", "State-Space Verlet? (1)-(6)".
+// Properties: explicit, two-step (q0 is history); the two-step Stormer form of Stormer-
+// Verlet, equivalent to velocity Verlet (Hairer, Lubich & Wanner, GNI, I.1.4, VI.3 Thm
+// 3.4): symplectic and symmetric; on x'' = -w^2 x, q2 = (2 - (w h)^2) q1 - q0.
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.symplectic = true,
+          .time_reversible = true,
+          .steps = 2,
+          .oscillator_trace = {{2.0, 0.0, -1.0}},
+          .showcase = 2,
+          .one_step_twin = "velocity-verlet"};
+}
 
 class PositionVerlet final : public Solver {
  public:
@@ -29,7 +41,6 @@ class PositionVerlet final : public Solver {
   int order() const override { return motionless_ ? 1 : 2; }
   int f_evals_per_step() const override { return 1; }
   bool needs_mechanical() const override { return true; }
-  bool is_one_step() const override { return false; }
 
   void reset(System& sys, double t, const State& s1, double h) override {
     const int n = sys.position_count();
@@ -73,7 +84,8 @@ SolverEntry position_verlet_solver() {
           },
           [](const Parameters& p) {
             return std::make_unique<PositionVerlet>(p.get_choice("start") == "motionless");
-          }};
+          },
+          properties()};
 }
 
 }  // namespace solverlab

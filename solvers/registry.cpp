@@ -51,6 +51,26 @@ const SolverEntry& register_solver(SolverEntry entry) {
   return entries().emplace_back(std::move(entry));
 }
 
+const SolverProperties& Solver::properties() const {
+  static const SolverProperties undeclared;
+  return entry_ ? entry_->properties : undeclared;
+}
+
+bool Solver::is_one_step() const { return properties().steps == 1; }
+
+std::string property_words(const SolverProperties& p) {
+  std::string s = p.implicit ? "implicit" : "explicit";
+  s += p.steps == 1 ? " one-step" : " " + std::to_string(p.steps) + "-step";
+  if (p.symplectic) s += " symplectic";
+  if (p.time_reversible) s += " time-reversible";
+  if (p.a_stable) s += " A-stable";
+  if (p.stability_function) s += " R(z)";
+  if (!p.rho.empty()) s += " rho-sigma";
+  if (!p.oscillator_trace.empty()) s += " step-matrix";
+  if (p.step_doubling) s += " step-doubling";
+  return s;
+}
+
 std::string Solver::spec() const {
   std::string s = name_;
   char sep = ':';
@@ -70,6 +90,7 @@ std::unique_ptr<Solver> make_solver(const std::string& spec) {
   auto solver = entry.make(options);
   solver->name_ = name;
   solver->options_ = std::move(options);
+  solver->entry_ = &entry;
   return solver;
 }
 

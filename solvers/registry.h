@@ -29,6 +29,10 @@ const SolverEntry& find_solver(const std::string& name);  // throws UsageError
 // Register before running anything: registration is not synchronised with lookups made
 // from other threads (the suite's workers).
 const SolverEntry& register_solver(SolverEntry entry);
+// The declared properties as words, for `solverlab list` and captions: "implicit
+// one-step symplectic time-reversible A-stable R(z)" (R(z): a closed-form stability
+// function; "2-step" for a multistep method).
+std::string property_words(const SolverProperties& p);
 // Parses "name" or "name:key=value,key=value" and builds the solver.
 std::unique_ptr<Solver> make_solver(const std::string& spec);
 // Throws UsageError when the solver cannot run on the problem (Verlet on a

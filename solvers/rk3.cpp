@@ -5,10 +5,16 @@
 //   s2 = s1 + (h/6)(k1 + 4 k2 + k3)
 // Order 3. 3 f-evaluations per step. R(z) = 1 + z + z^2/2 + z^3/6.
 // Source: course notes, "New: Runge-Kutta RK-3, RK-4" (RK-3 (Cubic)); Kutta (1901).
+// Properties: explicit, one-step, R(z) the cubic Taylor polynomial of e^z (Hairer & Wanner,
+// Solving ODEs II, IV.2: order = stages <= 4).
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(3)}; }};
+}
 
 class Rk3 final : public Solver {
  public:
@@ -35,7 +41,7 @@ class Rk3 final : public Solver {
 
 SolverEntry rk3_solver() {
   return {"rk3", "Kutta's third-order Runge-Kutta, (k1 + 4 k2 + k3)/6", "hand-written",
-          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<Rk3>(); }};
+          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<Rk3>(); }, properties()};
 }
 
 }  // namespace solverlab

@@ -5,10 +5,18 @@
 // Order 4. 4 f-evaluations per step. R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24.
 // Source: course notes, "New: Runge-Kutta RK-3, RK-4" (RK-4 (Quartic) or 'Standard',
 // the course's k33 is k3 here); Hairer, Norsett & Wanner, Solving ODEs I, II.1.
+// Properties: explicit, one-step, R(z) the quartic Taylor polynomial of e^z (Hairer &
+// Wanner, Solving ODEs II, IV.2); not symmetric, not symplectic (GNI VI.4: no explicit RK is).
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
+          .showcase = 1,
+          .state_passes = 23};  // 4 f 8 + 3 stages x 3 + (s2 = s1 + h/6 (k1 + 2 k2 + 2 k3 + k4)) 6
+}
 
 class Rk4 final : public Solver {
  public:
@@ -37,7 +45,7 @@ class Rk4 final : public Solver {
 
 SolverEntry rk4_solver() {
   return {"rk4", "classical fourth-order Runge-Kutta", "hand-written", [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<Rk4>(); }};
+          [](const Parameters&) { return std::make_unique<Rk4>(); }, properties()};
 }
 
 }  // namespace solverlab

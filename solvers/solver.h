@@ -9,9 +9,11 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "support/parameters.h"
+#include "solvers/stability_function.h"
 #include "solvers/system.h"
 
 namespace solverlab {
@@ -21,6 +23,9 @@ struct StepResult {
   std::string failure;  // why the step could not be taken (Newton did not converge, ...)
   static StepResult fail(std::string why) { return {false, std::move(why)}; }
 };
+
+struct SolverProperties;
+struct SolverEntry;
 
 class Solver {
  public:
@@ -34,7 +39,8 @@ class Solver {
   // forces are refused by check_fits().
   virtual bool needs_position_only_forces() const { return false; }
   // One-step methods map s1 to s2 alone: one step on dahlquist gives R(h lambda).
-  virtual bool is_one_step() const { return true; }
+  // Declared once, as SolverProperties::steps in the solver's entry.
+  bool is_one_step() const;
   // Adaptive references (solvers/adaptive_solver.h) integrate intervals, not steps.
   virtual bool is_adaptive() const { return false; }
 
@@ -47,11 +53,81 @@ class Solver {
   const std::string& name() const { return name_; }
   const Parameters& options() const { return options_; }
   std::string spec() const;  // "name" or "name:k=v,k=v", the effective options
+  // Its entry's declared properties (the defaults for a solver not made by make_solver).
+  const SolverProperties& properties() const;
 
  private:
   friend std::unique_ptr<Solver> make_solver(const std::string& spec);
   std::string name_;
   Parameters options_;
+  const SolverEntry* entry_ = nullptr;
+};
+
+// The course's backwind corrections: a fixed-point iteration towards an implicit method,
+// counted by an integer option (declared by backwind-euler and backwind-midpoint).
+struct FixedPointIteration {
+  std::string option = {};      // the option that counts the corrections, "iterations"
+  std::string limit = {};       // the method it tends to while it contracts, with its order
+  std::string contraction = {}; // where it contracts on y' = lambda y, "|1 + z| < 2"
+  double real_extent = 0;       // where that region ends on the negative real axis
+  double imaginary_extent = 0;  // ... and on the imaginary axis
+  std::string first = {};       // what one correction gives, "Heun (order 2)"; may be empty
+};
+
+// Which solvers stand in for the exact solution where a scene has none
+// (experiments/metrics/truth.h): one reference, one independent cross-check.
+enum class TruthRole { none, reference, cross_check };
+
+// What a method is, as its sources state it: declared in the solver's own file beside its
+// formula, each with its citation. Every experiment and report groups, colours, captions
+// and overlays by these, never by a solver's name; tests/solver_properties_test.cpp holds
+// each declaration to a measurement of the code. A flag left false is not claimed (a
+// method that is A-stable but does not say so is drawn as one that is not). The order is
+// Solver::order() (it depends on the options); f-evaluations Solver::f_evals_per_step().
+struct SolverProperties {
+  // Each step solves an equation for s2 (Newton, a library's stage solve).
+  bool implicit = false;
+  // The step map (x, v) -> (x', v') preserves dx ^ dv on mechanical problems: a modified
+  // energy is conserved, so the energy error stays bounded (Hairer, Lubich & Wanner,
+  // Geometric Numerical Integration, VI.2, IX.8).
+  bool symplectic = false;
+  // Symmetric: a step of -h from s2 returns to s1 (GNI V.1).
+  bool time_reversible = false;
+  // |R(z)| <= 1 on the whole half-plane Re z <= 0 (Hairer & Wanner II, IV.3).
+  bool a_stable = false;
+  // 1: one-step (s2 from s1 alone); k: a k-step method that keeps k - 1 past values
+  // (variable-order ones: the largest k).
+  int steps = 1;
+  // R(z), z = h lambda, for the solver's options (backwind's iterations change it): one
+  // step on y' = lambda y multiplies y by R(z). Empty: no closed form in z alone
+  // (multistep, partitioned, adaptive).
+  std::function<RationalFunction(const Parameters&)> stability_function = {};
+  // A linear multistep method: stable at z iff every root of rho(zeta) - z sigma(zeta)
+  // has |zeta| <= 1 (Hairer, Norsett & Wanner I, III.3). Empty: not one.
+  Polynomial rho = {}, sigma = {};
+  // A partitioned method on x'' = -w^2 x: the trace T(nu) of its step matrix, nu = w h
+  // (a two-step one: T in its recurrence q2 = T q1 - q0). With determinant 1 (symplectic)
+  // it is stable iff |T| <= 2. Empty: not declared.
+  Polynomial oscillator_trace = {};
+  // A step of h is two steps of h/2 (GSL's fixed-step steppers): R(z) = R_1(z/2)^2.
+  bool step_doubling = false;
+  // Each step factors a dense Jacobian (O(n^3): slow on large scenes).
+  bool dense_jacobian = false;
+  // Extrapolation (Hairer, Norsett & Wanner I, II.9): ~100 f-evaluations per step.
+  bool extrapolation = false;
+  TruthRole truth = TruthRole::none;
+  // The course's headline methods, where a crowded figure is thinned for the lecture:
+  // 1 forward Euler, RK4 and velocity Verlet; 2 adds the two-step methods the course
+  // contrasts them with (AB2, position Verlet); 3 adds the other symplectic ones
+  // (symplectic Euler, implicit midpoint). 0: not a headline method.
+  int showcase = 0;
+  // State-sized array passes per step (reads + writes) of the hand-written update: the
+  // memory-bandwidth floor of docs/performance.md. 0: not modelled.
+  double state_passes = 0;
+  // A multistep method: the one-step method that gives the same trajectory when its
+  // history is exact (position-verlet: velocity-verlet). Empty: none.
+  std::string one_step_twin = {};
+  std::optional<FixedPointIteration> iteration = {};
 };
 
 struct SolverEntry {
@@ -60,6 +136,7 @@ struct SolverEntry {
   std::string family;  // "hand-written", "odeint", "gsl", "sundials"
   std::function<Parameters()> options;
   std::function<std::unique_ptr<Solver>(const Parameters&)> make;
+  SolverProperties properties = {};
 };
 
 }  // namespace solverlab

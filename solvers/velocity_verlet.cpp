@@ -9,10 +9,22 @@
 // partitioned method, but on x'' = -w^2 x its step matrix has |eigenvalues| = 1 for w h <= 2.
 // Source: course notes, "Velocity Verlet in State Space (1)"; Swope et al., J. Chem.
 // Phys. 76 (1982) 637.
+// Properties: explicit, one-step; symplectic and symmetric for position-only forces (it is
+// the Stormer-Verlet method: Hairer, Lubich & Wanner, GNI, VI.3 Thm 3.4, V.1); on
+// x'' = -w^2 x its step matrix has determinant 1 and trace 2 - (w h)^2.
 #include "solvers/solver.h"
 
 namespace solverlab {
 namespace {
+
+SolverProperties properties() {
+  return {.symplectic = true,
+          .time_reversible = true,
+          .oscillator_trace = {{2.0, 0.0, -1.0}},
+          .showcase = 1,
+          // acceleration 3 + q2 4 + v_predicted 3 + v2 4 half-sized arrays = 7 states
+          .state_passes = 7};
+}
 
 class VelocityVerlet final : public Solver {
  public:
@@ -47,7 +59,7 @@ class VelocityVerlet final : public Solver {
 SolverEntry velocity_verlet_solver() {
   return {"velocity-verlet", "velocity Verlet, q2 = q1 + h v1 + h^2/2 a1, v2 = v1 + h/2 (a1 + a2)",
           "hand-written", [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<VelocityVerlet>(); }};
+          [](const Parameters&) { return std::make_unique<VelocityVerlet>(); }, properties()};
 }
 
 }  // namespace solverlab

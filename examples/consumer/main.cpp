@@ -34,8 +34,12 @@ class Heun final : public Solver {
 
 int main() {
   // From here on "heun" is a solver like rk4: make_solver, solver_registry(), experiments.
+  // Its properties, declared as a built-in solver's are: the stability-regions figure draws
+  // its analytic boundary and the stability table its limit from this R(z).
+  SolverProperties properties;
+  properties.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; };
   register_solver({"heun", "Heun's method (explicit trapezoidal rule)", "consumer", {},
-                   [](const Parameters&) { return std::make_unique<Heun>(); }});
+                   [](const Parameters&) { return std::make_unique<Heun>(); }, properties});
   const OrderCheck check = check_order("harmonic", {}, "heun");
   std::printf("%s\n", check.summary().c_str());
   return check.passed ? 0 : 1;

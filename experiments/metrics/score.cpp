@@ -14,13 +14,23 @@
 #include "support/result_fields.h"
 
 namespace solverlab {
+namespace {
+
+// An adaptive reference to name in a message: the first registered.
+std::string first_adaptive() {
+  for (const auto& e : solver_registry())
+    if (make_solver(e.name)->is_adaptive()) return e.name;
+  return "none";
+}
+
+}  // namespace
 
 std::string spec_with_tolerance(const std::string& spec, std::optional<double> tol, double dt) {
   auto solver = make_solver(spec);
   if (!solver->is_adaptive()) {
     if (tol)
       throw UsageError(solver->name() + " is a fixed-step solver: give --dt H, not --tol "
-                       "(--tol is for adaptive references such as odeint-dopri5)");
+                       "(--tol is for adaptive references such as " + first_adaptive() + ")");
     if (!(dt > 0)) throw UsageError(solver->name() + " is a fixed-step solver: give --dt H (the step)");
     return spec;
   }

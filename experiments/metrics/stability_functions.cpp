@@ -11,94 +11,11 @@
 
 namespace solverlab {
 
-Complex Polynomial::operator()(Complex z) const {
-  Complex sum = 0;
-  for (auto it = c.rbegin(); it != c.rend(); ++it) sum = sum * z + *it;
-  return sum;
-}
-
-Polynomial operator+(const Polynomial& a, const Polynomial& b) {
-  Polynomial r{std::vector<double>(std::max(a.c.size(), b.c.size()), 0.0)};
-  for (size_t i = 0; i < a.c.size(); ++i) r.c[i] += a.c[i];
-  for (size_t i = 0; i < b.c.size(); ++i) r.c[i] += b.c[i];
-  return r;
-}
-
-Polynomial operator*(const Polynomial& a, const Polynomial& b) {
-  Polynomial r{std::vector<double>(a.c.size() + b.c.size() - 1, 0.0)};
-  for (size_t i = 0; i < a.c.size(); ++i)
-    for (size_t j = 0; j < b.c.size(); ++j) r.c[i + j] += a.c[i] * b.c[j];
-  return r;
-}
-
-Polynomial operator*(double s, const Polynomial& a) {
-  Polynomial r = a;
-  for (double& x : r.c) x *= s;
-  return r;
-}
-
-Polynomial scaled_argument(const Polynomial& a, double s) {
-  Polynomial r = a;
-  double power = 1;
-  for (double& x : r.c) x *= power, power *= s;
-  return r;
-}
-
-Polynomial taylor_exp(int degree) {
-  Polynomial r{{1.0}};
-  for (int k = 1; k <= degree; ++k) r.c.push_back(r.c.back() / k);
-  return r;
-}
-
-RationalFunction square(const RationalFunction& r) { return {r.p * r.p, r.q * r.q}; }
-
-namespace {
-
-RationalFunction polynomial(Polynomial p) { return {std::move(p), {{1.0}}}; }
-RationalFunction half_step_twice(const RationalFunction& r) {  // GSL's step doubling
-  return square({scaled_argument(r.p, 0.5), scaled_argument(r.q, 0.5)});
-}
-// solvers/implicit_midpoint.cpp: s2 = s1 + h f((s1 + s2)/2).
-const RationalFunction implicit_midpoint = {{{1.0, 0.5}}, {{1.0, -0.5}}};
-// Two-stage Gauss-Legendre (GSL rk4imp), the (2,2) Pade approximant of e^z.
-const RationalFunction gauss2 = {{{1.0, 0.5, 1.0 / 12}}, {{1.0, -0.5, 1.0 / 12}}};
-
-}  // namespace
-
 std::optional<RationalFunction> known_stability_function(const std::string& spec) {
   const auto solver = make_solver(spec);
-  const std::string& name = solver->name();
-  // solvers/euler.cpp, midpoint.cpp, rk3.cpp, rk4.cpp; solvers/references/odeint_euler.cpp,
-  // odeint_rk4.cpp (the textbook steppers): the Taylor polynomials of e^z.
-  if (name == "euler" || name == "odeint-euler") return polynomial(taylor_exp(1));
-  if (name == "midpoint") return polynomial(taylor_exp(2));
-  if (name == "rk3") return polynomial(taylor_exp(3));
-  if (name == "rk4" || name == "odeint-rk4") return polynomial(taylor_exp(4));
-  // solvers/implicit_euler.cpp: s2 = s1 + h f(s2).
-  if (name == "implicit-euler") return RationalFunction{{{1.0}}, {{1.0, -1.0}}};
-  if (name == "implicit-midpoint") return implicit_midpoint;
-  // solvers/backwind_euler.cpp: R0 = 1 + z, R_{j+1} = 1/2 + (1 + z) R_j / 2.
-  if (name == "backwind-euler") {
-    Polynomial r{{1.0, 1.0}};
-    for (long j = 0; j < solver->options().get_integer("iterations"); ++j)
-      r = Polynomial{{0.5}} + 0.5 * (Polynomial{{1.0, 1.0}} * r);
-    return polynomial(r);
-  }
-  // solvers/backwind_midpoint.cpp: R0 = 1 + z + z^2/2, R_{j+1} = R_j - (B R_j - 1)/2 with
-  // B = 1 - z + z^2/2 the backward midpoint step, i.e. R_{j+1} = (1 - B/2) R_j + 1/2.
-  if (name == "backwind-midpoint") {
-    Polynomial r = taylor_exp(2);
-    const Polynomial contraction{{0.5, 0.5, -0.25}};  // 1 - B/2
-    for (long j = 0; j < solver->options().get_integer("iterations"); ++j)
-      r = contraction * r + Polynomial{{0.5}};
-    return polynomial(r);
-  }
-  // solvers/references/gsl_fixed_step.cpp: GSL's rk4, rk2imp and rk4imp return two half
-  // steps (step doubling, docs/library-traps.md).
-  if (name == "gsl-rk4") return half_step_twice(polynomial(taylor_exp(4)));
-  if (name == "gsl-rk2imp") return half_step_twice(implicit_midpoint);
-  if (name == "gsl-rk4imp") return half_step_twice(gauss2);
-  return std::nullopt;
+  const auto& r = solver->properties().stability_function;
+  if (!r) return std::nullopt;
+  return r(solver->options());
 }
 
 std::vector<Complex> unit_modulus_curve(const RationalFunction& r, int thetas, const Box& box) {

@@ -1,5 +1,6 @@
-// Stability functions R(z) = P(z)/Q(z) of the one-step solvers, written from each method's
-// update formula (the solver files' headers), and the curve |R(z)| = 1 computed from them
+// Stability functions R(z) = P(z)/Q(z) of the one-step solvers, as each solver declares
+// it from its update formula (SolverProperties::stability_function, in the solver's own
+// file), and the curve |R(z)| = 1 computed from them
 // by the boundary-locus method: for each theta in [0, 2 pi) the points of the curve with
 // R(z) = e^(i theta) are the roots of P(z) - e^(i theta) Q(z). Used by the stability-regions
 // and backwind-iterations experiments as the analytic overlay on what they MEASURE from
@@ -11,30 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "solvers/stability_function.h"
+
 namespace solverlab {
 
-using Complex = std::complex<double>;
-
-// A real polynomial, coefficients from z^0 up.
-struct Polynomial {
-  std::vector<double> c;
-  Complex operator()(Complex z) const;
-};
-Polynomial operator+(const Polynomial& a, const Polynomial& b);
-Polynomial operator*(const Polynomial& a, const Polynomial& b);
-Polynomial operator*(double s, const Polynomial& a);
-Polynomial scaled_argument(const Polynomial& a, double s);  // p(s z)
-Polynomial taylor_exp(int degree);                          // 1 + z + ... + z^n/n!
-
-struct RationalFunction {
-  Polynomial p, q;
-  Complex operator()(Complex z) const { return p(z) / q(z); }
-};
-RationalFunction square(const RationalFunction& r);
-
-// R(z) of a solver spec ("rk4", "backwind-euler:iterations=3", ...), when it is one of
-// the methods written in stability_functions.cpp; nullopt otherwise (a newly registered
-// solver still gets its measured map, without an analytic overlay).
+// R(z) of a solver spec ("rk4", "backwind-euler:iterations=3", ...), when the solver
+// declares one (SolverProperties::stability_function) for its options; nullopt otherwise
+// (a solver that declares none still gets its measured map, without an analytic overlay).
 std::optional<RationalFunction> known_stability_function(const std::string& spec);
 
 // Points z with |R(z)| = 1: for `thetas` equally spaced theta, every finite root of

@@ -55,29 +55,59 @@ void add_modulus_squared(const std::vector<Complex>& a, double sign, std::vector
     }
 }
 
-// Stable when every root of zeta^2 - (1 + 3z/2) zeta + z/2 has |zeta| <= 1 (ab2).
-bool ab2_root_condition(Complex z) {
-  const Complex b = 1.0 + 1.5 * z, root = std::sqrt(b * b - 2.0 * z);
-  return std::max(std::abs(0.5 * (b + root)), std::abs(0.5 * (b - root))) <= 1 + 1e-12;
+// Stable when every root zeta of rho(zeta) - z sigma(zeta) has |zeta| <= 1 (a linear
+// multistep method's root condition). Two steps: the quadratic formula; more: the
+// eigenvalues of the companion matrix.
+bool root_condition(const Polynomial& rho, const Polynomial& sigma, Complex z) {
+  std::vector<Complex> a(std::max(rho.c.size(), sigma.c.size()), 0.0);
+  for (size_t i = 0; i < rho.c.size(); ++i) a[i] += rho.c[i];
+  for (size_t i = 0; i < sigma.c.size(); ++i) a[i] -= z * sigma.c[i];
+  const int n = int(a.size()) - 1;
+  double largest = 0;
+  if (n == 2) {
+    const Complex root = std::sqrt(a[1] * a[1] - 4.0 * a[0] * a[2]), twice = 2.0 * a[2];
+    // A real leading coefficient (explicit methods) divides componentwise, exactly.
+    const auto over = [&](Complex x) { return twice.imag() == 0 ? x / twice.real() : x / twice; };
+    largest = std::max(std::abs(over(-a[1] + root)), std::abs(over(-a[1] - root)));
+  } else if (n >= 1) {
+    Eigen::MatrixXcd companion = Eigen::MatrixXcd::Zero(n, n);
+    for (int i = 1; i < n; ++i) companion(i, i - 1) = 1;
+    for (int i = 0; i < n; ++i) companion(i, n - 1) = -a[i] / a[n];
+    const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> roots(companion, false);
+    for (const Complex r : roots.eigenvalues()) largest = std::max(largest, std::abs(r));
+  }
+  return largest <= 1 + 1e-12;
 }
 
-// The first s on a grid of 0.01 (up to 8, else infinity) where ab2 fails the root
-// condition, refined by bisection; 0 when the first grid point fails (on the imaginary
-// axis |zeta| = 1 + y^4/4 + ..., 2.5e-9 past 1 at y = 0.01).
-double ab2_extent(Complex d) {
+// The first s on a grid of 0.01 (up to 8, else infinity) where the method fails the root
+// condition, refined by bisection; 0 when the first grid point fails (ab2 on the imaginary
+// axis: |zeta| = 1 + y^4/4 + ..., 2.5e-9 past 1 at y = 0.01).
+double multistep_extent(const SolverProperties& m, Complex d) {
+  const auto stable = [&](double s) { return root_condition(m.rho, m.sigma, s * d); };
   for (int j = 1; j <= 800; ++j) {
-    if (ab2_root_condition(0.01 * j * d)) continue;
+    if (stable(0.01 * j)) continue;
     if (j == 1) return 0;
     double lo = 0.01 * (j - 1), hi = 0.01 * j;
-    while (hi - lo > 1e-12) (ab2_root_condition(0.5 * (lo + hi) * d) ? lo : hi) = 0.5 * (lo + hi);
+    while (hi - lo > 1e-12) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
     return lo;
   }
   return infinity;
 }
 
-bool symplectic_on_harmonic(const std::string& name) {
-  return name == "symplectic-euler" || name == "velocity-verlet" || name == "position-verlet" ||
-         name == "odeint-velocity-verlet";
+// The first nu > 0 past which |T(nu)| > 2, from the roots of T - 2 and T + 2 (the
+// step-matrix trace a partitioned method declares); infinity when there is none.
+double oscillator_extent(const Polynomial& trace) {
+  std::vector<double> roots;
+  for (const double shift : {-2.0, 2.0}) {
+    std::vector<double> c = trace.c;
+    c[0] += shift;
+    while (!c.empty() && c.back() == 0) c.pop_back();
+    for (const double r : positive_roots(c)) roots.push_back(r);
+  }
+  std::sort(roots.begin(), roots.end());
+  for (const double nu : roots)
+    if (std::abs(trace(nu * (1 + 1e-6)).real()) > 2) return nu;
+  return infinity;
 }
 
 }  // namespace
@@ -119,9 +149,10 @@ std::optional<TheoryLimit> theory_limit(const std::string& solver, const std::st
   } else {
     return std::nullopt;
   }
-  const std::string name = make_solver(solver)->name();
-  if (problem == "harmonic" && symplectic_on_harmonic(name)) return TheoryLimit{2.0, "step matrix"};
-  if (name == "ab2" || name == "odeint-ab2") return TheoryLimit{ab2_extent(direction), "rho - z sigma"};
+  const SolverProperties& declared = make_solver(solver)->properties();
+  if (problem == "harmonic" && declared.symplectic && !declared.oscillator_trace.empty())
+    return TheoryLimit{oscillator_extent(declared.oscillator_trace), "step matrix"};
+  if (!declared.rho.empty()) return TheoryLimit{multistep_extent(declared, direction), "rho - z sigma"};
   if (const auto r = known_stability_function(solver)) return TheoryLimit{ray_extent(*r, direction), "R(z)"};
   return std::nullopt;
 }

@@ -6,10 +6,12 @@
 //   "R(z)": one-step methods with a closed form (stability_functions.h): the smallest
 //     s > 0 at which |R(s d)| crosses 1 from below, as a root of the real polynomial
 //     E(s) = |P(s d)|^2 - |Q(s d)|^2;
-//   "rho - z sigma": ab2 (and odeint-ab2), the root condition of its characteristic
-//     polynomial zeta^2 - (1 + 3z/2) zeta + z/2 (Hairer, Norsett & Wanner I, III.3);
-//   "step matrix": the symplectic methods on harmonic, whose step matrix on x'' = -w^2 x
-//     has det 1 and trace 2 - (w h)^2, stable iff |trace| <= 2, i.e. w h <= 2.
+//   "rho - z sigma": linear multistep methods (those declaring rho and sigma in their
+//     SolverProperties), the root condition of rho(zeta) - z sigma(zeta) (Hairer,
+//     Norsett & Wanner I, III.3; ab2: zeta^2 - (1 + 3z/2) zeta + z/2);
+//   "step matrix": on harmonic, the symplectic methods that declare the trace T(w h) of
+//     their step matrix on x'' = -w^2 x: det 1, so stable iff |T| <= 2 (the Verlets and
+//     symplectic Euler: T = 2 - (w h)^2, w h <= 2).
 // Other scenes and methods: none.
 #pragma once
 

@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 
 #include "experiments/simulation.h"
 #include "solvers/registry.h"
@@ -11,6 +12,14 @@
 namespace solverlab {
 
 namespace {
+
+// The registered solver that declares the role (SolverProperties::truth); the first in
+// registry order, so that a later registration cannot displace it.
+std::string truth_solver(TruthRole role) {
+  for (const auto& e : solver_registry())
+    if (e.properties.truth == role) return e.name;
+  throw std::logic_error("no registered solver declares the truth role it needs");
+}
 
 // One tight adaptive reference run to t_end; on failure `note` says why.
 State reference_state(const Problem& problem, const std::string& name, double t_end,
@@ -24,6 +33,14 @@ State reference_state(const Problem& problem, const std::string& name, double t_
   return r.final_state;
 }
 
+}  // namespace
+
+std::string truth_label() {
+  return truth_solver(TruthRole::reference) + "/" + truth_solver(TruthRole::cross_check);
+}
+
+namespace {
+
 Truth compute(const Problem& problem, double t_end) {
   Truth truth;
   if (problem.has_exact()) {
@@ -32,8 +49,8 @@ Truth compute(const Problem& problem, double t_end) {
     return truth;
   }
   truth.kind = "reference";
-  truth.state = reference_state(problem, "odeint-rkf78", t_end, truth.note);
-  const State check = reference_state(problem, "gsl-rk8pd", t_end, truth.note);
+  truth.state = reference_state(problem, truth_solver(TruthRole::reference), t_end, truth.note);
+  const State check = reference_state(problem, truth_solver(TruthRole::cross_check), t_end, truth.note);
   truth.error_bar = (truth.state - check).lpNorm<Eigen::Infinity>();
   const double scale = std::max(1.0, truth.state.lpNorm<Eigen::Infinity>());
   if (!truth.note.empty() || !(truth.error_bar <= truth_max_relative_bar * scale)) {

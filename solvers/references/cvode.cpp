@@ -20,6 +20,8 @@
 // boundary_distance; the step stops at the root CVODE locates (tolerance ~100 eps (|t| +
 // |h|)) and the loop bounces there and calls CVodeReInit. Negative flags become failures
 // named by CVodeGetReturnFlagName, with CVODE's message (its stderr printer is replaced).
+// Properties: both implicit multistep (BDF up to 5 steps, Adams-Moulton up to 12; HNW I
+// III.1, HW II V.1), adaptive; neither A-stable past order 2 (Dahlquist's barrier, HW II V.1).
 #include "solvers/references/cvode.h"
 #include "support/format.h"
 
@@ -291,13 +293,15 @@ Parameters bdf_options() {
 SolverEntry cvode_bdf_solver() {
   return {"cvode-bdf", "SUNDIALS CVODE BDF 1-5, Newton, banded or dense LU (stiff), adaptive",
           "sundials", bdf_options,
-          [](const Parameters&) { return std::make_unique<CvodeSolver>(true); }};
+          [](const Parameters&) { return std::make_unique<CvodeSolver>(true); },
+          SolverProperties{.implicit = true, .steps = 5}};
 }
 
 SolverEntry cvode_adams_solver() {
   return {"cvode-adams", "SUNDIALS CVODE Adams-Moulton 1-12, fixed-point iteration, adaptive",
           "sundials", [] { return adaptive_options(); },
-          [](const Parameters&) { return std::make_unique<CvodeSolver>(false); }};
+          [](const Parameters&) { return std::make_unique<CvodeSolver>(false); },
+          SolverProperties{.implicit = true, .steps = 12}};
 }
 
 }  // namespace solverlab

@@ -14,6 +14,11 @@
 // max_steps. After a bounce gsl_odeiv2_driver_reset clears the Nordsieck history of
 // msadams/msbdf (docs/library-traps.md). Jacobians via System::jacobian (analytic when the
 // problem has one), row-major; df/dt per time_derivative.h (option autonomous).
+// Properties (all adaptive, so no per-step R(z)): rkf45, rk8pd explicit one-step (rk8pd
+// the independent cross-check of the truth reference, experiments/metrics/truth.h);
+// msadams an Adams-Moulton corrector solved by functional iteration (implicit), up to 12
+// steps; msbdf implicit, up to 5 steps; bsimp implicit extrapolation (HNW I II.9; HW II
+// IV.9); msbdf and bsimp factor dense Jacobians (gsl_linalg LU).
 #include <optional>
 
 #include "solvers/references/gsl_adapter.h"
@@ -64,32 +69,34 @@ class GslAdaptive final : public SteppedAdaptive {
 };
 
 SolverEntry entry(const char* name, const char* summary, const gsl_odeiv2_step_type* type,
-                  int order, bool jacobian) {
+                  int order, bool jacobian, SolverProperties properties) {
   return {name, summary, "gsl",
           [jacobian] { return jacobian ? jacobian_adaptive_options() : adaptive_options(); },
-          [type, order](const Parameters&) { return std::make_unique<GslAdaptive>(type, order); }};
+          [type, order](const Parameters&) { return std::make_unique<GslAdaptive>(type, order); },
+          std::move(properties)};
 }
 
 }  // namespace
 
 SolverEntry gsl_rkf45_solver() {
-  return entry("gsl-rkf45", "GSL rkf45, adaptive", gsl_odeiv2_step_rkf45, 4, false);
+  return entry("gsl-rkf45", "GSL rkf45, adaptive", gsl_odeiv2_step_rkf45, 4, false, {});
 }
 SolverEntry gsl_rk8pd_solver() {
   return entry("gsl-rk8pd", "GSL rk8pd (Prince-Dormand 8(7)), adaptive", gsl_odeiv2_step_rk8pd, 8,
-               false);
+               false, {.truth = TruthRole::cross_check});
 }
 SolverEntry gsl_msadams_solver() {
   return entry("gsl-msadams", "GSL msadams (variable-order Adams), adaptive",
-               gsl_odeiv2_step_msadams, 12, false);
+               gsl_odeiv2_step_msadams, 12, false, {.implicit = true, .steps = 12});
 }
 SolverEntry gsl_msbdf_solver() {
   return entry("gsl-msbdf", "GSL msbdf (variable-order BDF, stiff), adaptive", gsl_odeiv2_step_msbdf,
-               5, true);
+               5, true, {.implicit = true, .steps = 5, .dense_jacobian = true});
 }
 SolverEntry gsl_bsimp_solver() {
   return entry("gsl-bsimp", "GSL bsimp (implicit Bulirsch-Stoer, stiff), adaptive",
-               gsl_odeiv2_step_bsimp, 6, true);
+               gsl_odeiv2_step_bsimp, 6, true,
+               {.implicit = true, .dense_jacobian = true, .extrapolation = true});
 }
 
 }  // namespace solverlab

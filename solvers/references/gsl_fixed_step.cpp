@@ -14,6 +14,13 @@
 // (docs/library-traps.md), here gsl_odeiv2_driver_alloc_y_new(..., newton_tol, newton_tol):
 // f-evaluations per step vary (-1). A failed step_apply becomes the step's failure
 // with the code's name; GSL's error handler is off (GslSystem).
+// Properties (step doubling: R(z) = R_1(z/2)^2, R_1 the single step's):
+//   gsl-rk4    explicit, R_1 the quartic Taylor polynomial;
+//   gsl-rk2imp implicit, R_1 = (1 + z/2)/(1 - z/2); A-stable, symplectic and symmetric
+//              (a composition of two implicit midpoint steps; GNI II.4, V.1, VI.4);
+//   gsl-rk4imp implicit, R_1 the (2,2) Pade approximant of e^z (Gauss-Legendre 2-stage:
+//              A-stable, symplectic, symmetric; HW II IV.5, GNI VI.4 Thm 4.2).
+// The *imp steppers factor a dense Jacobian every step (gsl_linalg LU).
 #include <optional>
 
 #include "solvers/references/gsl_adapter.h"
@@ -59,6 +66,11 @@ class GslFixed final : public Solver {
   State yerr_;
 };
 
+// solvers/implicit_midpoint.cpp: s2 = s1 + h f((s1 + s2)/2).
+const RationalFunction implicit_midpoint = {{{1.0, 0.5}}, {{1.0, -0.5}}};
+// Two-stage Gauss-Legendre, the (2,2) Pade approximant of e^z (HW II, IV.3 Table 3.1).
+const RationalFunction gauss2 = {{{1.0, 0.5, 1.0 / 12}}, {{1.0, -0.5, 1.0 / 12}}};
+
 Parameters newton_options() {
   Parameters p;
   p.real("newton_tol", 1e-12, 0, 1, "", "absolute and relative Newton tolerance of the stages")
@@ -71,21 +83,37 @@ Parameters newton_options() {
 SolverEntry gsl_rk4_solver() {
   return {"gsl-rk4", "GSL rk4 (step doubling: RK4 at h/2 twice, 11 f per step)", "gsl",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4, 4, 11, 1e-12); }};
+          [](const Parameters&) { return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4, 4, 11, 1e-12); },
+          SolverProperties{.stability_function = [](const Parameters&) { return half_step_twice({taylor_exp(4)}); },
+                           .step_doubling = true}};
 }
 
 SolverEntry gsl_rk2imp_solver() {
   return {"gsl-rk2imp", "GSL rk2imp, implicit midpoint (step doubling)", "gsl", newton_options,
           [](const Parameters& p) {
             return std::make_unique<GslFixed>(gsl_odeiv2_step_rk2imp, 2, -1, p.get("newton_tol"));
-          }};
+          },
+          SolverProperties{.implicit = true,
+                           .symplectic = true,
+                           .time_reversible = true,
+                           .a_stable = true,
+                           .stability_function = [](const Parameters&) { return half_step_twice(implicit_midpoint); },
+                           .step_doubling = true,
+                           .dense_jacobian = true}};
 }
 
 SolverEntry gsl_rk4imp_solver() {
   return {"gsl-rk4imp", "GSL rk4imp, Gauss-Legendre 2-stage (step doubling)", "gsl",
           newton_options, [](const Parameters& p) {
             return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4imp, 4, -1, p.get("newton_tol"));
-          }};
+          },
+          SolverProperties{.implicit = true,
+                           .symplectic = true,
+                           .time_reversible = true,
+                           .a_stable = true,
+                           .stability_function = [](const Parameters&) { return half_step_twice(gauss2); },
+                           .step_doubling = true,
+                           .dense_jacobian = true}};
 }
 
 }  // namespace solverlab

@@ -7,6 +7,7 @@
 // tests/reference_traps_test.cpp). The history assumes a constant h, so reset() (start,
 // after a constraint, before a shortened last step) re-initialises it.
 // Source: odeint docs, "Multistep methods"; Hairer, Norsett & Wanner I, III.1.
+// Properties: as solvers/ab2.cpp (explicit, two-step, rho = zeta^2 - zeta, sigma = (3 zeta - 1)/2).
 #include "solvers/references/odeint_adapter.h"
 
 namespace solverlab {
@@ -18,7 +19,6 @@ class OdeintAb2 final : public Solver {
  public:
   int order() const override { return 2; }
   int f_evals_per_step() const override { return 1; }
-  bool is_one_step() const override { return false; }
   void reset(System& sys, double, const State&, double) override {
     f_.sys = &sys;
     stepper_.reset();
@@ -47,7 +47,8 @@ class OdeintAb2 final : public Solver {
 
 SolverEntry odeint_ab2_solver() {
   return {"odeint-ab2", "Boost.Odeint adams_bashforth<2>, started by runge_kutta4", "odeint",
-          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<OdeintAb2>(); }};
+          [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<OdeintAb2>(); },
+          SolverProperties{.steps = 2, .rho = {{0.0, -1.0, 1.0}}, .sigma = {{-0.5, 1.5}}}};
 }
 
 }  // namespace solverlab

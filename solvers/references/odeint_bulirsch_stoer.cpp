@@ -5,6 +5,7 @@
 // default_error_checker (a_x = 1, a_dxdt = 1; docs/library-traps.md). Reconstructed after a
 // bounce (its extrapolation and order history are stale).
 // Source: odeint docs, "Controlled steppers" (bulirsch_stoer).
+// Properties: explicit, one-step, adaptive, extrapolation (~100 f-evaluations per step).
 #include "solvers/references/odeint_controlled.h"
 
 namespace solverlab {
@@ -16,7 +17,8 @@ SolverEntry odeint_bulirsch_stoer_solver() {
           [](const Parameters&) {
             return std::make_unique<odeint_glue::ControlledReference<Controlled>>(
                 8, [](double atol, double rtol) { return Controlled(atol, rtol); });
-          }};
+          },
+          SolverProperties{.extrapolation = true}};
 }
 
 }  // namespace solverlab

@@ -8,6 +8,7 @@
 // Output times and contacts are located on the dense output (bisection on calc_state);
 // the FSAL derivative is re-evaluated after every restart (docs/library-traps.md, FSAL trap).
 // Source: odeint docs, "Controlled steppers", "Dense output steppers".
+// Properties: explicit, one-step, adaptive (no per-step R in z alone).
 #include "solvers/references/odeint_adapter.h"
 #include "solvers/references/stepped_adaptive.h"
 #include "support/format.h"
@@ -83,7 +84,8 @@ class OdeintDopri5 final : public SteppedAdaptive {
 SolverEntry odeint_dopri5_solver() {
   return {"odeint-dopri5", "Boost.Odeint dense-output runge_kutta_dopri5, adaptive", "odeint",
           [] { return adaptive_options(); },
-          [](const Parameters&) { return std::make_unique<OdeintDopri5>(); }};
+          [](const Parameters&) { return std::make_unique<OdeintDopri5>(); },
+          SolverProperties{}};
 }
 
 }  // namespace solverlab

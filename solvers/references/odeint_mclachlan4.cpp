@@ -10,6 +10,9 @@
 // force's time (forced-oscillator; evaluating at the step's start t would make it first
 // order there). The force is evaluated with v = 0. No state is kept between steps.
 // Source: odeint docs, "Symplectic solvers".
+// Properties: explicit, one-step; a symmetric composition of symplectic Euler-type
+// stages, so symplectic and symmetric (McLachlan 1995; GNI V.3, VI.4). Its step-matrix
+// trace on the oscillator is not declared (no stability overlay).
 #include "solvers/references/odeint_adapter.h"
 
 namespace solverlab {
@@ -69,7 +72,8 @@ class OdeintMcLachlan4 final : public Solver {
 SolverEntry odeint_mclachlan4_solver() {
   return {"odeint-mclachlan4", "Boost.Odeint symplectic_rkn_sb3a_mclachlan, order 4", "odeint",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<OdeintMcLachlan4>(); }};
+          [](const Parameters&) { return std::make_unique<OdeintMcLachlan4>(); },
+          SolverProperties{.symplectic = true, .time_reversible = true}};
 }
 
 }  // namespace solverlab

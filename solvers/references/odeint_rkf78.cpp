@@ -4,6 +4,9 @@
 // FSAL). Error criterion: odeint's default_error_checker (a_x = 1, a_dxdt = 1, max norm,
 // reject above 1; docs/library-traps.md). Smooth non-stiff truth: run at 1e-13.
 // Source: odeint docs, "Controlled steppers".
+// Properties: explicit, one-step, adaptive; the reference that stands in for the exact
+// solution (experiments/metrics/truth.h), cross-checked by gsl-rk8pd, an independent
+// implementation of another method.
 #include "solvers/references/odeint_controlled.h"
 
 namespace solverlab {
@@ -18,7 +21,8 @@ SolverEntry odeint_rkf78_solver() {
                 8, [](double atol, double rtol) {
                   return odeint::make_controlled(atol, rtol, odeint::runge_kutta_fehlberg78<State>());
                 });
-          }};
+          },
+          SolverProperties{.truth = TruthRole::reference}};
 }
 
 }  // namespace solverlab

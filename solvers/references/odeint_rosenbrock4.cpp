@@ -7,6 +7,9 @@
 // time_derivative.h). Not implicit_euler: it can hang and exit(0) (docs/library-traps.md).
 // Error criterion: odeint's default (atol + rtol |x|, max norm, reject above 1).
 // Source: odeint docs, "Stiff systems".
+// Properties: linearly implicit (one LU per stage set), one-step, adaptive, dense
+// (ublas) Jacobian and LU. A-stability is its source's claim, not declared here: an
+// adaptive step has no R(z) to check it by.
 #include <optional>
 
 #include "solvers/references/odeint_adapter.h"
@@ -91,12 +94,21 @@ class OdeintRosenbrock4 final : public SteppedAdaptive {
   double dt_ = 1e-6;
 };
 
+// This file is compiled as C++17 (CMakeLists.txt): no designated initialisers.
+SolverProperties properties() {
+  SolverProperties p;
+  p.implicit = true;
+  p.dense_jacobian = true;
+  return p;
+}
+
 }  // namespace
 
 SolverEntry odeint_rosenbrock4_solver() {
   return {"odeint-rosenbrock4", "Boost.Odeint rosenbrock4 (stiff), adaptive", "odeint",
           [] { return jacobian_adaptive_options(); },
-          [](const Parameters&) { return std::make_unique<OdeintRosenbrock4>(); }};
+          [](const Parameters&) { return std::make_unique<OdeintRosenbrock4>(); },
+          properties()};
 }
 
 }  // namespace solverlab

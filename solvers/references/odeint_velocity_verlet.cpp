@@ -6,6 +6,8 @@
 // 1 acceleration evaluation per step (cached a2 reused; the first step after a reset
 // evaluates a1 as well). reset() clears the cache (velocity_verlet::reset()).
 // Source: odeint docs, "Symplectic solvers" (velocity_verlet); Swope et al. 1982.
+// Properties: as solvers/velocity_verlet.cpp for position-only forces (Stormer-Verlet:
+// symplectic, symmetric, step-matrix trace 2 - (w h)^2 on x'' = -w^2 x; GNI VI.3).
 #include "solvers/references/odeint_adapter.h"
 
 namespace solverlab {
@@ -46,7 +48,8 @@ class OdeintVelocityVerlet final : public Solver {
 SolverEntry odeint_velocity_verlet_solver() {
   return {"odeint-velocity-verlet", "Boost.Odeint velocity_verlet (declared order 2)", "odeint",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<OdeintVelocityVerlet>(); }};
+          [](const Parameters&) { return std::make_unique<OdeintVelocityVerlet>(); },
+          SolverProperties{.symplectic = true, .time_reversible = true, .oscillator_trace = {{2.0, 0.0, -1.0}}}};
 }
 
 }  // namespace solverlab
