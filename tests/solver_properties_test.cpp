@@ -1,0 +1,361 @@
+// Every solver's declared properties (SolverProperties, solvers/solver.h) held to a
+// measurement of its code, from theory, both ways: a declared property must be measured,
+// and a property a solver does not declare must be measured absent (so a declaration left
+// out is caught as surely as a wrong one). For every registered solver:
+//   stability function R: one step on dahlquist y' = lambda y, h = 1, equals R(z) at
+//     z = lambda to 1e-12, for the default options and for each choice and a few values of
+//     each integer option (Hairer & Wanner II, IV.2);
+//   A-stable: |R(z)| <= 1 on a grid of Re z < 0 (declared), some |R(z)| > 1 there (not);
+//   symplectic: on harmonic (linear, so the step map (x, v) -> (x', v') is its matrix,
+//     read column by column from steps of the unit vectors) det = 1 to 1e-12, and a
+//     declared step-matrix trace equals the measured one; a solver that does not declare it
+//     has |det - 1| > 1e-9 at omega h = 0.3 (GNI VI.2: for a 2 x 2 map, area preservation is
+//     symplecticity);
+//   time-reversible: a step of h then a step of -h from the result returns to the start to
+//     1e-12 (declared), misses it by more than 1e-9 (not) (GNI V.1);
+//   linear multistep rho, sigma: the values of a run on dahlquist satisfy
+//     sum_j (rho_j - z sigma_j) y_(n+j) = 0 once started, and steps = deg rho.
+// Multistep solvers are measured from reset(), i.e. through their start: position-verlet's
+// default start=extrapolate makes its first step the method's own step (its q0 is the one a
+// run would hold), so its first step is measured as any other.
+// Also: a solver registered at run time that declares itself symplectic lands in the energy
+// experiment's symplectic group (a Forest-Ruth composition, the issue's scenario), and no
+// compiled-in solver's name is a string literal of experiments/ (outside claims/) or reports/.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "experiments/case_helpers.h"
+#include "experiments/metrics/energy_trace.h"
+#include "experiments/metrics/stability_functions.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+#include "support/names.h"
+
+namespace solverlab {
+namespace {
+
+// The default spec, then one per choice of each choice option and a few values (0, 1, 3)
+// of the integer option that counts a declared iteration (backwind's iterations), one
+// option changed at a time. (Newton's max_iterations does not change R: it is left alone.)
+std::vector<std::string> option_variants(const SolverEntry& e) {
+  std::vector<std::string> specs = {e.name};
+  const Parameters options = e.options();  // named: all() refers into it
+  for (const auto& o : options.all()) {
+    if (!o.choices.empty()) {
+      for (const auto& c : o.choices) specs.push_back(e.name + ":" + o.name + "=" + c);
+    } else if (o.integer && e.properties.iteration && e.properties.iteration->option == o.name) {
+      for (long k : {0L, 1L, 3L})
+        if (k >= o.min && k <= o.max) specs.push_back(e.name + ":" + o.name + "=" + std::to_string(k));
+    }
+  }
+  return specs;
+}
+
+bool fixed_step(const SolverEntry& e) { return !make_solver(e.name)->is_adaptive(); }
+
+// ---- stability functions -------------------------------------------------------------
+
+TEST(SolverProperties, DeclaredStabilityFunctionIsOneStepOnDahlquist) {
+  const std::complex<double> zs[] = {{-0.5, 0}, {0.3, 0.8}, {-1.2, 0.4}, {0, 2},
+                                     {-2.5, 0}, {-0.1, -1.7}, {-4, 3}, {0.5, -0.2}};
+  int declared = 0;
+  for (const auto& e : solver_registry()) {
+    if (!e.properties.stability_function) continue;
+    ++declared;
+    auto solver = make_solver(e.name);
+    // R(z) is a one-step map of y alone: it must be measurable so.
+    ASSERT_TRUE(solver->is_one_step() && !solver->is_adaptive() && !solver->needs_mechanical())
+        << e.name << " declares R(z) but is not a one-step fixed-step first-order solver";
+    for (const auto& spec : option_variants(e)) {
+      const RationalFunction r = *known_stability_function(spec);
+      for (const auto z : zs) {
+        const auto measured = one_step_factor(spec, z);
+        ASSERT_TRUE(measured) << spec << " at z=" << z;
+        EXPECT_LE(std::abs(*measured - r(z)), 1e-12 * std::max(1.0, std::abs(r(z))))
+            << spec << " at z=" << z << ": one step " << *measured << ", declared R " << r(z);
+      }
+    }
+  }
+  EXPECT_GE(declared, 13);  // the hand-written one-step solvers and the textbook references
+}
+
+// |R(z)| on Re z in [-30, -0.01], Im z in [-30, 30]: the largest value.
+double largest_modulus_left(const RationalFunction& r) {
+  double largest = 0;
+  for (double re = -30; re <= -0.01; re += 0.37)
+    for (double im = -30; im <= 30; im += 0.41) largest = std::max(largest, std::abs(r({re, im})));
+  for (double y = 0.05; y <= 30; y += 0.05) largest = std::max(largest, std::abs(r({-1e-9, y})));
+  return largest;
+}
+
+TEST(SolverProperties, AStableIffDeclared) {
+  for (const auto& e : solver_registry()) {
+    if (!e.properties.stability_function) {
+      // Nothing to measure by: an A-stable declaration must come with its R(z).
+      EXPECT_FALSE(e.properties.a_stable) << e.name << " declares A-stability without an R(z) to check it by";
+      continue;
+    }
+    const double largest = largest_modulus_left(*known_stability_function(e.name));
+    if (e.properties.a_stable) {
+      EXPECT_LE(largest, 1 + 1e-12) << e.name << " declares A-stability but |R| reaches " << largest;
+    } else {
+      EXPECT_GT(largest, 1 + 1e-9) << e.name << " is A-stable (|R| <= 1 on the left half-plane) but does not declare it";
+    }
+  }
+}
+
+// ---- the step map on harmonic ------------------------------------------------------------
+
+// One step of h from (x, v) on harmonic (omega = 1), from reset().
+std::optional<State> harmonic_step(const std::string& spec, double x, double v, double h) {
+  auto problem = make_problem("harmonic", {"x0=" + format_number(x), "v0=" + format_number(v)});
+  auto solver = make_solver(spec);
+  System sys(*problem);
+  State s1 = problem->initial_state(), s2 = s1;
+  solver->reset(sys, 0, s1, h);
+  if (!solver->step(sys, 0, s1, h, s2).ok || !s2.allFinite()) return std::nullopt;
+  return s2;
+}
+
+// The 2 x 2 step matrix: the problem is linear, so its columns are the steps of (1, 0), (0, 1).
+std::optional<Eigen::Matrix2d> step_matrix(const std::string& spec, double h) {
+  const auto c0 = harmonic_step(spec, 1, 0, h), c1 = harmonic_step(spec, 0, 1, h);
+  if (!c0 || !c1) return std::nullopt;
+  Eigen::Matrix2d m;
+  m << (*c0)[0], (*c1)[0], (*c0)[1], (*c1)[1];
+  return m;
+}
+
+TEST(SolverProperties, SymplecticIffTheStepMapPreservesArea) {
+  int declared = 0;
+  for (const auto& e : solver_registry()) {
+    if (!fixed_step(e)) continue;
+    for (const double h : {0.1, 0.3, 0.7}) {
+      const auto m = step_matrix(e.name, h);
+      ASSERT_TRUE(m) << e.name << " failed a step on harmonic at h=" << h;
+      const double det = m->determinant();
+      if (e.properties.symplectic) {
+        EXPECT_NEAR(det, 1, 1e-12) << e.name << " declares symplecticity, h=" << h;
+      } else if (h == 0.3) {
+        EXPECT_GT(std::abs(det - 1), 1e-9) << e.name << " preserves area (det " << det
+                                           << ") but does not declare itself symplectic";
+      }
+      if (!e.properties.oscillator_trace.empty()) {
+        EXPECT_NEAR(m->trace(), e.properties.oscillator_trace(h).real(), 1e-12)
+            << e.name << ": measured step-matrix trace against the declared T(omega h), h=" << h;
+      }
+    }
+    declared += e.properties.symplectic;
+  }
+  EXPECT_GE(declared, 7);
+}
+
+TEST(SolverProperties, TimeReversibleIffAStepBackReturns) {
+  std::vector<std::string> skipped;
+  for (const auto& e : solver_registry()) {
+    if (!fixed_step(e)) continue;
+    const double x = 0.8, v = -0.6, h = 0.3;
+    const auto forward = harmonic_step(e.name, x, v, h);
+    ASSERT_TRUE(forward) << e.name;
+    const auto back = harmonic_step(e.name, (*forward)[0], (*forward)[1], -h);
+    if (!back) {  // a solver that refuses negative steps cannot be checked (none so far)
+      skipped.push_back(e.name);
+      continue;
+    }
+    const double miss = std::max(std::abs((*back)[0] - x), std::abs((*back)[1] - v));
+    if (e.properties.time_reversible) {
+      EXPECT_LE(miss, 1e-12) << e.name << " declares time-reversibility; step(h), step(-h) misses by " << miss;
+    } else {
+      EXPECT_GT(miss, 1e-9) << e.name << " returns (miss " << miss << ") but does not declare time-reversibility";
+    }
+  }
+  if (!skipped.empty()) std::cout << "not checked, no step of -h: " << join_words(skipped) << "\n";
+  EXPECT_TRUE(skipped.empty() || skipped.size() < solver_registry().size() / 2);
+}
+
+// ---- linear multistep methods ---------------------------------------------------------------
+
+TEST(SolverProperties, DeclaredRhoSigmaIsTheRecurrenceOnDahlquist) {
+  int declared = 0;
+  for (const auto& e : solver_registry()) {
+    const auto& p = e.properties;
+    if (p.rho.empty()) {
+      EXPECT_TRUE(p.sigma.empty()) << e.name;
+      continue;
+    }
+    ++declared;
+    const int k = int(p.rho.c.size()) - 1;
+    EXPECT_EQ(p.steps, k) << e.name << ": steps against the degree of rho";
+    for (const std::complex<double> z : {std::complex<double>(-0.3, 0.2), {0.1, -0.5}, {-1.1, 0}}) {
+      auto problem = make_problem("dahlquist", {"lambda_re=" + format_number(z.real()),
+                                                "lambda_im=" + format_number(z.imag()), "y0=1"});
+      auto solver = make_solver(e.name);
+      System sys(*problem);
+      State s = problem->initial_state(), next = s;
+      solver->reset(sys, 0, s, 1.0);
+      std::vector<std::complex<double>> y = {{s[0], s[1]}};
+      for (int n = 0; n < k + 4; ++n) {
+        ASSERT_TRUE(solver->step(sys, n, s, 1.0, next).ok) << e.name;
+        s = next;
+        y.emplace_back(s[0], s[1]);
+      }
+      // Windows from n = k - 1 on: the start (the first k - 1 steps) is another method.
+      for (size_t n = size_t(k - 1); n + k < y.size(); ++n) {
+        std::complex<double> residual = 0;
+        for (int j = 0; j <= k; ++j) {
+          const double sigma_j = j < int(p.sigma.c.size()) ? p.sigma.c[j] : 0.0;
+          residual += (p.rho.c[j] - z * sigma_j) * y[n + j];
+        }
+        EXPECT_LE(std::abs(residual), 1e-13 * std::abs(y[n + k])) << e.name << " at z=" << z << ", n=" << n;
+      }
+    }
+  }
+  EXPECT_GE(declared, 2);
+}
+
+// ---- a solver registered at run time ----------------------------------------------------
+
+// Forest & Ruth's fourth-order composition (Physica D 43 (1990) 105; GNI II.4, (4.4)) of
+// drift-kick-drift steps, for position-only forces:
+//   theta = 1/(2 - 2^(1/3)); drifts theta/2, (1 - theta)/2, (1 - theta)/2, theta/2 and kicks
+//   theta, 1 - 2 theta, theta (times h). Order 4, 3 accelerations per step; symplectic and
+//   symmetric (a symmetric composition of symplectic steps).
+class ForestRuth final : public Solver {
+ public:
+  int order() const override { return 4; }
+  int f_evals_per_step() const override { return 3; }
+  bool needs_mechanical() const override { return true; }
+  bool needs_position_only_forces() const override { return true; }
+  void reset(System& sys, double, const State&, double) override {
+    for (State* x : {&q_, &v_, &a_}) x->resize(sys.position_count());
+  }
+  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
+    const int n = sys.position_count();
+    const double theta = 1 / (2 - std::cbrt(2.0));
+    const double drifts[] = {theta / 2, (1 - theta) / 2, (1 - theta) / 2, theta / 2};
+    const double kicks[] = {theta, 1 - 2 * theta, theta};
+    q_ = s1.head(n);
+    v_ = s1.tail(n);
+    double at = 0;  // the drifted positions' time, in units of h
+    for (int i = 0; i < 4; ++i) {
+      q_ += (drifts[i] * h) * v_;
+      at += drifts[i];
+      if (i == 3) break;
+      sys.acceleration(t + at * h, q_, v_, a_);
+      v_ += (kicks[i] * h) * a_;
+    }
+    s2.head(n) = q_;
+    s2.tail(n) = v_;
+    return {};
+  }
+
+ private:
+  State q_, v_, a_;
+};
+
+TEST(SolverProperties, ARegisteredSymplecticSolverIsInTheSymplecticGroup) {
+  SolverEntry entry{"registered-forest-ruth", "Forest-Ruth fourth-order composition (registered by the test)",
+                    "hand-written", {}, [](const Parameters&) { return std::make_unique<ForestRuth>(); }};
+  entry.properties.symplectic = true;
+  entry.properties.time_reversible = true;
+  register_solver(std::move(entry));
+  // Its declaration is true of its code ...
+  const auto m = step_matrix("registered-forest-ruth", 0.3);
+  ASSERT_TRUE(m);
+  EXPECT_NEAR(m->determinant(), 1, 1e-12);
+  // ... and the energy experiment groups it by the declaration, beside the Verlets.
+  EXPECT_EQ(energy_group("registered-forest-ruth"), "symplectic");
+  EXPECT_EQ(energy_group("rk4"), "other");
+  EXPECT_EQ(energy_group("velocity-verlet"), "symplectic");
+  // Undeclared, the same code would be drawn with the non-symplectic ones.
+  SolverEntry plain{"registered-forest-ruth-undeclared", "the same, without its properties", "hand-written", {},
+                    [](const Parameters&) { return std::make_unique<ForestRuth>(); }};
+  register_solver(std::move(plain));
+  EXPECT_EQ(energy_group("registered-forest-ruth-undeclared"), "other");
+}
+
+// ---- no solver names in experiments/ and reports/ ---------------------------------------
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// The string literals of C++ source, comments removed first ("..." with escapes; a
+// character literal is skipped so that '"' does not open one).
+std::vector<std::string> string_literals(const std::string& source) {
+  std::vector<std::string> literals;
+  for (size_t i = 0; i < source.size(); ++i) {
+    const char c = source[i];
+    if (c == '/' && i + 1 < source.size() && source[i + 1] == '/') {
+      i = source.find('\n', i);
+      if (i == std::string::npos) break;
+    } else if (c == '/' && i + 1 < source.size() && source[i + 1] == '*') {
+      i = source.find("*/", i + 2);
+      if (i == std::string::npos) break;
+      ++i;
+    } else if (c == '\'') {
+      i += source[i + 1] == '\\' ? 3 : 2;
+    } else if (c == '"') {
+      std::string text;
+      for (++i; i < source.size() && source[i] != '"'; ++i) {
+        if (source[i] == '\\') text += source[i++];
+        text += source[i];
+      }
+      literals.push_back(text);
+    }
+  }
+  return literals;
+}
+
+// `name` as a whole word of `text`: not inside a longer name (letters, digits, '-').
+bool holds_name(const std::string& text, const std::string& name) {
+  const auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; };
+  for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
+    const bool starts = at == 0 || !part(text[at - 1]);
+    const bool ends = at + name.size() == text.size() || !part(text[at + name.size()]);
+    if (starts && ends) return true;
+  }
+  return false;
+}
+
+TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
+  namespace fs = std::filesystem;
+  const fs::path root = SOLVERLAB_SOURCE_DIR;
+  std::vector<fs::path> files;
+  for (const char* folder : {"experiments", "experiments/metrics", "reports"})
+    for (const auto& f : fs::directory_iterator(root / folder))
+      if (f.path().extension() == ".cpp" || f.path().extension() == ".h") files.push_back(f.path());
+  ASSERT_GE(files.size(), 30u);
+  std::vector<std::string> names;  // the compiled-in solvers (tests register others)
+  for (const auto& e : solver_registry())
+    if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
+  std::string found;
+  for (const auto& file : files)
+    for (const auto& literal : string_literals(read_text(file)))
+      for (const auto& name : names)
+        if (holds_name(literal, name))
+          found += "\n  " + fs::relative(file, root).string() + ": \"" + literal + "\" names " + name;
+  EXPECT_EQ(found, "") << "solver names in experiments/ or reports/ (declare a property instead):" << found;
+}
+
+TEST(SolverProperties, TheLiteralScannerFindsANameAndSkipsComments) {
+  const auto literals = string_literals("// \"euler\" in a comment\nf(\"a rk4 b\", '\"', \"x\\\"y\");\n/* \"ab2\" */");
+  ASSERT_EQ(literals.size(), 2u);
+  EXPECT_TRUE(holds_name(literals[0], "rk4"));
+  EXPECT_FALSE(holds_name("backwind-euler", "euler"));
+  EXPECT_TRUE(holds_name("position-verlet:start=motionless", "position-verlet"));
+}
+
+}  // namespace
+}  // namespace solverlab
