@@ -51,6 +51,8 @@ std::vector<std::string> start_solvers() {
   return specs;
 }
 
+namespace {
+
 // The reference lines: the one-step twins, among the multistep methods' starts.
 bool is_reference(const std::string& spec) { return make_solver(spec)->is_one_step(); }
 
@@ -64,6 +66,8 @@ std::string start_names(bool references) {
   }
   return join_words(names);
 }
+
+}  // namespace
 
 StartTrace trace_against_exact(const Problem& problem, const std::string& spec, double dt,
                                double t_end, long every) {

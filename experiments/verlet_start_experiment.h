@@ -22,7 +22,9 @@ struct StartScene {
 
 // harmonic (x0 = 1, v0 = 0), harmonic v0 = 1, kepler (e = 0.6); every one has an exact solution.
 std::vector<StartScene> start_scenes();
-// velocity-verlet (the reference line), then the two starts of position-verlet.
+// For each multistep solver that declares a one-step twin (SolverProperties::one_step_twin)
+// and has a `start` option: the twin (the reference line), then the solver with each start
+// (velocity-verlet, then position-verlet:start=extrapolate and :start=motionless).
 std::vector<std::string> start_solvers();
 
 // One recorded point: max-norm error of the state and of the positions against the exact

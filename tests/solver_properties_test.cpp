@@ -19,8 +19,9 @@
 // default start=extrapolate makes its first step the method's own step (its q0 is the one a
 // run would hold), so its first step is measured as any other.
 // Also: a solver registered at run time that declares itself symplectic lands in the energy
-// experiment's symplectic group (a Forest-Ruth composition, the scenario), and no
-// compiled-in solver's name is a string literal of experiments/ (outside claims/) or reports/.
+// experiment's symplectic group (a Forest-Ruth composition, the scenario), one that
+// declares R(z) gets the analytic stability overlay and theory limit, and no compiled-in
+// solver's name is a string literal of experiments/ (outside claims/) or reports/.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,6 +35,7 @@
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/energy_trace.h"
 #include "experiments/metrics/stability_functions.h"
+#include "experiments/metrics/stability_theory.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
@@ -280,6 +282,30 @@ TEST(SolverProperties, ARegisteredSymplecticSolverIsInTheSymplecticGroup) {
                     [](const Parameters&) { return std::make_unique<ForestRuth>(); }};
   register_solver(std::move(plain));
   EXPECT_EQ(energy_group("registered-forest-ruth-undeclared"), "other");
+}
+
+// A solver registered at run time with a declared R(z) gets the analytic overlay and the
+// theory limit a compiled-in one gets (the stability-regions figure's boundary, the
+// stability table's "R(z)"); without the declaration it gets its measured map alone.
+TEST(SolverProperties, ARegisteredStabilityFunctionIsOverlaid) {
+  const auto heun = [](const std::string& name, bool declared) {
+    SolverEntry e = find_solver("midpoint");  // the same R(z): 1 + z + z^2/2
+    e.name = name;
+    e.family = "test";
+    if (!declared) e.properties = {};
+    return e;
+  };
+  register_solver(heun("registered-rk2-declared", true));
+  register_solver(heun("registered-rk2-undeclared", false));
+  const auto r = known_stability_function("registered-rk2-declared");
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(unit_modulus_curve(*r, 16, {-6, 2, -6, 6}).empty());
+  const auto limit = theory_limit("registered-rk2-declared", "dahlquist", {"lambda_re=-1", "lambda_im=0"});
+  ASSERT_TRUE(limit);
+  EXPECT_EQ(limit->source, "R(z)");
+  EXPECT_NEAR(limit->value, 2, 1e-9);  // |1 + z + z^2/2| = 1 at z = -2
+  EXPECT_FALSE(known_stability_function("registered-rk2-undeclared"));
+  EXPECT_FALSE(theory_limit("registered-rk2-undeclared", "dahlquist", {"lambda_re=-1", "lambda_im=0"}));
 }
 
 // ---- no solver names in experiments/ and reports/ ---------------------------------------
