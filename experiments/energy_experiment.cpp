@@ -71,8 +71,6 @@ std::string energy_group(const std::string& solver) {
 
 namespace {
 
-std::string group_of(const std::string& solver) { return energy_group(solver); }
-
 const CsvRow header = {"scene", "solver", "family", "group", "dt", "t_end", "step", "t",
                        "energy_error", "energy_envelope", "momentum_error", "momentum_envelope",
                        "last", "energy_class", "energy_drift_rate", "energy_secular_change",
@@ -88,7 +86,7 @@ std::vector<CsvRow> rows_of(const EnergyScene& s, const std::string& solver, dou
   const CsvRow none(15, "");
   for (size_t i = 0; i < tr.samples.size(); ++i) {
     const EnergySample& p = tr.samples[i];
-    CsvRow row = {s.scene.label(), solver, solver_family(solver), group_of(solver), csv_number(s.dt),
+    CsvRow row = {s.scene.label(), solver, solver_family(solver), energy_group(solver), csv_number(s.dt),
                   csv_number(t_end), std::to_string(p.step), csv_number(p.t), csv_number(p.energy_error),
                   csv_number(p.energy_envelope), csv_number(p.momentum_error),
                   csv_number(p.momentum_envelope)};
