@@ -1,0 +1,364 @@
+// trajectories — what each solver's motion looks like (issue 15, item 1): one figure per
+// scene, one small panel per solver with the same axes and scale in every panel, the exact
+// solution (kepler, harmonic) or a tight reference (spring-pendulum: odeint-rkf78 at
+// rtol = atol = 1e-13, the suite's truth, experiments/metrics/truth.h) in thick grey beneath.
+//   trajectory-kepler       the orbit (x, y), e = 0.6, dt = 2π/200, 20 orbits (quick 10);
+//   phase-harmonic          (x, v), omega = 1, dt = 2π/20 (20 steps a period), 4 periods;
+//   phase-spring-pendulum   (angle from straight down, stretch |r| - L0), k = 40, dt = 0.05
+//                           (spring omega dt = 0.32), 6 s (about 2.7 swings);
+//   phase-error-kepler      the along-track (phase) error against time, log-log, for
+//                           velocity-verlet and midpoint at dt = 2π/2000 (order 2) and
+//                           odeint-mclachlan4 and rk4 at dt = 2π/400 (order 4), symplectic
+//                           against not, 10^4 orbits (quick 10^3), with fitted slopes
+//                           (experiments/metrics/phase_error.h: theory predicts 1 and 2).
+// The step sizes are chosen so that the differences are visible in a panel: at 200 steps an
+// orbit the explicit and implicit Euler orbits leave the ellipse within a few orbits while
+// the symplectic ones precess about it. odeint-dopri5 is adaptive: rtol = atol = 1e-6, its
+// state sampled every dt. A run stops at a blow-up (|s| above 1e12 (1 + |s0|), relative
+// energy error above 1e6, a failed step): its curve ends at a black dot and the panel's
+// title says when. Every number a caption states is computed from the table.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "experiments/case_helpers.h"
+#include "experiments/metrics/phase_error.h"
+#include "experiments/metrics/truth.h"
+#include "experiments/panel_grid.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+#include "support/names.h"
+
+namespace solverlab {
+namespace {
+
+// The issue's solvers, hand-written first, then the library's adaptive Runge-Kutta.
+const std::vector<std::string> panel_solvers = {"euler", "midpoint", "rk4", "ab2", "backwind-euler",
+                                                "velocity-verlet", "symplectic-euler", "implicit-euler",
+                                                "implicit-midpoint", "odeint-dopri5"};
+constexpr double adaptive_tol = 1e-6;
+constexpr long max_rows_per_run = 4000;
+const std::string grey = "lc rgb '#bbbbbb'";
+
+// A scene drawn in panels: two coordinates of its state against each other.
+struct PhaseScene {
+  std::string name;  // figure and table
+  Scene scene;
+  double dt = 0;
+  std::string dt_label;
+  double t_quick = 0, t_full = 0;
+  std::string a, b;              // the drawn coordinates' columns
+  std::string a_label, b_label;  // their axis labels
+  bool exact = true;             // the grey curve is the exact solution (else the reference)
+  bool equal_scale = false;      // same unit on both axes: draw them at the same scale
+  bool points = false;           // few steps: mark each one
+};
+
+std::vector<PhaseScene> phase_scenes() {
+  const double orbit = 2 * std::numbers::pi;
+  return {{"trajectory-kepler", {"kepler", {}}, orbit / 200, "2π/200", 10 * orbit, 20 * orbit, "x", "y", "x",
+           "y", true, true, false},
+          {"phase-harmonic", {"harmonic", {}}, orbit / 20, "2π/20", 4 * orbit, 4 * orbit, "x", "v", "position x",
+           "velocity v", true, true, true},
+          {"phase-spring-pendulum", {"spring-pendulum", {}}, 0.05, "0.05 s", 6, 6, "angle", "stretch",
+           "angle from straight down (rad)", "stretch |r| - L_0 (m)", false, false, false}};
+}
+
+// The drawn coordinates of a state.
+std::pair<double, double> coordinates(const Problem& p, const State& s) {
+  if (p.name() == "spring-pendulum")
+    return {std::atan2(s[0], -s[1]), std::hypot(s[0], s[1]) - p.parameters().get("rest_length")};
+  return {s[0], s[1]};
+}
+
+std::string reference_name(const PhaseScene& s) { return s.exact ? "exact" : "reference"; }
+
+// A run's states every `every` steps (output rows for the adaptive one) and its last one.
+struct Track {
+  std::vector<long> steps;
+  std::vector<double> t;
+  std::vector<State> s;
+  RunResult run;
+};
+
+Track track(const Problem& p, const std::string& spec, double dt, double t_end, long every) {
+  auto solver = make_solver(spec);
+  RunOptions options;
+  options.dt = dt;
+  options.t_end = t_end;
+  options.max_rel_energy_error = 1e6;
+  Track tr;
+  long last_step = -1;
+  double last_t = 0;
+  State last;
+  tr.run = simulate(p, *solver, options, [&](long step, double t, const State& s) {
+    if (step % every == 0) tr.steps.push_back(step), tr.t.push_back(t), tr.s.push_back(s);
+    last_step = step, last_t = t, last = s;
+  });
+  if (last_step >= 0 && tr.steps.back() != last_step)
+    tr.steps.push_back(last_step), tr.t.push_back(last_t), tr.s.push_back(last);
+  return tr;
+}
+
+std::string spec_of(const std::string& solver) {
+  return make_solver(solver)->is_adaptive()
+             ? solver + ":rtol=" + format_number(adaptive_tol) + ",atol=" + format_number(adaptive_tol)
+             : solver;
+}
+std::string reference_spec() {
+  return "odeint-rkf78:rtol=" + format_number(truth_tolerance) + ",atol=" + format_number(truth_tolerance);
+}
+
+CsvRow phase_header(const PhaseScene& s) {
+  return {"solver", "dt", "t", s.a, s.b, s.a + "_ref", s.b + "_ref", "failure", "failure_time"};
+}
+
+// The rows of one solver (or of the grey curve: solver = "exact" / "reference"), each with
+// the grey curve's coordinates at the same time; the failure on the run's last row.
+std::vector<CsvRow> phase_rows(const PhaseScene& s, const std::string& solver, bool quick) {
+  auto p = make_problem(s.scene.problem, s.scene.settings);
+  const double t_end = quick ? s.t_quick : s.t_full;
+  const long every = std::max(1L, std::lround(t_end / s.dt) / max_rows_per_run);
+  const bool grey_curve = solver == reference_name(s);
+  const Track ref = s.exact ? Track{} : track(*p, reference_spec(), s.dt, t_end, 1);
+  Track tr;
+  if (!grey_curve) tr = track(*p, spec_of(solver), s.dt, t_end, every);
+  else if (!s.exact) tr = ref;
+  else  // the exact solution at the solvers' sample times
+    for (long step = 0; step <= std::lround(t_end / s.dt); step += every)
+      tr.steps.push_back(step), tr.t.push_back(double(step) * s.dt), tr.s.emplace_back();
+  std::vector<CsvRow> rows;
+  State exact;
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const State* truth = &exact;
+    if (s.exact) p->exact(tr.t[i], exact);
+    else truth = &ref.s[std::min(size_t(tr.steps[i]), ref.s.size() - 1)];
+    const auto [a, b] = coordinates(*p, grey_curve ? *truth : tr.s[i]);
+    const auto [ra, rb] = coordinates(*p, *truth);
+    const bool last = i + 1 == tr.t.size();
+    rows.push_back({solver, csv_number(s.dt), csv_number(tr.t[i]), csv_number(a), csv_number(b), csv_number(ra),
+                    csv_number(rb), last ? tr.run.failure : "",
+                    last && tr.run.failed ? csv_number(tr.run.failure_time) : missing_value});
+  }
+  return rows;
+}
+
+// Phase error: the order-2 pair at one dt, the order-4 pair at another (steps per orbit).
+struct PhaseErrorRun {
+  std::string solver;
+  int steps_per_orbit;
+};
+const std::vector<PhaseErrorRun> phase_error_runs = {
+    {"velocity-verlet", 2000}, {"midpoint", 2000}, {"odeint-mclachlan4", 400}, {"rk4", 400}};
+constexpr long phase_error_orbits_full = 10000, phase_error_orbits_quick = 1000;
+constexpr int phase_error_samples = 120;
+const CsvRow phase_error_header = {"solver", "steps_per_orbit", "dt", "orbit", "t", "phase_error", "failure"};
+
+std::vector<CsvRow> phase_error_rows(const PhaseErrorRun& r, bool quick) {
+  auto kepler = make_problem("kepler", {});
+  const long orbits = quick ? phase_error_orbits_quick : phase_error_orbits_full;
+  const PhaseTrace tr = kepler_phase_error(*kepler, r.solver, r.steps_per_orbit, orbits, phase_error_samples);
+  std::vector<CsvRow> rows;
+  const double dt = kepler->period()->value / r.steps_per_orbit;
+  for (size_t i = 0; i < tr.points.size(); ++i)
+    rows.push_back({r.solver, std::to_string(r.steps_per_orbit), csv_number(dt), std::to_string(tr.points[i].orbit),
+                    csv_number(tr.points[i].t), csv_number(tr.points[i].error),
+                    i + 1 == tr.points.size() ? tr.run.failure : ""});
+  return rows;
+}
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  const bool quick = config.quick;
+  for (const auto& s : phase_scenes()) {
+    std::vector<std::string> series = {reference_name(s)};
+    series.insert(series.end(), panel_solvers.begin(), panel_solvers.end());
+    for (const auto& solver : series)
+      all.push_back({"trajectories/" + s.name + "/" + solver, s.name, phase_header(s),
+                     [s, solver, quick] { return phase_rows(s, solver, quick); }});
+  }
+  for (const auto& r : phase_error_runs)
+    all.push_back({"trajectories/phase-error-kepler/" + r.solver, "phase-error-kepler", phase_error_header,
+                   [r, quick] { return phase_error_rows(r, quick); }});
+  return all;
+}
+
+// ---- figures -------------------------------------------------------------------------
+
+std::string col(const CsvTable& t, const std::string& name) { return std::to_string(t.column_index(name) + 1); }
+
+// The last row of each series (its failure, where it stopped), in first-seen order.
+std::vector<CsvRecord> last_rows(const CsvTable& t, const std::string& series) {
+  std::vector<CsvRecord> out;
+  for (const auto& name : distinct(t, series)) {
+    const CsvRow* last = nullptr;
+    for (const auto& row : t.rows)
+      if (row[t.column_index(series)] == name) last = &row;
+    if (last) out.push_back(t.record(*last));
+  }
+  return out;
+}
+
+// " Stopped early (the curve ends at the black dot): a at t = 1.2 (why); b ...." or that
+// every run reached T.
+std::string stop_sentence(const std::vector<CsvRecord>& last, const std::string& t_end) {
+  std::string text;
+  for (const auto& r : last)
+    if (!r.text("failure").empty())
+      text += (text.empty() ? "" : "; ") + r.text("solver") + " at t = " +
+              csv_significant(r.text("failure_time"), 3) + " (" + r.text("failure") + ")";
+  return text.empty() ? " Every run reached T = " + t_end + "."
+                      : " Stopped early (the curve ends at a black dot): " + text + ".";
+}
+
+// The window every panel shows: the grey curve's extent, padded.
+std::string ranges(const CsvTable& t, const PhaseScene& s) {
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& r : t.records())
+    if (r.text("solver") == reference_name(s))
+      for (int k = 0; k < 2; ++k) {
+        const double v = r.number(k ? s.b : s.a);
+        lo[k] = std::min(lo[k], v), hi[k] = std::max(hi[k], v);
+      }
+  std::string out;
+  for (int k = 0; k < 2; ++k) {
+    const double pad = 0.15 * (hi[k] - lo[k]) + 1e-9;
+    out += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(lo[k] - pad, 3) + ":" +
+           format_significant(hi[k] + pad, 3) + "]\n";
+  }
+  return out;
+}
+
+Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
+  const auto problem = make_problem(s.scene.problem, s.scene.settings);
+  const std::string ref = reference_name(s), A = col(t, s.a), B = col(t, s.b), F = col(t, "failure");
+  double t_end = 0;
+  for (const auto& r : t.records())
+    if (r.text("solver") == ref) t_end = std::max(t_end, r.number("t"));
+  const auto period = problem->period();
+  const std::string periods =
+      period && s.scene.problem != "spring-pendulum"  // its period is the small swing's: say seconds
+          ? format_significant(t_end / period->value, 3) + (s.scene.problem == "kepler" ? " orbits" : " periods")
+          : format_significant(t_end, 3) + " s";
+  const auto last = last_rows(t, "solver");
+  PanelGrid g;
+  g.title = (s.scene.problem == "kepler"            ? "Kepler orbits (e = 0.6)"
+             : s.scene.problem == "harmonic"        ? "Phase portraits (x, v) of the harmonic oscillator"
+                                                    : "Spring pendulum: stretch against angle") +
+            std::string(", dt = ") + s.dt_label + ", over " + periods + ": one panel per solver";
+  g.axes = ranges(t, s) + (s.equal_scale ? "set size ratio -1\n" : "") + "set xlabel " + gnuplot_quote(s.a_label) +
+           " offset 0,0.5\nset ylabel " + gnuplot_quote(s.b_label) + " offset 1,0\n"
+           "set key inside top left Left reverse nobox font ',9' samplen 1.5 spacing 0.9\n";
+  g.columns = 3;
+  g.panel_height = s.equal_scale ? 300 : 290;
+  const std::string drawn = s.points ? "linespoints ps 0.5" : "lines";
+  for (const auto& r : last) {
+    const std::string solver = r.text("solver");
+    if (solver == ref) continue;
+    const std::string select = "strcol(1) eq " + gnuplot_quote(solver);
+    // One solver a panel: its colour and point say which; a dashed or dotted line drawn over
+    // many turns would read as hatching, so every panel's line is solid.
+    LineStyle solid = solver_line(solver);
+    solid.dash = 1;
+    Panel p;
+    p.title = solver;
+    p.plot = "plot data using " + A + ":(strcol(1) eq " + gnuplot_quote(ref) + " ? $" + B + " : NaN) with lines lw 5 " +
+             grey + " title " + gnuplot_quote(ref) + ", \\\n     data using " + A + ":(" + select + " ? $" + B +
+             " : NaN) with " + drawn + " lw 1.5 " + gnuplot_style(solid) + " title " + gnuplot_quote(solver);
+    if (!r.text("failure").empty()) {
+      const std::string when = "t = " + csv_significant(r.text("failure_time"), 3);
+      p.title += " (stopped at " + when + ")";
+      p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + F + ") ne '' ? $" + B +
+                " : NaN) with points pt 7 ps 1.3 lc rgb 'black' title " + gnuplot_quote("stopped, " + when);
+    }
+    g.panels.push_back(p);
+  }
+  std::string distances;
+  for (const auto& r : last) {
+    if (r.text("solver") == ref) continue;
+    const double d = std::hypot(r.number(s.a) - r.number(s.a + "_ref"), r.number(s.b) - r.number(s.b + "_ref"));
+    distances += (distances.empty() ? "" : "; ") + r.text("solver") + " " + format_significant(d, 2);
+  }
+  Figure f;
+  f.name = s.name;
+  f.table = s.name;
+  f.title = g.title;
+  f.caption = "Each panel: one solver's (" + s.a + ", " + s.b + ") in its colour over the " +
+              (s.exact ? "exact solution" : "reference (odeint-rkf78 at rtol = atol = 1e-13)") +
+              " in thick grey, on the same axes and scale in every panel. Fixed-step solvers at dt = " + s.dt_label +
+              "; odeint-dopri5 adaptive at rtol = atol = " + format_number(adaptive_tol) + ", sampled every dt." +
+              stop_sentence(last, format_significant(t_end, 4)) +
+              " Distance from the grey curve's point at the same time, in the drawn coordinates, at the last "
+              "drawn time: " + distances + ".";
+  f.script = panel_grid_script(g);
+  f.height = panel_grid_height(g);
+  return f;
+}
+
+std::string slope_text(double slope) { return std::isfinite(slope) ? format_significant(slope, 3) : "n/a"; }
+
+Figure phase_error_figure(const CsvTable& t) {
+  double orbits = 0;
+  for (const auto& r : t.records()) orbits = std::max(orbits, r.number("orbit"));
+  const double fit_from = orbits / 10;
+  std::string plot, slopes, sign_changes;
+  for (const auto& solver : distinct(t, "solver")) {
+    std::vector<std::pair<double, double>> points;
+    std::string per_orbit;
+    for (const auto& r : t.records())
+      if (r.text("solver") == solver) {
+        const double orbit = r.number("orbit"), error = r.number("phase_error");
+        // Where a linear and a quadratic part of opposite signs cancel, |Δλ| dips to 0.
+        if (!points.empty() && error * points.back().second < 0)
+          sign_changes += (sign_changes.empty() ? "" : "; ") + solver + " between orbits " +
+                          format_significant(points.back().first, 3) + " and " + format_significant(orbit, 3);
+        points.emplace_back(orbit, error);
+        per_orbit = r.text("steps_per_orbit");
+      }
+    const std::string slope = slope_text(loglog_slope(points, fit_from));
+    const std::string title = solver + " (dt = 2π/" + per_orbit + "): slope " + slope;
+    slopes += (slopes.empty() ? "" : "; ") + solver + " " + slope;
+    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + col(t, "orbit") + ":(strcol(1) eq " +
+            gnuplot_quote(solver) + " ? abs($" + col(t, "phase_error") + ") : NaN) with linespoints pi 8 lw 2 " +
+            solver_style(solver) + " title " + gnuplot_quote(title);
+  }
+  Figure f;
+  f.name = "phase-error-kepler";
+  f.table = "phase-error-kepler";
+  f.title = "Kepler (e = 0.6): phase error against time, symplectic against non-symplectic";
+  f.caption = "|Δλ|: the numerical moon's mean longitude (argument of pericentre plus mean anomaly, from "
+              "its position and velocity) minus the exact one, n t, both unwrapped, at whole orbits; log-log. Order 2 (velocity-verlet, midpoint) at "
+              "2000 steps an orbit, order 4 (odeint-mclachlan4, rk4) at 400. Least-squares slopes of log |Δλ| "
+              "against log t over the last decade (orbit >= " + format_significant(fit_from, 3) + "): " + slopes +
+              ". Geometric integration (Hairer, Lubich & Wanner, I.2 and X.3) predicts 1 (linear growth) for the "
+              "symplectic velocity-verlet and odeint-mclachlan4 and 2 (quadratic) for midpoint and rk4." +
+              (sign_changes.empty() ? std::string(" No curve changes sign.")
+                                    : " Δλ changes sign (|Δλ| dips towards 0) for " + sign_changes + ".") +
+              stop_sentence(last_rows(t, "solver"), format_significant(orbits, 3) + " orbits");
+  f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel 't (orbits)'\n"
+             "set ylabel '|phase error Δλ| (rad)'\nset key inside top left box opaque font ',10'\n" + plot;
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& s : phase_scenes())
+    if (auto it = tables.find(s.name); it != tables.end()) all.push_back(phase_figure(s, it->second));
+  if (auto it = tables.find("phase-error-kepler"); it != tables.end()) all.push_back(phase_error_figure(it->second));
+  return all;
+}
+
+}  // namespace
+
+Experiment trajectories_experiment() {
+  return {"trajectories", "Trajectories: what each solver's motion looks like",
+          "One figure per scene, one panel per solver on the same axes, the exact solution or a tight reference in "
+          "grey beneath: kepler's orbit (e = 0.6, dt = 2π/200, 20 orbits; quick 10), the harmonic oscillator's "
+          "phase portrait (dt = 2π/20, 4 periods) and the spring pendulum's stretch against angle (dt = 0.05 s, 6 s); "
+          "and kepler's phase error against time for symplectic and non-symplectic methods of orders 2 and 4 "
+          "(10^4 orbits; quick 10^3) with fitted log-log slopes.",
+          cases, figures};
+}
+
+}  // namespace solverlab
