@@ -22,6 +22,7 @@
 #include <numbers>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/phase_error.h"
 #include "experiments/metrics/truth.h"
 #include "experiments/panel_grid.h"
@@ -230,6 +231,13 @@ std::string ranges(const CsvTable& t, const PhaseScene& s) {
   return out;
 }
 
+// The solvers' curves as drawn (the grey curve left out: it is beneath every panel).
+std::vector<Curve> solver_curves(const CsvTable& t, const PhaseScene& s) {
+  auto curves = curves_of(t, "solver", s.a, s.b);
+  std::erase_if(curves, [&](const Curve& c) { return c.name == reference_name(s); });
+  return curves;
+}
+
 Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
   const auto problem = make_problem(s.scene.problem, s.scene.settings);
   const std::string ref = reference_name(s), A = col(t, s.a), B = col(t, s.b), F = col(t, "failure");
@@ -290,7 +298,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
               "; odeint-dopri5 adaptive at rtol = atol = " + format_number(adaptive_tol) + ", sampled every dt." +
               stop_sentence(last, format_significant(t_end, 4)) +
               " Distance from the grey curve's point at the same time, in the drawn coordinates, at the last "
-              "drawn time: " + distances + ".";
+              "drawn time: " + distances + "." + coincidence_sentence(solver_curves(t, s));
   f.script = panel_grid_script(g);
   f.height = panel_grid_height(g);
   return f;

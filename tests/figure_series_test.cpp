@@ -231,6 +231,9 @@ TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
     const auto curves = plotted_curves(folder, name);
     for (size_t i = 0; i < curves.size(); ++i)
       for (size_t j = i + 1; j < curves.size(); ++j) {
+        // One series drawn again under the same title (the exact solution in grey beneath
+        // every panel of a figure of panels, issue 15) is not two curves hiding each other.
+        if (curves[i].title == curves[j].title) continue;
         const auto& a = curves[i].points;
         const auto& b = curves[j].points;
         bool same = a.size() == b.size() && a.size() >= 2;
@@ -250,7 +253,7 @@ TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
       if (!names(sentence, n)) continue;
       bool partner = false;
       for (const auto& d : curves) {
-        if (&d == &c || d.points.size() != c.points.size() || c.points.size() < 2) continue;
+        if (&d == &c || d.title == c.title || d.points.size() != c.points.size() || c.points.size() < 2) continue;
         bool same = true;
         for (size_t k = 0; same && k < c.points.size(); ++k)
           same = std::abs(c.points[k].second - d.points[k].second) <=

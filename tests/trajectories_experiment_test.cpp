@@ -1,0 +1,170 @@
+// The trajectories experiment (issue 15) against exact solutions and theory:
+//   harmonic x'' = -x (omega = 1) from (1, 0): the exact phase curve is the circle
+//     x^2 + v^2 = 1; euler multiplies x^2 + v^2 by exactly 1 + h^2 a step, implicit euler
+//     divides it by 1 + h^2 (their amplification factors 1 + i h and 1/(1 - i h));
+//   kepler (mu = 1, e = 0.6, a = 1): the exact orbit is the ellipse (x + e)^2 + y^2/(1 - e^2) = 1;
+//     velocity Verlet keeps a modified energy, so its orbit stays between pericentre
+//     1 - e and apocentre 1 + e up to O(h^2);
+//   phase error: Hairer, Lubich & Wanner, "Geometric Numerical Integration", I.2.3 and X.3:
+//     linear growth (log-log slope 1) for symplectic methods, quadratic (slope 2) otherwise.
+// And that what the figures state is what the table holds: the dt in the title, the time a
+// run stopped, the fitted slopes in the legend.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "experiments/experiment.h"
+#include "support/format.h"
+#include "support/line_fit.h"
+#include "tests/suite_case.h"
+
+namespace solverlab {
+namespace {
+
+CsvTable table_of(const std::string& name, const std::vector<CsvRow>& rows, const CsvRow& header) {
+  CsvTable t;
+  t.name = name;
+  t.header = header;
+  t.rows = rows;
+  return t;
+}
+
+// Every quick case of one table of the experiment, assembled as the suite does.
+CsvTable run_table(const std::string& table) {
+  CsvTable t;
+  t.name = table;
+  for (const auto& c : find_experiment("trajectories").cases(SuiteConfig{true})) {
+    if (c.table != table) continue;
+    t.header = c.header;
+    for (auto& row : c.run()) t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::vector<Figure> figures_of(const CsvTable& t) {
+  return find_experiment("trajectories").figures(Tables{{t.name, t}});
+}
+
+CsvTable case_table(const std::string& table, const std::string& series) {
+  for (const auto& c : find_experiment("trajectories").cases(SuiteConfig{true}))
+    if (c.id == "trajectories/" + table + "/" + series) return table_of(table, c.run(), c.header);
+  ADD_FAILURE() << "no case " << table << "/" << series;
+  return {};
+}
+
+TEST(TrajectoriesExperiment, HarmonicExactCurveIsTheUnitCircle) {
+  const CsvTable t = case_table("phase-harmonic", "exact");
+  ASSERT_GT(t.rows.size(), 70u);
+  for (const auto& r : t.records())
+    EXPECT_NEAR(r.number("x") * r.number("x") + r.number("v") * r.number("v"), 1, 1e-12) << "t = " << r.text("t");
+}
+
+TEST(TrajectoriesExperiment, HarmonicEulerAndImplicitEulerChangeTheRadiusExactly) {
+  for (const std::string solver : {"euler", "implicit-euler"}) {
+    const CsvTable t = case_table("phase-harmonic", solver);
+    ASSERT_GT(t.rows.size(), 70u) << solver;
+    for (const auto& r : t.records()) {
+      const double h = r.number("dt"), n = std::round(r.number("t") / h);
+      const double theory = std::pow(1 + h * h, solver == "euler" ? n : -n);
+      const double r2 = r.number("x") * r.number("x") + r.number("v") * r.number("v");
+      EXPECT_NEAR(r2 / theory, 1, solver == "euler" ? 1e-12 : 1e-8) << solver << " step " << n;
+      EXPECT_NEAR(r.number("x_ref"), std::cos(r.number("t")), 1e-12);  // the exact solution beside it
+    }
+  }
+}
+
+TEST(TrajectoriesExperiment, KeplerExactRowsLieOnTheEllipse) {
+  const double e = 0.6;
+  for (const std::string series : {"exact", "rk4"}) {
+    const CsvTable t = case_table("trajectory-kepler", series);
+    ASSERT_GT(t.rows.size(), 100u);
+    for (const auto& r : t.records()) {
+      const double x = r.number("x_ref"), y = r.number("y_ref");
+      EXPECT_NEAR((x + e) * (x + e) + y * y / (1 - e * e), 1, 1e-9) << series << " t = " << r.text("t");
+    }
+  }
+}
+
+TEST(TrajectoriesExperiment, VelocityVerletOrbitStaysBetweenPericentreAndApocentre) {
+  const CsvTable t = case_table("trajectory-kepler", "velocity-verlet");
+  double r_min = INFINITY, r_max = 0;
+  for (const auto& r : t.records()) {
+    const double d = std::hypot(r.number("x"), r.number("y"));
+    r_min = std::min(r_min, d), r_max = std::max(r_max, d);
+  }
+  // (w h)^2 at pericentre is 0.031 for 200 steps an orbit: a few per cent.
+  EXPECT_NEAR(r_min, 0.4, 0.4 * 0.05);
+  EXPECT_NEAR(r_max, 1.6, 1.6 * 0.05);
+  EXPECT_TRUE(t.rows.back().back() == missing_value) << "velocity-verlet stopped";
+}
+
+// Implicit Euler loses energy until the moon falls in and Newton fails: the rows stop there,
+// the last one says why and when, and the figure says it with that time.
+TEST(TrajectoriesExperiment, ARunThatStopsIsDrawnUntilItStopsWithTheTime) {
+  const CsvTable t = run_table("trajectory-kepler");
+  double stopped = NAN, last_t = 0;
+  for (const auto& r : t.records())
+    if (r.text("solver") == "implicit-euler") {
+      last_t = r.number("t");
+      if (!r.text("failure").empty()) stopped = r.number("failure_time");
+    }
+  ASSERT_TRUE(std::isfinite(stopped)) << "implicit-euler did not stop on kepler at dt = 2π/200";
+  EXPECT_LT(last_t, stopped);
+  EXPECT_GT(last_t, stopped - 2 * std::numbers::pi / 200 * 1.0001);  // its last finite step
+  const auto figures = figures_of(t);
+  ASSERT_EQ(figures.size(), 1u);
+  const std::string when = "t = " + format_significant(stopped, 3);
+  EXPECT_NE(figures[0].script.find("'implicit-euler (stopped at " + when + ")'"), std::string::npos)
+      << figures[0].script;
+  EXPECT_NE(figures[0].caption.find("implicit-euler at " + when), std::string::npos) << figures[0].caption;
+}
+
+// The title says the dt, and it is the table's.
+TEST(TrajectoriesExperiment, TitlesSayTheTablesStepSize) {
+  const std::vector<std::pair<std::string, int>> scenes = {{"trajectory-kepler", 200}, {"phase-harmonic", 20}};
+  for (const auto& [name, steps] : scenes) {
+    const CsvTable t = run_table(name);
+    ASSERT_FALSE(t.rows.empty());
+    EXPECT_NEAR(t.row(0).number("dt"), 2 * std::numbers::pi / steps, 1e-15);
+    const auto figures = figures_of(t);
+    ASSERT_EQ(figures.size(), 1u);
+    EXPECT_NE(figures[0].title.find("dt = 2π/" + std::to_string(steps)), std::string::npos) << figures[0].title;
+  }
+  const CsvTable spring = run_table("phase-spring-pendulum");
+  EXPECT_EQ(spring.row(0).text("dt"), "0.05");
+  EXPECT_NE(figures_of(spring)[0].title.find("dt = 0.05 s"), std::string::npos);
+}
+
+// Least squares of log10 |phase error| on log10 orbit over the last decade, computed here.
+double fitted_slope(const CsvTable& t, const std::string& solver) {
+  double orbits = 0;
+  for (const auto& r : t.records()) orbits = std::max(orbits, r.number("orbit"));
+  LineFit fit;
+  for (const auto& r : t.records())
+    if (r.text("solver") == solver && r.number("orbit") >= orbits / 10)
+      fit.add(std::log10(r.number("orbit")), std::log10(std::abs(r.number("phase_error"))));
+  return fit.slope();
+}
+
+TEST(TrajectoriesExperiment, PhaseErrorGrowsLinearlyWhenSymplecticAndQuadraticallyOtherwise) {
+  const CsvTable t = run_table("phase-error-kepler");
+  const std::vector<std::pair<std::string, double>> theory = {
+      {"velocity-verlet", 1}, {"odeint-mclachlan4", 1}, {"midpoint", 2}, {"rk4", 2}};
+  const auto figures = figures_of(t);
+  ASSERT_EQ(figures.size(), 1u);
+  for (const auto& [solver, slope] : theory) {
+    const double fitted = fitted_slope(t, solver);
+    // Symplectic: exactly linear once the modified frequency is set; non-symplectic: a linear
+    // part from the frequency error remains beside the quadratic drift over 10^2..10^3 orbits.
+    EXPECT_NEAR(fitted, slope, slope == 1 ? 0.05 : 0.25) << solver;
+    EXPECT_NE(figures[0].script.find(solver + " (dt = 2π/"), std::string::npos) << solver;
+    EXPECT_NE(figures[0].script.find("): slope " + format_significant(fitted, 3) + "'"), std::string::npos)
+        << solver << " " << fitted << " not in the legend";
+    EXPECT_NE(figures[0].caption.find(solver + " " + format_significant(fitted, 3)), std::string::npos)
+        << figures[0].caption;
+  }
+}
+
+}  // namespace
+}  // namespace solverlab
