@@ -169,6 +169,42 @@ std::vector<CsvRow> phase_error_rows(const PhaseErrorRun& r, bool quick) {
   return rows;
 }
 
+// Rope-chain snapshots: the chain (anchor and masses) at a few instants, per solver, over the
+// tight reference's chains in grey. At dt = 0.002 (highest frequency 199 rad/s, w dt = 0.4)
+// euler blows up before the last instant: its chains stop there.
+const Scene rope_scene = {"rope-chain", {"masses=10"}};
+constexpr double rope_dt = 0.002, rope_instant_spacing = 0.4;
+constexpr int rope_instants = 6;  // t = 0, 0.4, ..., 2 s
+const CsvRow snapshot_header = {"solver", "instant", "t", "mass", "x", "y", "failure", "failure_time"};
+
+std::vector<CsvRow> snapshot_rows(const std::string& solver) {
+  auto rope = make_problem(rope_scene.problem, rope_scene.settings);
+  const int n = int(rope->parameters().get_integer("masses"));
+  const bool reference = solver == "reference";
+  const double t_end = rope_instant_spacing * (rope_instants - 1);
+  const long per_instant = std::lround(rope_instant_spacing / rope_dt);
+  // The reference's output interval is the instants' spacing; a solver's states every step.
+  const Track tr = reference ? track(*rope, reference_spec(), rope_instant_spacing, t_end, 1)
+                             : track(*rope, spec_of(solver), rope_dt, t_end, 1);
+  const long stride = reference ? 1 : per_instant;
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    if (tr.steps[i] % stride != 0 || (tr.run.failed && i + 1 == tr.t.size())) continue;  // not an instant
+    const std::string instant = std::to_string(tr.steps[i] / stride);
+    for (int m = 0; m <= n; ++m)  // mass 0: the anchor at the origin
+      rows.push_back({solver, instant, csv_number(tr.t[i]), std::to_string(m),
+                      csv_number(m ? tr.s[i][2 * (m - 1)] : 0.0), csv_number(m ? tr.s[i][2 * (m - 1) + 1] : 0.0), "",
+                      missing_value});
+    // The grey chains are one curve: a row of mass -1 (drawn as nothing) ends each one.
+    if (reference) rows.push_back({solver, instant, csv_number(tr.t[i]), "-1", "0", "0", "", missing_value});
+  }
+  if (tr.run.failed && !rows.empty()) {
+    rows.back()[6] = tr.run.failure;
+    rows.back()[7] = csv_number(tr.run.failure_time);
+  }
+  return rows;
+}
+
 std::vector<Case> cases(const SuiteConfig& config) {
   std::vector<Case> all;
   const bool quick = config.quick;
@@ -179,6 +215,11 @@ std::vector<Case> cases(const SuiteConfig& config) {
       all.push_back({"trajectories/" + s.name + "/" + solver, s.name, phase_header(s),
                      [s, solver, quick] { return phase_rows(s, solver, quick); }});
   }
+  std::vector<std::string> ropes = {"reference"};
+  ropes.insert(ropes.end(), panel_solvers.begin(), panel_solvers.end());
+  for (const auto& solver : ropes)
+    all.push_back({"trajectories/snapshots-rope-chain/" + solver, "snapshots-rope-chain", snapshot_header,
+                   [solver] { return snapshot_rows(solver); }});
   for (const auto& r : phase_error_runs)
     all.push_back({"trajectories/phase-error-kepler/" + r.solver, "phase-error-kepler", phase_error_header,
                    [r, quick] { return phase_error_rows(r, quick); }});
@@ -304,6 +345,65 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
   return f;
 }
 
+Figure snapshots_figure(const CsvTable& t) {
+  const std::string X = col(t, "x"), Y = col(t, "y"), M = col(t, "mass"), I = col(t, "instant");
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  std::vector<std::string> instants;  // index -> time, from the reference's rows
+  for (const auto& r : t.records()) {
+    if (r.text("solver") != "reference" || r.number("mass") < 0) continue;
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], r.number(k ? "y" : "x")), hi[k] = std::max(hi[k], r.number(k ? "y" : "x"));
+    const size_t i = size_t(r.number("instant"));
+    if (instants.size() <= i) instants.resize(i + 1, csv_significant(r.text("t"), 3));
+  }
+  std::string window;
+  for (int k = 0; k < 2; ++k) {
+    const double pad = 0.08 * (hi[k] - lo[k]) + 1e-9;
+    window += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(lo[k] - pad, 3) + ":" +
+              format_significant(hi[k] + pad, 3) + "]\n";
+  }
+  PanelGrid g;
+  g.columns = 3;
+  g.panel_height = 260;
+  g.title = "Rope chain (10 masses) at t = " + join_words(instants) + " s, dt = " + format_number(rope_dt) +
+            " s: one panel per solver";
+  g.axes = window + "set size ratio -1\nset xlabel 'x (m)' offset 0,0.5\nset ylabel 'y (m)' offset 1,0\n"
+           "set key outside right top nobox font ',9' samplen 1.5 spacing 0.9\n";
+  const auto last = last_rows(t, "solver");
+  for (const auto& r : last) {
+    const std::string solver = r.text("solver");
+    if (solver == "reference") continue;
+    Panel p;
+    p.title = solver;
+    p.plot = "plot data using " + X + ":(strcol(1) eq 'reference' && $" + M + " >= 0 ? $" + Y +
+             " : NaN) with lines lw 5 " + grey + " title 'reference'";
+    for (size_t i = 0; i < instants.size(); ++i) {
+      bool drawn = false;
+      for (const auto& q : t.records()) drawn = drawn || (q.text("solver") == solver && q.number("instant") == double(i));
+      if (!drawn) continue;  // after the run stopped
+      LineStyle line = palette_style(i);
+      line.dash = 1;
+      p.plot += ", \\\n     data using " + X + ":(strcol(1) eq " + gnuplot_quote(solver) + " && $" + I +
+                " == " + std::to_string(i) + " ? $" + Y + " : NaN) with linespoints ps 0.5 lw 1.5 " +
+                gnuplot_style(line) + " title " + gnuplot_quote("t = " + instants[i]);
+    }
+    if (!r.text("failure").empty()) p.title += " (stopped at t = " + csv_significant(r.text("failure_time"), 3) + ")";
+    g.panels.push_back(p);
+  }
+  Figure f;
+  f.name = "snapshots-rope-chain";
+  f.table = "snapshots-rope-chain";
+  f.title = g.title;
+  f.caption = "Each panel: one solver's chain (the anchor at the origin and the ten masses) at each instant in the "
+              "instant's colour, over the reference's chains (odeint-rkf78 at rtol = atol = 1e-13) in thick grey, "
+              "on the same axes and scale in every panel; the rope starts at rest, straight along +x, and falls. "
+              "Fixed-step solvers at dt = " + format_number(rope_dt) + " s; odeint-dopri5 adaptive at rtol = atol = " +
+              format_number(adaptive_tol) + ". A run that stopped has no chain after it." +
+              stop_sentence(last, instants.empty() ? "?" : instants.back());
+  f.script = panel_grid_script(g);
+  f.height = panel_grid_height(g);
+  return f;
+}
+
 std::string slope_text(double slope) { return std::isfinite(slope) ? format_significant(slope, 3) : "n/a"; }
 
 Figure phase_error_figure(const CsvTable& t) {
@@ -353,6 +453,7 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& s : phase_scenes())
     if (auto it = tables.find(s.name); it != tables.end()) all.push_back(phase_figure(s, it->second));
+  if (auto it = tables.find("snapshots-rope-chain"); it != tables.end()) all.push_back(snapshots_figure(it->second));
   if (auto it = tables.find("phase-error-kepler"); it != tables.end()) all.push_back(phase_error_figure(it->second));
   return all;
 }

@@ -168,3 +168,34 @@ TEST(TrajectoriesExperiment, PhaseErrorGrowsLinearlyWhenSymplecticAndQuadratical
 
 }  // namespace
 }  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// Euler blows up on the rope at dt = 0.002 (w dt = 0.4 for the highest mode, where Euler
+// gains (1 + (w dt)^2) a step): its chains stop before that time, the last row says when,
+// and so does its panel. Every chain starts straight along +x at the rest spacing L/n = 0.1.
+TEST(TrajectoriesExperiment, RopeSnapshotsStopAtTheBlowUpAndStartStraight) {
+  const CsvTable t = run_table("snapshots-rope-chain");
+  double stopped = NAN, last_t = 0;
+  for (const auto& r : t.records()) {
+    if (r.number("instant") == 0 && r.number("mass") >= 0) {
+      EXPECT_NEAR(r.number("x"), 0.1 * r.number("mass"), 1e-12) << r.text("solver");
+      EXPECT_EQ(r.number("y"), 0) << r.text("solver");
+    }
+    if (r.text("solver") != "euler") continue;
+    last_t = r.number("t");
+    if (!r.text("failure").empty()) stopped = r.number("failure_time");
+  }
+  ASSERT_TRUE(std::isfinite(stopped)) << "euler did not blow up on the rope";
+  EXPECT_LE(last_t, stopped);
+  const auto figures = figures_of(t);
+  ASSERT_EQ(figures.size(), 1u);
+  EXPECT_NE(figures[0].script.find("'euler (stopped at t = " + format_significant(stopped, 3) + ")'"),
+            std::string::npos);
+  EXPECT_NE(figures[0].caption.find("euler at t = " + format_significant(stopped, 3)), std::string::npos)
+      << figures[0].caption;
+}
+
+}  // namespace
+}  // namespace solverlab
