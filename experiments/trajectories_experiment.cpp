@@ -254,7 +254,7 @@ std::string stop_sentence(const std::vector<CsvRecord>& last, const std::string&
                       : " Stopped early (the curve ends at a black dot): " + text + ".";
 }
 
-// The window every panel shows: the grey curve's extent, padded.
+// The window every panel shows: the grey curve's extent, padded, with room above it for the key.
 std::string ranges(const CsvTable& t, const PhaseScene& s) {
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   for (const auto& r : t.records())
@@ -265,9 +265,9 @@ std::string ranges(const CsvTable& t, const PhaseScene& s) {
       }
   std::string out;
   for (int k = 0; k < 2; ++k) {
-    const double pad = 0.15 * (hi[k] - lo[k]) + 1e-9;
+    const double pad = 0.15 * (hi[k] - lo[k]) + 1e-9, top = k ? 0.45 * (hi[k] - lo[k]) : pad;
     out += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(lo[k] - pad, 3) + ":" +
-           format_significant(hi[k] + pad, 3) + "]\n";
+           format_significant(hi[k] + top, 3) + "]\n";
   }
   return out;
 }
@@ -298,7 +298,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
             std::string(", dt = ") + s.dt_label + ", over " + periods + ": one panel per solver";
   g.axes = ranges(t, s) + (s.equal_scale ? "set size ratio -1\n" : "") + "set xlabel " + gnuplot_quote(s.a_label) +
            " offset 0,0.5\nset ylabel " + gnuplot_quote(s.b_label) + " offset 1,0\n"
-           "set key inside top left Left reverse nobox font ',9' samplen 1.5 spacing 0.9\n";
+           "set key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   g.columns = 3;
   g.panel_height = s.equal_scale ? 300 : 290;
   const std::string drawn = s.points ? "linespoints ps 0.5" : "lines";
@@ -367,7 +367,7 @@ Figure snapshots_figure(const CsvTable& t) {
   g.title = "Rope chain (10 masses) at t = " + join_words(instants) + " s, dt = " + format_number(rope_dt) +
             " s: one panel per solver";
   g.axes = window + "set size ratio -1\nset xlabel 'x (m)' offset 0,0.5\nset ylabel 'y (m)' offset 1,0\n"
-           "set key outside right top nobox font ',9' samplen 1.5 spacing 0.9\n";
+           "set key outside right top nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   const auto last = last_rows(t, "solver");
   for (const auto& r : last) {
     const std::string solver = r.text("solver");
