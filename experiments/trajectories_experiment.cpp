@@ -39,7 +39,7 @@ const std::vector<std::string> panel_solvers = {"euler", "midpoint", "rk4", "ab2
                                                 "velocity-verlet", "symplectic-euler", "implicit-euler",
                                                 "implicit-midpoint", "odeint-dopri5"};
 constexpr double adaptive_tol = 1e-6;
-constexpr long max_rows_per_run = 4000;
+constexpr long max_rows_per_run = 1200;  // ~100 points an orbit: smooth, and quick to draw
 const std::string grey = "lc rgb '#bbbbbb'";
 
 // A scene drawn in panels: two coordinates of its state against each other.
@@ -120,7 +120,7 @@ CsvRow phase_header(const PhaseScene& s) {
 std::vector<CsvRow> phase_rows(const PhaseScene& s, const std::string& solver, bool quick) {
   auto p = make_problem(s.scene.problem, s.scene.settings);
   const double t_end = quick ? s.t_quick : s.t_full;
-  const long every = std::max(1L, std::lround(t_end / s.dt) / max_rows_per_run);
+  const long every = std::max(1L, (std::lround(t_end / s.dt) + max_rows_per_run - 1) / max_rows_per_run);
   const bool grey_curve = solver == reference_name(s);
   const Track ref = s.exact ? Track{} : track(*p, reference_spec(), s.dt, t_end, 1);
   Track tr;
@@ -314,7 +314,8 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
     p.title = solver;
     p.plot = "plot data using " + A + ":(strcol(1) eq " + gnuplot_quote(ref) + " ? $" + B + " : NaN) with lines lw 5 " +
              grey + " title " + gnuplot_quote(ref) + ", \\\n     data using " + A + ":(" + select + " ? $" + B +
-             " : NaN) with " + drawn + " lw 1.5 " + gnuplot_style(solid) + " title " + gnuplot_quote(solver);
+             " : NaN) with " + drawn + " lw 1.5 " + (s.points ? gnuplot_style(solid) : "lc rgb '" + std::string(solid.colour) + "'") +
+             " title " + gnuplot_quote(solver);
     if (!r.text("failure").empty()) {
       const std::string when = "t = " + csv_significant(r.text("failure_time"), 3);
       p.title += " (stopped at " + when + ")";
