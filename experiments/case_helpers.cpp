@@ -38,6 +38,8 @@ std::string Scene::label() const {
   return s;
 }
 
+std::unique_ptr<Problem> make_scene(const Scene& scene) { return make_problem(scene.problem, scene.settings); }
+
 std::string Scene::id() const {
   std::string s = label();
   for (char& c : s)

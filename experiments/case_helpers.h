@@ -30,6 +30,35 @@ struct Scene {
   std::string id() const;     // label with spaces as '_'
 };
 
+// A scene the suite runs, with one of its declarations (problems/suite_use.h).
+template <class T>
+struct Declared {
+  Scene scene;
+  T use;
+};
+
+// Every registered scene that declares `member` (e.g. &SuiteUse::convergence), in registry
+// order: how an experiment finds its scenes without naming one.
+template <class T>
+std::vector<Declared<T>> declared_scenes(std::optional<T> SuiteUse::*member) {
+  std::vector<Declared<T>> all;
+  for (const auto& entry : problem_registry())
+    for (const auto& use : entry.suite)
+      if (use.*member) all.push_back({{entry.name, use.settings}, *(use.*member)});
+  return all;
+}
+
+// "kepler (1 period), rope-chain masses=10 (1 s)": the scenes with a text each, for summaries.
+template <class T, class Text>
+std::string declared_text(const std::vector<Declared<T>>& scenes, Text text) {
+  std::string out;
+  for (const auto& d : scenes) out += (out.empty() ? "" : ", ") + d.scene.label() + " (" + text(d) + ")";
+  return out;
+}
+
+// The problem a scene names, with its settings.
+std::unique_ptr<Problem> make_scene(const Scene& scene);
+
 // One case per (sweep, fixed-step solver that fits its scene), in registry order: id
 // "<experiment>/<scene id>/<solver>", table "<experiment>-<problem>". A sweep has a
 // `scene`; `run(sweep, solver)` returns the case's rows.
@@ -38,7 +67,7 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
                                              const CsvRow& header, Run run) {
   std::vector<Case> all;
   for (const Sweep& s : sweeps) {
-    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    auto problem = make_scene(s.scene);
     for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
       Case c;
       c.id = experiment + "/" + s.scene.id() + "/" + solver;

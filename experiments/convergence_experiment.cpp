@@ -2,10 +2,9 @@
 // for every fixed-step solver (hand-written and library), with the order fitted by
 // least squares over the asymptotic window (experiments/metrics/order_window.h: below 1e-1,
 // down to the truth's or round-off's floor).
-// Scenes and horizons: harmonic T=10, kepler (e=0.6) one orbit, spring-pendulum T=5,
-// rope-chain n=10 K=100 T=1. Step sizes: 10 log-spaced (5 with --quick) in a range
-// chosen per scene so that the errors run from ~1e-1 to round-off (rope-chain: to 1e-5,
-// 1e-4 with --quick).
+// Scenes, horizons and step ranges: every scene that declares a convergence sweep
+// (problems/suite_use.h, in the scene's own file). Step sizes: 10 log-spaced (5 with --quick)
+// over the declared range, chosen per scene so that the errors run from ~1e-1 to round-off.
 #include <cmath>
 
 #include <algorithm>
@@ -21,20 +20,7 @@
 namespace solverlab {
 namespace {
 
-struct ConvergenceScene {
-  Scene scene;
-  double t_end, dt_min, dt_max;
-  double dt_min_full = 0;  // the full run's finest step where it differs (0: dt_min)
-};
-
-std::vector<ConvergenceScene> scenes() {
-  return {{{"harmonic", {}}, 10, 1e-3, 0.2},
-          {{"kepler", {}}, 2 * M_PI, 2e-4, 0.05},
-          {{"spring-pendulum", {}}, 5, 2e-4, 0.02},
-          // symplectic-euler's O(dt) term overtakes its O(dt^2) one only below dt ~ 1e-4:
-          // the full run goes down to 1e-5 to show it (the quick one stays cheap, 10x less).
-          {{"rope-chain", {"masses=10"}}, 1, 1e-4, 4e-3, 1e-5}};
-}
+std::vector<Declared<StepSweep>> scenes() { return declared_scenes(&SuiteUse::convergence); }
 
 const CsvRow header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
                        "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth",
@@ -44,10 +30,12 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return cases_per_scene_and_solver("convergence", scenes(), header,
       [quick = config.quick](const auto& s, const std::string& solver) {
         const int n = quick ? 5 : 10;
-        const double dt_min = quick || s.dt_min_full == 0 ? s.dt_min : s.dt_min_full;
+        const StepSweep& sweep = s.use;
+        const double dt_min = quick || sweep.dt_min_full == 0 ? sweep.dt_min : sweep.dt_min_full;
         std::vector<double> dts;
-        for (int i = 0; i < n; ++i) dts.push_back(dt_min * std::pow(s.dt_max / dt_min, double(i) / (n - 1)));
-        const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, s.t_end});
+        for (int i = 0; i < n; ++i) dts.push_back(dt_min * std::pow(sweep.dt_max / dt_min, double(i) / (n - 1)));
+        const double t_end = sweep.horizon.in_time(*make_scene(s.scene));
+        const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, t_end});
         const std::string note = order_note(c);
         std::vector<CsvRow> rows;
         for (size_t i = 0; i < c.dts.size(); ++i) {
@@ -127,8 +115,8 @@ Experiment convergence_experiment() {
   return {"convergence", "Convergence: error against step size",
           "Global error at a fixed horizon against dt for every fixed-step solver, with the order "
           "fitted by least squares over the asymptotic window (errors below 1e-1, down to the first "
-          "within 100x the truth's error bar or below the rounding the run's steps accumulate). Horizons: harmonic T=10, kepler "
-          "e=0.6 one orbit, spring-pendulum T=5, rope-chain n=10 T=1.",
+          "within 100x the truth's error bar or below the rounding the run's steps accumulate). Horizons: " +
+              declared_text(scenes(), [](const auto& d) { return "T = " + d.use.horizon.text(*make_scene(d.scene)); }) + ".",
           cases, figures};
 }
 

@@ -13,16 +13,9 @@
 // slope (drift_rule() says it with the constants, in every caption). Geometric integration predicts BOUNDED for the symplectic
 // methods (those whose SolverProperties declare it; Hairer, Lubich & Wanner, "Geometric
 // Numerical Integration", IX.8) and a drift for the others.
-// Step sizes, one per scene, common to every solver:
-//   kepler (e = 0.6), dt = 2 pi/400 (400 steps an orbit), T = 1000 orbits (quick 50): the
-//     highest frequency, radial at pericentre, is 5.6 rad/time (highest_frequency()), so
-//     w dt = 0.088, far inside the imaginary-axis stability intervals of rk3 (sqrt 3), rk4
-//     (2 sqrt 2) and the Verlets (2).
-//   spring-pendulum (k = 40, m = 1), dt = 0.01, T = 500 (quick 50): spring frequency
-//     sqrt(k/m) = 6.3 rad/s, w dt = 0.063.
-//   rope-chain n = 10 (K = 100), dt = 1e-3, T = 50 (quick 20: the rope's first swings are a
-//     transient over which even symplectic errors grow): highest frequency 199 rad/s,
-//     w dt = 0.2, 10x inside velocity Verlet's limit.
+// Scenes: every scene that declares a long run (problems/suite_use.h): one step per scene,
+// common to every solver, chosen in the scene's file so that omega_max dt sits well inside the
+// imaginary-axis intervals of rk3 (sqrt 3), rk4 (2 sqrt 2) and the Verlets (2).
 // Euler, midpoint and AB2 have no stability interval on the imaginary axis (Euler multiplies an
 // undamped mode's energy by 1 + (w dt)^2 every step), so no dt keeps them bounded; whether
 // they blow up before T at these dt is a result the table records. Measured (full size):
@@ -51,11 +44,14 @@ struct EnergyScene {
   std::string dt_label;
 };
 
+// Every scene that declares a long run (problems/suite_use.h), its step and horizons in time.
 std::vector<EnergyScene> scenes() {
-  const double orbit = 2 * M_PI;
-  return {{{"kepler", {}}, orbit / 400, 1000 * orbit, 50 * orbit, "2π/400"},
-          {{"spring-pendulum", {}}, 0.01, 500, 50, "0.01 s"},
-          {{"rope-chain", {"masses=10"}}, 1e-3, 50, 20, "0.001 s"}};
+  std::vector<EnergyScene> all;
+  for (const auto& d : declared_scenes(&SuiteUse::energy)) {
+    const auto p = make_scene(d.scene);
+    all.push_back({d.scene, d.use.dt.in_time(*p), d.use.full.in_time(*p), d.use.quick.in_time(*p), d.use.dt.text(*p)});
+  }
+  return all;
 }
 
 constexpr int samples_per_run = 300;
@@ -243,9 +239,12 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 Experiment energy_experiment() {
   Experiment e{"energy", "Energy: drift over long horizons",
                "Relative energy error (E - E0)/E_scale against time for every fixed-step solver, one "
-               "common dt per scene (kepler e=0.6: 400 steps an orbit over 1000 orbits; spring-pendulum "
-               "dt=0.01 over T=500; rope-chain n=10 dt=1e-3 over T=50; quick: 50 orbits, T=50, T=20), and "
-               "kepler's angular momentum error. Each run is classed GAIN, LOSS or BOUNDED (" + drift_rule() +
+               "common dt per scene (" +
+                   declared_text(declared_scenes(&SuiteUse::energy), [](const auto& d) {
+                     const auto p = make_scene(d.scene);
+                     return "dt = " + d.use.dt.text(*p) + " over " + d.use.full.text(*p) + "; quick " + d.use.quick.text(*p);
+                   }) +
+                   "), and the error of each further invariant the scene declares (an orbit's angular momentum). Each run is classed GAIN, LOSS or BOUNDED (" + drift_rule() +
                "), or FAILED when it blew up.",
                cases, figures};
   e.report_tables = report_tables;

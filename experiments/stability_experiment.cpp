@@ -2,20 +2,23 @@
 // boundedness over a fixed number of steps, unstable when the motion per step grows faster
 // than 1e-3 per step; a failed step is a numerical failure, kept apart), beside the limit
 // from the method's stability function (experiments/metrics/stability_theory.h).
-// Scenes:
-//   harmonic (omega = 1): the limit read as omega dt (theory: the symplectic methods 2,
-//     rk4 2 sqrt 2, rk3 sqrt 3; euler and midpoint have none, Hairer & Wanner II, IV.2);
-//   rope-chain over n in {4, 8, 16, 32} x K in {1e2, 1e4} ({4, 16} with --quick): the limit
-//     against the highest frequency omega_max, where explicit methods follow
-//     dt = c / omega_max (the fixed-step solvers with a dense Jacobian left out there for
-//     cost, see skipped_on_rope_chain);
-//   dahlquist y' = lambda y with lambda = -1 (negative real axis) and lambda = i (imaginary
-//     axis): the limit is the stability interval |z| = h |lambda|.
+// Scenes: every scene that declares stability configurations (problems/suite_use.h), of two
+// kinds:
+//   linear test scenes (Problem::test_eigenvalue(): dahlquist y' = lambda y, the harmonic
+//     oscillator with lambda = i omega): the limit is the stability interval h |lambda| along
+//     lambda's ray, beside theory (the symplectic methods 2 on the imaginary axis, rk4 2 sqrt 2,
+//     rk3 sqrt 3; euler and midpoint have none there, Hairer & Wanner II, IV.2), drawn as bars,
+//     one group per configuration;
+//   sweeps of a nonlinear scene (the rope chain over masses x stiffness): the limit against
+//     the highest frequency omega_max, where explicit methods follow dt = c / omega_max (the
+//     fixed-step solvers with a dense Jacobian left out there for cost, see
+//     skipped_on_sweeps).
 #include <algorithm>
 #include <cmath>
 #include <tuple>
 #include <functional>
 #include <optional>
+#include <sstream>
 
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
@@ -33,31 +36,58 @@ const CsvRow header = {"scene", "solver", "family", "steps", "omega_max", "max_s
                        "omega_max_dt", "theory_omega_max_dt", "theory_source",
                        "limit_above_search", "bounded_by_failure", "no_interval",
                        "growth_at_half_limit", "failure_dt", "dt_max_searched", "failure", "verdict"};
-const std::string real_axis = "dahlquist lambda_re=-1 lambda_im=0";
-const std::string imaginary_axis = "dahlquist lambda_re=0 lambda_im=1";
-
-// Left out on rope-chain, where their searches cost far more than all the others together:
-// the steppers that factor a dense Jacobian every step (SolverProperties::dense_jacobian;
-// GSL's implicit ones). They are measured on harmonic and dahlquist.
-bool skipped_on_rope_chain(const std::string& solver) {
+// Left out on the sweeps of nonlinear scenes, where their searches cost far more than all the
+// others together: the steppers that factor a dense Jacobian every step
+// (SolverProperties::dense_jacobian; GSL's implicit ones). They are measured on the linear
+// test scenes.
+bool skipped_on_sweeps(const std::string& solver) {
   return make_solver(solver)->properties().dense_jacobian;
 }
 
 struct StabilityScene {
-  std::string table;
-  Scene scene;
+  std::string table;  // stability-<problem>
+  Scene scene;        // the declared settings, then the configuration's
+  bool linear;        // a linear test scene (bars), else a sweep (a curve against omega_max)
 };
 
 std::vector<StabilityScene> scenes(bool quick) {
-  std::vector<StabilityScene> all = {{"stability-harmonic", {"harmonic", {}}}};
-  // K outer, n inner: omega_max ~ 2 n sqrt(K) then increases along the table.
-  for (const char* k : {"1e2", "1e4"})
-    for (int n : quick ? std::vector<int>{4, 16} : std::vector<int>{4, 8, 16, 32})
-      all.push_back({"stability-rope-chain",
-                     {"rope-chain", {"masses=" + std::to_string(n), std::string("stiffness=") + k}}});
-  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=-1", "lambda_im=0"}}});
-  all.push_back({"stability-dahlquist", {"dahlquist", {"lambda_re=0", "lambda_im=1"}}});
+  std::vector<StabilityScene> all;
+  for (const auto& d : declared_scenes(&SuiteUse::stability))
+    for (const auto& config : quick && !d.use.quick.empty() ? d.use.quick : d.use.full) {
+      // The configuration's settings replace the declared ones of the same name.
+      Scene scene = d.scene;
+      const auto key = [](const std::string& kv) { return kv.substr(0, kv.find('=')); };
+      std::erase_if(scene.settings, [&](const std::string& kv) {
+        return std::any_of(config.begin(), config.end(), [&](const std::string& c) { return key(c) == key(kv); });
+      });
+      scene.settings.insert(scene.settings.end(), config.begin(), config.end());
+      all.push_back({"stability-" + scene.problem, scene, make_scene(scene)->test_eigenvalue().has_value()});
+    }
   return all;
+}
+
+// "λ = -1", "λ = i", "λ = 2i", "λ = -1+2i": a configuration's eigenvalue, for labels.
+std::string lambda_text(const Scene& scene) {
+  const auto z = *make_scene(scene)->test_eigenvalue();
+  const auto part = [](double x, const char* unit) {
+    return (std::abs(x) == 1 && *unit ? std::string(x < 0 ? "-" : "") : format_significant(x, 3)) + unit;
+  };
+  std::string text = z.real() != 0 ? part(z.real(), "") : "";
+  if (z.imag() != 0) text += (z.real() != 0 && z.imag() > 0 ? "+" : "") + part(z.imag(), "i");
+  return "λ = " + text;
+}
+
+// A table's scene column back as a scene: "dahlquist lambda_re=-1 lambda_im=0".
+Scene scene_of_label(const std::string& label) {
+  std::istringstream words(label);
+  Scene scene;
+  words >> scene.problem;
+  for (std::string kv; words >> kv;) scene.settings.push_back(kv);
+  return scene;
+}
+
+bool is_linear(const CsvTable& t) {
+  return !t.rows.empty() && make_scene(scene_of_label(t.row(0).text("scene")))->test_eigenvalue().has_value();
 }
 
 long solver_index(const std::string& solver) {
@@ -70,22 +100,20 @@ std::string optional_number(const std::optional<double>& x) {
 }
 
 std::vector<Case> cases(const SuiteConfig& config) {
-  // (scene, solver) pairs; rope-chain solver-major, so each solver's rows are one curve.
-  std::vector<std::pair<StabilityScene, std::string>> pairs, rope;
-  for (const auto& s : scenes(config.quick)) {
-    auto problem = make_problem(s.scene.problem, s.scene.settings);
-    for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
-      if (s.scene.problem != "rope-chain") pairs.push_back({s, solver});
-      else if (!skipped_on_rope_chain(solver)) rope.push_back({s, solver});
-    }
+  // (scene, solver) pairs; each sweep solver-major, so each solver's rows are one curve.
+  std::vector<std::pair<StabilityScene, std::string>> pairs;
+  const auto all_scenes = scenes(config.quick);
+  for (auto s = all_scenes.begin(); s != all_scenes.end();) {
+    const auto end = std::find_if(s, all_scenes.end(), [&](const auto& x) { return x.table != s->table; });
+    const size_t first = pairs.size();
+    for (; s != end; ++s)
+      for (const auto& solver : solvers_for(*make_scene(s->scene), SolverKind::fixed_step))
+        if (s->linear || !skipped_on_sweeps(solver)) pairs.push_back({*s, solver});
+    if (!pairs.empty() && !pairs[first].first.linear)
+      std::stable_sort(pairs.begin() + long(first), pairs.end(), [](const auto& a, const auto& b) {
+        return solver_index(a.second) < solver_index(b.second);
+      });
   }
-  std::stable_sort(rope.begin(), rope.end(), [](const auto& a, const auto& b) {
-    return solver_index(a.second) < solver_index(b.second);
-  });
-  const auto after_harmonic = std::find_if(pairs.begin(), pairs.end(), [](const auto& p) {
-    return p.first.scene.problem != "harmonic";
-  });
-  pairs.insert(after_harmonic, rope.begin(), rope.end());
   std::vector<Case> all;
   for (const auto& pair : pairs) {
     const auto& [s, solver] = pair;  // named copies below: clang 14 cannot capture bindings
@@ -198,41 +226,56 @@ std::string criterion_text(const CsvTable& t) {
          "(Newton, library) is a numerical failure, not an instability. ";
 }
 
+// Bars per configuration of a linear test scene: h |lambda| at the limit along each ray.
+Figure linear_figure(const CsvTable& t) {
+  const auto configs = distinct(t, "scene");
+  const double width = 0.72 / double(configs.size());
+  std::string plot, rays;
+  for (size_t i = 0; i < configs.size(); ++i) {
+    const std::string ray = lambda_text(scene_of_label(configs[i]));
+    const double offset = (double(i) - double(configs.size() - 1) / 2) * width;
+    const std::string shift = offset == 0 ? "" : (offset < 0 ? "- " : "+ ") + format_number(std::abs(offset));
+    plot += (i ? ", \\\n     " : "") +
+            bars(t, configs[i], shift, configs.size() > 1 ? ray : "", palette_style(i).colour, width);
+    rays += (i ? ", " : "") + ray + (configs.size() > 1 ? std::string(i ? " (right bars)" : " (left bars)") : "");
+  }
+  const std::string problem = scene_of_label(configs[0]).problem;
+  Figure f;
+  f.name = t.name;
+  f.table = t.name;
+  f.title = "Largest stable step on " + problem + " along " + rays;
+  f.caption = "Largest stable h |λ| (for an oscillator λ = i ω: ω dt) along the ray of " + rays +
+              ", for every fixed-step solver, log scale, with the limit from the method's stability function "
+              "or step matrix as a black line. " + criterion_text(t) + agreement(t);
+  f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth " + format_number(width) + "\n" +
+             "set ylabel 'largest stable h |λ|'\nset grid ytics\nplot " + plot;
+  return f;
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
-  if (auto it = tables.find("stability-harmonic"); it != tables.end()) {
-    const CsvTable& t = it->second;
-    Figure f;
-    f.name = "stability-harmonic";
-    f.table = t.name;
-    f.title = "Largest stable step on the harmonic oscillator (omega = 1)";
-    f.caption = "omega dt at the stability limit of every fixed-step solver, log scale, with the "
-                "limit from the method's stability function or step matrix as a black line. " +
-                criterion_text(t) + agreement(t);
-    f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.7\n" +
-               "set ylabel 'omega dt at the limit (dimensionless)'\nset grid ytics\n"
-               "plot " + bars(t, "harmonic", "", "", palette_style(0).colour, 0.7);
-    all.push_back(f);
-  }
-  if (auto it = tables.find("stability-rope-chain"); it != tables.end()) {
+  for (const auto& [name, t] : tables)
+    if (is_linear(t)) all.push_back(linear_figure(t));
+  for (const auto& [name, table] : tables) {
+    if (table.rows.empty() || is_linear(table)) continue;
     for (const std::string family : {"hand-written", "library"}) {
-      CsvTable part = it->second;
+      CsvTable part = table;
       std::erase_if(part.rows, [&](const CsvRow& r) {
         return (part.record(r).text("family") == "hand-written") != (family == "hand-written");
       });
       if (part.rows.empty()) continue;
       Figure f;
-      f.name = "stability-rope-chain-" + family;
+      f.name = name + "-" + family;
       f.table = part.name;
-      f.title = "Largest stable step against the rope's highest frequency" +
+      f.title = "Largest stable step against the highest frequency of " + scene_of_label(part.row(0).text("scene")).problem +
                 std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
       f.caption = "Largest stable dt on " + join_words(distinct(part, "scene")) +
                   " against its highest frequency omega_max, log-log. The dashed line dt = 2 / omega_max "
                   "is the limit of a method stable up to omega h = 2 on a linear problem; ringed points have no interval "
                   "(growth at every dt), triangles were stable up to the top of the search "
                   "(8 / omega_max), squares are bounded by a numerical failure above them. " +
-                  criterion_text(part) + "The rope falls from rest: its motion grows by itself and "
-                  "its highest mode starts unexcited, so limits and flags here are not held to "
+                  criterion_text(part) + "The scene is nonlinear and starts from its own initial state, "
+                  "with its highest mode not excited alone, so limits and flags here are not held to "
                   "linear theory." + coincidence_sentence(curves_of(part, "solver", "omega_max", "max_stable_dt"));
       // Keep only this family's rows visible in the overlays too.
       const std::string mine = family == "hand-written" ? "strcol(3) eq 'hand-written'"
@@ -253,21 +296,6 @@ std::vector<Figure> figures(const Tables& tables) {
       f.script += ", \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' title 'dt = 2 / ω_{max}'";
       all.push_back(f);
     }
-  }
-  if (auto it = tables.find("stability-dahlquist"); it != tables.end()) {
-    const CsvTable& t = it->second;
-    Figure f;
-    f.name = "stability-dahlquist";
-    f.table = t.name;
-    f.title = "Stability intervals on y' = λ y (real and imaginary axes)";
-    f.caption = "Largest stable |z| = h |lambda| along the negative real axis (lambda = -1, left "
-                "bars) and the imaginary axis (lambda = i, right bars), log scale, with the limit "
-                "from the method's stability function as a black line. " + criterion_text(t) + agreement(t);
-    f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth 0.36\n" +
-               "set ylabel 'largest stable |z| = h |lambda|'\nset grid ytics\nplot " +
-               bars(t, real_axis, "- 0.19", "real axis", palette_style(0).colour, 0.36) + ", \\\n     " +
-               bars(t, imaginary_axis, "+ 0.19", "imaginary axis", palette_style(1).colour, 0.36);
-    all.push_back(f);
   }
   return all;
 }
@@ -306,29 +334,36 @@ std::string theory_text(const std::optional<CsvRecord>& r) {
 }
 
 std::vector<ReportTable> report_tables(const Tables& tables) {
-  const auto find = [&](const std::string& n) { auto it = tables.find(n); return it == tables.end() ? nullptr : &it->second; };
-  const CsvTable* harmonic = find("stability-harmonic");
-  const CsvTable* dahlquist = find("stability-dahlquist");
+  // One pair of columns (measured, theory) per configuration of every linear test scene.
+  std::vector<std::pair<const CsvTable*, std::string>> columns;
   std::vector<std::string> solvers;
-  for (const CsvTable* t : {harmonic, dahlquist})
-    if (t)
-      for (const auto& s : distinct(*t, "solver"))
-        if (std::find(solvers.begin(), solvers.end(), s) == solvers.end()) solvers.push_back(s);
+  for (const auto& [name, t] : tables) {
+    if (!is_linear(t)) continue;
+    for (const auto& scene : distinct(t, "scene")) columns.push_back({&t, scene});
+    for (const auto& s : distinct(t, "solver"))
+      if (std::find(solvers.begin(), solvers.end(), s) == solvers.end()) solvers.push_back(s);
+  }
+  if (columns.empty()) return {};
   ReportTable r;
   r.title = "Stability limits";
-  r.caption = "omega dt at the limit on harmonic, and the largest stable |z| along the negative "
-              "real and the imaginary axis on dahlquist, measured (with its difference from "
-              "theory) and from the method's stability function R(z), characteristic polynomial "
-              "or step matrix; n/a: the solver does not fit the problem (mechanical solvers on "
-              "dahlquist). " + (harmonic ? criterion_text(*harmonic) : std::string());
-  r.header = {"solver", "harmonic omega dt", "from theory", "real-axis |z|", "from theory",
-              "imaginary-axis |z|", "from theory"};
+  r.caption = "The largest stable h |λ| (for an oscillator λ = i ω: ω dt) on each linear test scene, measured "
+              "(with its difference from theory) and from the method's stability function R(z), characteristic "
+              "polynomial or step matrix; n/a: the solver does not fit the problem (mechanical solvers on a "
+              "first-order scene). " + criterion_text(*columns[0].first);
+  r.header = {"solver"};
+  for (const auto& [t, scene] : columns) {
+    const Scene s = scene_of_label(scene);
+    r.header.push_back(s.problem + ", " + lambda_text(s));
+    r.header.push_back("from theory");
+  }
   for (const auto& s : solvers) {
-    const auto h = find_row(harmonic, "harmonic", s);
-    const auto re = find_row(dahlquist, real_axis, s);
-    const auto im = find_row(dahlquist, imaginary_axis, s);
-    r.rows.push_back({s, measured_text(h), theory_text(h), measured_text(re), theory_text(re),
-                      measured_text(im), theory_text(im)});
+    CsvRow row = {s};
+    for (const auto& [t, scene] : columns) {
+      const auto found = find_row(t, scene, s);
+      row.push_back(measured_text(found));
+      row.push_back(theory_text(found));
+    }
+    r.rows.push_back(row);
   }
   return {r};
 }
@@ -339,9 +374,16 @@ Experiment stability_experiment() {
   return {"stability", "Stability: the largest stable step",
           "Largest stable dt of every fixed-step solver (experiments/metrics/stability.h: growth per "
           "step over a fixed number of steps, numerical failures kept apart; bisection to 0.1 %) "
-          "beside the limit from the method's stability function, on harmonic, on rope-chain "
-          "against its highest frequency (n = 4, 8, 16, 32, K = 1e2, 1e4; n = 4, 16 with --quick), and on dahlquist along the "
-          "negative real and the imaginary axis.",
+          "beside the limit from the method's stability function, on " +
+              declared_text(declared_scenes(&SuiteUse::stability), [](const auto& d) {
+                std::string configs;
+                for (const auto& c : d.use.full) {
+                  std::string words;
+                  for (const auto& kv : c) words += (words.empty() ? "" : " ") + kv;
+                  configs += (configs.empty() ? "" : "; ") + (words.empty() ? "its defaults" : words);
+                }
+                return configs + (d.use.quick.empty() ? "" : "; fewer with --quick");
+              }) + ": linear test scenes along the ray of their eigenvalue, the others against their highest frequency.",
           cases, figures, {}, report_tables};
 }
 

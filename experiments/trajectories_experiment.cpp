@@ -2,10 +2,11 @@
 // scene, one small panel per solver with the same axes and scale in every panel, the exact
 // solution (kepler, harmonic) or a tight reference (spring-pendulum: odeint-rkf78 at
 // rtol = atol = 1e-13, the suite's truth, experiments/metrics/truth.h) in thick grey beneath.
-//   trajectory-kepler       the orbit (x, y), e = 0.6, dt = 2π/200, 20 orbits (quick 10);
-//   phase-harmonic          (x, v), omega = 1, dt = 2π/20 (20 steps a period), 4 periods;
-//   phase-spring-pendulum   (angle from straight down, stretch |r| - L0), k = 40, dt = 0.05
-//                           (spring omega dt = 0.32), 6 s (about 2.7 swings);
+//   trajectory-<problem> / phase-<problem>  every scene that declares a portrait
+//                           (problems/suite_use.h): the two coordinates it names, at its
+//                           step, over its horizon (quick and full);
+//   snapshots-<problem>     every scene that declares chain snapshots: the chain at a few
+//                           instants;
 //   phase-error-kepler      the along-track (phase) error against time, log-log, for
 //                           velocity-verlet and midpoint at dt = 2π/2000 (order 2) and
 //                           odeint-mclachlan4 and rk4 at dt = 2π/400 (order 4), symplectic
@@ -42,34 +43,34 @@ constexpr double adaptive_tol = 1e-6;
 constexpr long max_rows_per_run = 1200;  // ~100 points an orbit: smooth, and quick to draw
 const std::string grey = "lc rgb '#bbbbbb'";
 
-// A scene drawn in panels: two coordinates of its state against each other.
+// A scene drawn in panels: two coordinates of its state against each other, as the scene
+// declares them (problems/suite_use.h, Portrait).
 struct PhaseScene {
-  std::string name;  // figure and table
+  std::string name;  // figure and table: "trajectory-<problem>" for a path in space, else "phase-<problem>"
   Scene scene;
+  Portrait portrait;
   double dt = 0;
   std::string dt_label;
   double t_quick = 0, t_full = 0;
-  std::string a, b;              // the drawn coordinates' columns
-  std::string a_label, b_label;  // their axis labels
-  bool exact = true;             // the grey curve is the exact solution (else the reference)
-  bool equal_scale = false;      // same unit on both axes: draw them at the same scale
-  bool points = false;           // few steps: mark each one
+  std::string a, b;  // the drawn coordinates' columns
+  bool exact = true;  // the grey curve is the exact solution (else the reference)
 };
 
 std::vector<PhaseScene> phase_scenes() {
-  const double orbit = 2 * std::numbers::pi;
-  return {{"trajectory-kepler", {"kepler", {}}, orbit / 200, "2π/200", 10 * orbit, 20 * orbit, "x", "y", "x",
-           "y", true, true, false},
-          {"phase-harmonic", {"harmonic", {}}, orbit / 20, "2π/20", 4 * orbit, 4 * orbit, "x", "v", "position x",
-           "velocity v", true, true, true},
-          {"phase-spring-pendulum", {"spring-pendulum", {}}, 0.05, "0.05 s", 6, 6, "angle", "stretch",
-           "angle from straight down (rad)", "stretch |r| - L_0 (m)", false, false, false}};
+  std::vector<PhaseScene> all;
+  for (const auto& d : declared_scenes(&SuiteUse::portrait)) {
+    const auto p = make_scene(d.scene);
+    const Portrait& v = d.use;
+    all.push_back({std::string(v.in_space ? "trajectory-" : "phase-") + d.scene.problem, d.scene, v,
+                   v.dt.in_time(*p), v.dt.text(*p), v.quick.in_time(*p), v.full.in_time(*p), v.a, v.b,
+                   p->has_exact()});
+  }
+  return all;
 }
 
 // The drawn coordinates of a state.
-std::pair<double, double> coordinates(const Problem& p, const State& s) {
-  if (p.name() == "spring-pendulum")
-    return {std::atan2(s[0], -s[1]), std::hypot(s[0], s[1]) - p.parameters().get("rest_length")};
+std::pair<double, double> coordinates(const PhaseScene& scene, const Problem& p, const State& s) {
+  if (scene.portrait.coordinates) return scene.portrait.coordinates(p, s);
   return {s[0], s[1]};
 }
 
@@ -135,8 +136,8 @@ std::vector<CsvRow> phase_rows(const PhaseScene& s, const std::string& solver, b
     const State* truth = &exact;
     if (s.exact) p->exact(tr.t[i], exact);
     else truth = &ref.s[std::min(size_t(tr.steps[i]), ref.s.size() - 1)];
-    const auto [a, b] = coordinates(*p, grey_curve ? *truth : tr.s[i]);
-    const auto [ra, rb] = coordinates(*p, *truth);
+    const auto [a, b] = coordinates(s, *p, grey_curve ? *truth : tr.s[i]);
+    const auto [ra, rb] = coordinates(s, *p, *truth);
     const bool last = i + 1 == tr.t.size();
     rows.push_back({solver, csv_number(s.dt), csv_number(tr.t[i]), csv_number(a), csv_number(b), csv_number(ra),
                     csv_number(rb), last ? tr.run.failure : "",
@@ -169,23 +170,22 @@ std::vector<CsvRow> phase_error_rows(const PhaseErrorRun& r, bool quick) {
   return rows;
 }
 
-// Rope-chain snapshots: the chain (anchor and masses) at a few instants, per solver, over the
-// tight reference's chains in grey. At dt = 0.002 (highest frequency 199 rad/s, w dt = 0.4)
-// euler blows up before the last instant: its chains stop there.
-const Scene rope_scene = {"rope-chain", {"masses=10"}};
-constexpr double rope_dt = 0.002, rope_instant_spacing = 0.4;
-constexpr int rope_instants = 6;  // t = 0, 0.4, ..., 2 s
+// Chain snapshots (a scene that declares them, problems/suite_use.h): the chain (the anchor at
+// the origin and the masses, the state's positions as (x, y) pairs) at a few instants, per
+// solver, over the tight reference's chains in grey. A run that blows up stops its chains there.
+using ChainScene = Declared<Snapshots>;
+std::vector<ChainScene> chain_scenes() { return declared_scenes(&SuiteUse::snapshots); }
 const CsvRow snapshot_header = {"solver", "instant", "t", "mass", "x", "y", "failure", "failure_time"};
 
-std::vector<CsvRow> snapshot_rows(const std::string& solver) {
-  auto rope = make_problem(rope_scene.problem, rope_scene.settings);
-  const int n = int(rope->parameters().get_integer("masses"));
+std::vector<CsvRow> snapshot_rows(const ChainScene& c, const std::string& solver) {
+  auto rope = make_scene(c.scene);
+  const int n = rope->position_count() / 2;
   const bool reference = solver == "reference";
-  const double t_end = rope_instant_spacing * (rope_instants - 1);
-  const long per_instant = std::lround(rope_instant_spacing / rope_dt);
+  const double dt = c.use.dt.in_time(*rope), t_end = c.use.spacing * (c.use.instants - 1);
+  const long per_instant = std::lround(c.use.spacing / dt);
   // The reference's output interval is the instants' spacing; a solver's states every step.
-  const Track tr = reference ? track(*rope, reference_spec(), rope_instant_spacing, t_end, 1)
-                             : track(*rope, spec_of(solver), rope_dt, t_end, 1);
+  const Track tr = reference ? track(*rope, reference_spec(), c.use.spacing, t_end, 1)
+                             : track(*rope, spec_of(solver), dt, t_end, 1);
   const long stride = reference ? 1 : per_instant;
   std::vector<CsvRow> rows;
   for (size_t i = 0; i < tr.t.size(); ++i) {
@@ -205,21 +205,28 @@ std::vector<CsvRow> snapshot_rows(const std::string& solver) {
   return rows;
 }
 
+// The grey curve's series, then the panel solvers that can run on the scene.
+std::vector<std::string> series_for(const Scene& scene, const std::string& grey_curve) {
+  const auto fits = solvers_for(*make_scene(scene), SolverKind::any);
+  std::vector<std::string> series = {grey_curve};
+  for (const auto& s : panel_solvers)
+    if (std::find(fits.begin(), fits.end(), s) != fits.end()) series.push_back(s);
+  return series;
+}
+
 std::vector<Case> cases(const SuiteConfig& config) {
   std::vector<Case> all;
   const bool quick = config.quick;
-  for (const auto& s : phase_scenes()) {
-    std::vector<std::string> series = {reference_name(s)};
-    series.insert(series.end(), panel_solvers.begin(), panel_solvers.end());
-    for (const auto& solver : series)
+  for (const auto& s : phase_scenes())
+    for (const auto& solver : series_for(s.scene, reference_name(s)))
       all.push_back({"trajectories/" + s.name + "/" + solver, s.name, phase_header(s),
                      [s, solver, quick] { return phase_rows(s, solver, quick); }});
+  for (const auto& c : chain_scenes()) {
+    const std::string name = "snapshots-" + c.scene.problem;
+    for (const auto& solver : series_for(c.scene, "reference"))
+      all.push_back({"trajectories/" + name + "/" + solver, name, snapshot_header,
+                     [c, solver] { return snapshot_rows(c, solver); }});
   }
-  std::vector<std::string> ropes = {"reference"};
-  ropes.insert(ropes.end(), panel_solvers.begin(), panel_solvers.end());
-  for (const auto& solver : ropes)
-    all.push_back({"trajectories/snapshots-rope-chain/" + solver, "snapshots-rope-chain", snapshot_header,
-                   [solver] { return snapshot_rows(solver); }});
   for (const auto& r : phase_error_runs)
     all.push_back({"trajectories/phase-error-kepler/" + r.solver, "phase-error-kepler", phase_error_header,
                    [r, quick] { return phase_error_rows(r, quick); }});
@@ -280,28 +287,27 @@ std::vector<Curve> solver_curves(const CsvTable& t, const PhaseScene& s) {
 }
 
 Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
-  const auto problem = make_problem(s.scene.problem, s.scene.settings);
+  const auto problem = make_scene(s.scene);
   const std::string ref = reference_name(s), A = col(t, s.a), B = col(t, s.b), F = col(t, "failure");
   double t_end = 0;
   for (const auto& r : t.records())
     if (r.text("solver") == ref) t_end = std::max(t_end, r.number("t"));
+  // The horizon run, in the unit the scene declares it in (periods or time).
   const auto period = problem->period();
-  const std::string periods =
-      period && s.scene.problem != "spring-pendulum"  // its period is the small swing's: say seconds
-          ? format_significant(t_end / period->value, 3) + (s.scene.problem == "kepler" ? " orbits" : " periods")
-          : format_significant(t_end, 3) + " s";
+  const std::string periods = s.portrait.full.periods > 0 && period
+                                  ? Span{.periods = t_end / period->value}.text(*problem)
+                                  : Span{.time = t_end}.text(*problem);
   const auto last = last_rows(t, "solver");
   PanelGrid g;
-  g.title = (s.scene.problem == "kepler"            ? "Kepler orbits (e = 0.6)"
-             : s.scene.problem == "harmonic"        ? "Phase portraits (x, v) of the harmonic oscillator"
-                                                    : "Spring pendulum: stretch against angle") +
-            std::string(", dt = ") + s.dt_label + ", over " + periods + ": one panel per solver";
-  g.axes = ranges(t, s) + (s.equal_scale ? "set size ratio -1\n" : "") + "set xlabel " + gnuplot_quote(s.a_label) +
-           " offset 0,0.5\nset ylabel " + gnuplot_quote(s.b_label) + " offset 1,0\n"
+  g.title = std::string(s.portrait.in_space ? "Paths" : "Phase portraits") + " (" + s.a + ", " + s.b + ") on " +
+            s.scene.label() + ", dt = " + s.dt_label + ", over " + periods + ": one panel per solver";
+  g.axes = ranges(t, s) + (s.portrait.equal_scale ? "set size ratio -1\n" : "") + "set xlabel " +
+           gnuplot_quote(s.portrait.a_label) + " offset 0,0.5\nset ylabel " + gnuplot_quote(s.portrait.b_label) +
+           " offset 1,0\n"
            "set key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   g.columns = 3;
-  g.panel_height = s.equal_scale ? 300 : 290;
-  const std::string drawn = s.points ? "linespoints ps 0.5" : "lines";
+  g.panel_height = s.portrait.equal_scale ? 300 : 290;
+  const std::string drawn = s.portrait.points ? "linespoints ps 0.5" : "lines";
   for (const auto& r : last) {
     const std::string solver = r.text("solver");
     if (solver == ref) continue;
@@ -314,7 +320,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
     p.title = solver;
     p.plot = "plot data using " + A + ":(strcol(1) eq " + gnuplot_quote(ref) + " ? $" + B + " : NaN) with lines lw 5 " +
              grey + " title " + gnuplot_quote(ref) + ", \\\n     data using " + A + ":(" + select + " ? $" + B +
-             " : NaN) with " + drawn + " lw 1.5 " + (s.points ? gnuplot_style(solid) : "lc rgb '" + std::string(solid.colour) + "'") +
+             " : NaN) with " + drawn + " lw 1.5 " + (s.portrait.points ? gnuplot_style(solid) : "lc rgb '" + std::string(solid.colour) + "'") +
              " title " + gnuplot_quote(solver);
     if (!r.text("failure").empty()) {
       const std::string when = "t = " + csv_significant(r.text("failure_time"), 3);
@@ -346,7 +352,9 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
   return f;
 }
 
-Figure snapshots_figure(const CsvTable& t) {
+Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
+  const auto chain = make_scene(c.scene);
+  const std::string dt = c.use.dt.text(*chain), masses = std::to_string(chain->position_count() / 2);
   const std::string X = col(t, "x"), Y = col(t, "y"), M = col(t, "mass"), I = col(t, "instant");
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   std::vector<std::string> instants;  // index -> time, from the reference's rows
@@ -365,8 +373,7 @@ Figure snapshots_figure(const CsvTable& t) {
   PanelGrid g;
   g.columns = 3;
   g.panel_height = 260;
-  g.title = "Rope chain (10 masses) at t = " + join_words(instants) + " s, dt = " + format_number(rope_dt) +
-            " s: one panel per solver";
+  g.title = c.scene.label() + " at t = " + join_words(instants) + ", dt = " + dt + ": one panel per solver";
   g.axes = window + "set size ratio -1\nset xlabel 'x (m)' offset 0,0.5\nset ylabel 'y (m)' offset 1,0\n"
            "set key outside right top nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   const auto last = last_rows(t, "solver");
@@ -391,13 +398,13 @@ Figure snapshots_figure(const CsvTable& t) {
     g.panels.push_back(p);
   }
   Figure f;
-  f.name = "snapshots-rope-chain";
-  f.table = "snapshots-rope-chain";
+  f.name = t.name;
+  f.table = t.name;
   f.title = g.title;
-  f.caption = "Each panel: one solver's chain (the anchor at the origin and the ten masses) at each instant in the "
+  f.caption = "Each panel: one solver's chain (the anchor at the origin and the " + masses + " masses) at each instant in the "
               "instant's colour, over the reference's chains (odeint-rkf78 at rtol = atol = 1e-13) in thick grey, "
-              "on the same axes and scale in every panel; the rope starts at rest, straight along +x, and falls. "
-              "Fixed-step solvers at dt = " + format_number(rope_dt) + " s; odeint-dopri5 adaptive at rtol = atol = " +
+              "on the same axes and scale in every panel. "
+              "Fixed-step solvers at dt = " + dt + "; odeint-dopri5 adaptive at rtol = atol = " +
               format_number(adaptive_tol) + ". A run that stopped has no chain after it." +
               stop_sentence(last, instants.empty() ? "?" : instants.back());
   f.script = panel_grid_script(g);
@@ -454,7 +461,8 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& s : phase_scenes())
     if (auto it = tables.find(s.name); it != tables.end()) all.push_back(phase_figure(s, it->second));
-  if (auto it = tables.find("snapshots-rope-chain"); it != tables.end()) all.push_back(snapshots_figure(it->second));
+  for (const auto& c : chain_scenes())
+    if (auto it = tables.find("snapshots-" + c.scene.problem); it != tables.end()) all.push_back(snapshots_figure(c, it->second));
   if (auto it = tables.find("phase-error-kepler"); it != tables.end()) all.push_back(phase_error_figure(it->second));
   return all;
 }
@@ -464,9 +472,16 @@ std::vector<Figure> figures(const Tables& tables) {
 Experiment trajectories_experiment() {
   return {"trajectories", "Trajectories: what each solver's motion looks like",
           "One figure per scene, one panel per solver on the same axes, the exact solution or a tight reference in "
-          "grey beneath: kepler's orbit (e = 0.6, dt = 2π/200, 20 orbits; quick 10), the harmonic oscillator's "
-          "phase portrait (dt = 2π/20, 4 periods) and the spring pendulum's stretch against angle (dt = 0.05 s, 6 s); "
-          "and kepler's phase error against time for symplectic and non-symplectic methods of orders 2 and 4 "
+          "grey beneath: " +
+              declared_text(declared_scenes(&SuiteUse::portrait), [](const auto& d) {
+                const auto p = make_scene(d.scene);
+                return "(" + d.use.a + ", " + d.use.b + "), dt = " + d.use.dt.text(*p) + ", " + d.use.full.text(*p) +
+                       "; quick " + d.use.quick.text(*p);
+              }) +
+              "; the chains of " + declared_text(chain_scenes(), [](const auto& c) {
+                return "dt = " + c.use.dt.text(*make_scene(c.scene)) + ", " + std::to_string(c.use.instants) + " instants";
+              }) +
+              "; and kepler's phase error against time for symplectic and non-symplectic methods of orders 2 and 4 "
           "(10^4 orbits; quick 10^3) with fitted log-log slopes.",
           cases, figures};
 }

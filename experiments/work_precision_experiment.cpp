@@ -7,10 +7,12 @@
 // DiffEqDevTools; experiments/metrics/score.h). Error: |s(T) - truth|_inf (experiments/metrics/truth.h);
 // errors below 100 x the reference truth's error bar are flagged below_truth_floor.
 // A failed or blown-up run is a row with error NA and its failure text.
-// Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic T=10.
-// dts: 8 log-spaced from dt_max down to dt_min^(min(1, 3/p)) relative to dt_max for a
-// solver of order p: higher orders reach round-off at larger steps, and the smallest steps
-// of the order-2 range would only cost time at round-off (rope-chain: see scenes()). --quick keeps the 4 largest dts
+// Scenes, horizons and step ranges: every scene that declares a work-precision sweep
+// (problems/suite_use.h, in the scene's own file).
+// dts: 8 log-spaced from dt_max down to dt_min^(min(1, order_scale/p)) relative to dt_max for
+// a solver of order p (order_scale 3 unless the scene says otherwise): higher orders reach
+// round-off at larger steps, and the smallest steps of the order-2 range would only cost
+// time at round-off. --quick keeps the 4 largest dts
 // and the tolerances 1e-3, 1e-5, 1e-7, 1e-9 (the CI size: it does not reach 1e-8 for most).
 // The wall-clock table is separate (work-precision-time-<problem>, a timing table): the
 // error/f-evaluation table is identical across runs and --jobs.
@@ -35,22 +37,9 @@
 namespace solverlab {
 namespace {
 
-struct WorkScene {
-  Scene scene;
-  double t_end, dt_min, dt_max;
-  double order_scale = 3;        // dt range exponent min(1, order_scale / p)
-  double newton_dt_min = 0;      // a floor on dt for Newton-based solvers (cost), 0: none
-};
+using WorkScene = Declared<StepSweep>;
 
-std::vector<WorkScene> scenes() {
-  return {{{"kepler", {}}, 10 * M_PI, 2e-4, 0.05},
-          {{"spring-pendulum", {}}, 10, 2e-4, 0.02},
-          // The whipping rope needs small steps at every order (rk4 at 6e-4: 2e-4 error), so
-          // every explicit solver sweeps the whole range; Newton-based solvers (~0.1 ms a
-          // step here) stop at 4e-4 to keep the experiment inside its time budget.
-          {{"rope-chain", {"masses=10"}}, 2, 1e-4, 1e-2, INFINITY, 4e-4},
-          {{"harmonic", {}}, 10, 1e-3, 0.2}};
-}
+std::vector<WorkScene> scenes() { return declared_scenes(&SuiteUse::work_precision); }
 
 constexpr int timing_repeats = 3;
 const std::vector<double> targets = {1e-2, 1e-4, 1e-6, 1e-8};
@@ -82,20 +71,22 @@ std::string tolerance_range(const CsvTable& table) {
 std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool quick) {
   auto probe = make_solver(solver);
   std::vector<Score> scores;
+  const StepSweep& w = s.use;
+  const double t_end = w.horizon.in_time(*make_scene(s.scene));
   // Full: 10 tolerances 1e-3..1e-12, 8 dts; quick: every other tolerance down to 1e-9 and
   // the 4 largest dts of the full sweep (the same points, without the expensive end).
   const int n = probe->is_adaptive() ? (quick ? 4 : 10) : (quick ? 4 : 8);
   for (int i = 0; i < n; ++i) {
-    ScoreRequest rq{s.scene.problem, s.scene.settings, solver, 0, std::nullopt, s.t_end, timing_repeats};
+    ScoreRequest rq{s.scene.problem, s.scene.settings, solver, 0, std::nullopt, t_end, timing_repeats};
     if (probe->is_adaptive()) {
       rq.tol = std::pow(10.0, -3.0 - (quick ? 2 * i : i));
       rq.solver += ":max_steps=" + std::to_string(step_budget(solver));
     } else {
-      const double exponent = std::min(1.0, s.order_scale / probe->order());
-      double dt_min = s.dt_max * std::pow(s.dt_min / s.dt_max, exponent);
-      if (probe->f_evals_per_step() < 0) dt_min = std::max(dt_min, s.newton_dt_min);
-      const double dt = s.dt_max * std::pow(dt_min / s.dt_max, i / 7.0);
-      rq.dt = s.t_end / std::max(1.0, std::round(s.t_end / dt));
+      const double exponent = std::min(1.0, w.order_scale / probe->order());
+      double dt_min = w.dt_max * std::pow(w.dt_min / w.dt_max, exponent);
+      if (probe->f_evals_per_step() < 0) dt_min = std::max(dt_min, w.newton_dt_min);
+      const double dt = w.dt_max * std::pow(dt_min / w.dt_max, i / 7.0);
+      rq.dt = t_end / std::max(1.0, std::round(t_end / dt));
     }
     scores.push_back(score(rq));
   }
@@ -139,7 +130,7 @@ CsvRow common(const WorkScene& s, const Score& r, const std::string& solver) {
 std::vector<Case> cases(const SuiteConfig& config) {
   std::vector<Case> all;
   for (const auto& s : scenes()) {
-    auto problem = make_problem(s.scene.problem, s.scene.settings);
+    auto problem = make_scene(s.scene);
     for (const auto& solver : solvers_for(*problem, SolverKind::any)) {
       Case c{"work-precision/" + s.scene.id() + "/" + solver, "work-precision-" + s.scene.problem, header, {}};
       c.run = [s, solver, quick = config.quick] {
@@ -369,8 +360,8 @@ Experiment work_precision_experiment() {
           "repeats after a warm-up; machine-dependent, kept in separate tables) for every solver: "
           "fixed-step solvers over 8 dts, adaptive references over rtol = atol = 1e-3..1e-12 "
           "(with --quick: the 4 largest dts, and every other tolerance to 1e-9). "
-          "Scenes: kepler e=0.6 five orbits, spring-pendulum T=10, rope-chain n=10 T=2, harmonic "
-          "T=10. Failed runs are kept as rows with error NA.",
+          "Scenes: " + declared_text(scenes(), [](const auto& d) { return "T = " + d.use.horizon.text(*make_scene(d.scene)); }) +
+              ". Failed runs are kept as rows with error NA.",
           cases, figures, timing, report_tables};
 }
 

@@ -204,7 +204,10 @@ ProblemEntry bouncing_ball_problem() {
                      "course: repair s2 after the step; event: bounce at the crossing time");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<BouncingBall>(p); }};
+          [](const Parameters& p) { return std::make_unique<BouncingBall>(p); },
+          {{.scene_class = SceneClass::contacts,
+            .purpose = "The bouncing ball: the course's contact repair against located contacts, and "
+                       "apex heights against the exact law."}}};
 }
 
 }  // namespace solverlab

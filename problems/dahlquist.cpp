@@ -41,6 +41,10 @@ class Dahlquist final : public Problem {
   }
 
   double highest_frequency() const override { return std::abs(lambda_); }
+  std::optional<std::complex<double>> test_eigenvalue() const override {
+    if (std::abs(lambda_) == 0) return std::nullopt;  // y' = 0: no ray to compare along
+    return lambda_;
+  }
   // Periodic only on the imaginary axis (a pure rotation); otherwise y decays or grows.
   std::optional<Period> period() const override {
     if (lambda_.real() != 0 || lambda_.imag() == 0) return std::nullopt;
@@ -68,7 +72,11 @@ ProblemEntry dahlquist_problem() {
             p.real("y0", 1, -1e6, 1e6, "", "initial value (real)");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<Dahlquist>(p); }};
+          [](const Parameters& p) { return std::make_unique<Dahlquist>(p); },
+          {{.scene_class = SceneClass::test_equation,
+            .purpose = "The test equation: stability intervals along the negative real axis "
+                       "(lambda = -1) and the imaginary axis (lambda = i).",
+            .stability = StabilitySweep{.full = {{"lambda_re=-1", "lambda_im=0"}, {"lambda_re=0", "lambda_im=1"}}}}}};
 }
 
 }  // namespace solverlab

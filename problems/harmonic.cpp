@@ -49,6 +49,7 @@ class Harmonic final : public Problem {
 
   double highest_frequency() const override { return omega_; }
   std::optional<Period> period() const override { return Period{2 * std::numbers::pi / omega_, "2 pi/omega"}; }
+  std::optional<std::complex<double>> test_eigenvalue() const override { return std::complex<double>(0, omega_); }
   std::string notes() const override {
     return "x'' = -omega^2 x; exact solution x0 cos(wt) + (v0/w) sin(wt); period 2 pi/omega.\n"
            "Stability limits are read as omega*dt (velocity-verlet: 2, rk4: 2 sqrt 2).";
@@ -69,7 +70,18 @@ ProblemEntry harmonic_problem() {
             p.real("v0", 0, -1e6, 1e6, "length/time", "initial velocity");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<Harmonic>(p); }};
+          [](const Parameters& p) { return std::make_unique<Harmonic>(p); },
+          {{.scene_class = SceneClass::smooth,
+            .purpose = "The simplest oscillator, with an exact solution: orders, costs and stability "
+                       "limits read as omega dt.",
+            // Errors from ~1e-1 (euler at 0.2) down to round-off (rk4 at 1e-3) over T = 10.
+            .convergence = StepSweep{.horizon = {.time = 10}, .dt_min = 1e-3, .dt_max = 0.2},
+            .work_precision = StepSweep{.horizon = {.time = 10}, .dt_min = 1e-3, .dt_max = 0.2},
+            // 20 steps a period: every step is seen, and Euler's spiral leaves the circle.
+            .portrait = Portrait{.a = "x", .b = "v", .a_label = "position x", .b_label = "velocity v",
+                                 .dt = {.per_period = 20}, .quick = {.periods = 4}, .full = {.periods = 4},
+                                 .equal_scale = true, .points = true},
+            .stability = StabilitySweep{.full = {{}}}}}};
 }
 
 }  // namespace solverlab

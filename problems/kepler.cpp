@@ -134,7 +134,19 @@ ProblemEntry kepler_problem() {
             p.real("softening", 0, 0, 1e3, "length", "softening radius eps (the course's r0)");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<Kepler>(p); }};
+          [](const Parameters& p) { return std::make_unique<Kepler>(p); },
+          {{.scene_class = SceneClass::conservative,
+            .purpose = "The orbiting moon (e = 0.6): a close pericentre pass every period, energy and "
+                       "angular momentum over many orbits.",
+            .convergence = StepSweep{.horizon = {.periods = 1}, .dt_min = 2e-4, .dt_max = 0.05},
+            .work_precision = StepSweep{.horizon = {.periods = 5}, .dt_min = 2e-4, .dt_max = 0.05},
+            // 400 steps an orbit: omega dt = 0.088 at pericentre (highest_frequency() 5.6), far
+            // inside the imaginary-axis intervals of rk3, rk4 and the Verlets.
+            .energy = LongRun{.dt = {.per_period = 400}, .quick = {.periods = 50}, .full = {.periods = 1000}},
+            // 200 steps an orbit: Euler's and implicit Euler's orbits leave the ellipse within a
+            // few orbits while the symplectic ones precess about it.
+            .portrait = Portrait{.a = "x", .b = "y", .a_label = "x", .b_label = "y", .dt = {.per_period = 200},
+                                 .quick = {.periods = 10}, .full = {.periods = 20}, .equal_scale = true, .in_space = true}}}};
 }
 
 }  // namespace solverlab

@@ -6,12 +6,14 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "problems/suite_use.h"
 #include "support/parameters.h"
 
 namespace solverlab {
@@ -88,6 +90,10 @@ class Problem {
     std::string formula;
   };
   virtual std::optional<Period> period() const { return std::nullopt; }
+  // A linear test scene s' = A s whose stability is that of y' = lambda y along lambda's ray
+  // (dahlquist: lambda; the oscillator: i omega): the stability experiment compares its
+  // measured limits with the methods' stability functions there. None for other scenes.
+  virtual std::optional<std::complex<double>> test_eigenvalue() const { return std::nullopt; }
   // The unit of t on figure axes: "s" for scenes in SI units, else "time units".
   virtual std::string time_unit() const { return "time units"; }
   // Free text for `describe`: units, layout, what makes the scene interesting.
@@ -104,6 +110,9 @@ struct ProblemEntry {
   std::string summary;
   std::function<Parameters()> parameters;  // defaults and ranges
   std::function<std::unique_ptr<Problem>(const Parameters&)> make;
+  // How the suite runs it (problems/suite_use.h): one entry per configuration; none, and no
+  // experiment runs it.
+  std::vector<SuiteUse> suite = {};
 };
 
 }  // namespace solverlab

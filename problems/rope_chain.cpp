@@ -245,7 +245,31 @@ ProblemEntry rope_chain_problem() {
             if (p.get_flag("pinned") && p.get("spin") != 0)
               throw UsageError("rope-chain spin needs pinned=false (it turns the free chain about its centre)");
             return std::make_unique<RopeChain>(p);
-          }};
+          },
+          {{.settings = {"masses=10"},
+            .scene_class = SceneClass::stiff,
+            .purpose = "The rope chain: ten masses on springs falling from rest, its highest frequency "
+                       "199 rad/s; stiffer and longer chains for the stability limits.",
+            // symplectic-euler's O(dt) term overtakes its O(dt^2) one only below dt ~ 1e-4: the full
+            // run goes down to 1e-5 to show it (the quick one stays cheap, 10x less).
+            .convergence = StepSweep{.horizon = {.time = 1}, .dt_min = 1e-4, .dt_max = 4e-3, .dt_min_full = 1e-5},
+            // The whipping rope needs small steps at every order (rk4 at 6e-4: 2e-4 error), so every
+            // explicit solver sweeps the whole range; Newton-based solvers (~0.1 ms a step here)
+            // stop at 4e-4 to keep the experiment inside its time budget.
+            .work_precision = StepSweep{.horizon = {.time = 2}, .dt_min = 1e-4, .dt_max = 1e-2,
+                                        .newton_dt_min = 4e-4, .order_scale = INFINITY},
+            // T = 50 (quick 20: the rope's first swings are a transient over which even symplectic
+            // errors grow); omega dt = 0.2 at 199 rad/s, 10x inside velocity Verlet's limit.
+            .energy = LongRun{.dt = {.time = 1e-3}, .quick = {.time = 20}, .full = {.time = 50}},
+            // At dt = 0.002 (omega dt = 0.4) euler blows up before the last instant.
+            .snapshots = Snapshots{.dt = {.time = 0.002}, .spacing = 0.4, .instants = 6},
+            // K outer, n inner: omega_max ~ 2 n sqrt(K) then increases along the table.
+            .stability = StabilitySweep{
+                .full = {{"masses=4", "stiffness=1e2"}, {"masses=8", "stiffness=1e2"}, {"masses=16", "stiffness=1e2"},
+                         {"masses=32", "stiffness=1e2"}, {"masses=4", "stiffness=1e4"}, {"masses=8", "stiffness=1e4"},
+                         {"masses=16", "stiffness=1e4"}, {"masses=32", "stiffness=1e4"}},
+                .quick = {{"masses=4", "stiffness=1e2"}, {"masses=16", "stiffness=1e2"},
+                          {"masses=4", "stiffness=1e4"}, {"masses=16", "stiffness=1e4"}}}}}};
 }
 
 }  // namespace solverlab

@@ -174,10 +174,13 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                     col_bound = std::to_string(bench.column("bound_ns") + 1);
   // One figure per hand-written solver that a library stepper is paired with (the table's
   // pair column, from the benchmark's names), in registry order.
+  // The scene the benchmarks time (benchmarks/ choose it; its first row names it).
+  if (bench.rows.empty()) return {};
+  const std::string scene = bench.row(0).text("problem");
   std::vector<std::string> paired;
   for (const auto& e : solver_registry())
     for (const auto& row : bench.records())
-      if (row.text("pair") == e.name && row.text("library") != "hand-written" && row.text("problem") == "rope-chain") {
+      if (row.text("pair") == e.name && row.text("library") != "hand-written" && row.text("problem") == scene) {
         paired.push_back(e.name);
         break;
       }
@@ -186,7 +189,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
     // Which (solver, library) rows this figure draws.
     std::vector<std::pair<std::string, std::string>> curves;
     for (const auto& row : bench.records()) {
-      if (row.text("problem") != "rope-chain") continue;
+      if (row.text("problem") != scene) continue;
       const std::string& s = row.text("solver");
       const bool mine = row.text("pair") == solver;
       std::pair<std::string, std::string> c{s, row.text("library")};
@@ -198,7 +201,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
              ((a.second != "hand-written") == (b.second != "hand-written") && a < b);
     });
     auto select = [&](const std::string& s, const std::string& lib, const std::string& y) {
-      return "data using (strcol(" + col_problem + ") eq 'rope-chain' && strcol(" + col_solver +
+      return "data using (strcol(" + col_problem + ") eq " + gnuplot_quote(scene) + " && strcol(" + col_solver +
              ") eq '" + s + "' && strcol(" + col_library + ") eq '" + lib + "' ? $" + col_n +
              " : NaN):(" + y + ")";
     };
@@ -224,10 +227,10 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
     Figure f;
     f.name = "performance-" + solver;
     f.table = bench.name;
-    f.title = "Step time on rope-chain: " + solver + " vs " + against;
+    f.title = "Step time on " + scene + ": " + solver + " vs " + against;
     f.caption =
-        "CPU time of one step (median of the repetitions) against the number of masses n "
-        "(state dimension 4n), log-log; all libraries call the same System::f on the same "
+        "CPU time of one step (median of the repetitions) against the size n of " + scene +
+        " (the table's dim column is its state dimension), log-log; all libraries call the same System::f on the same "
         "Eigen state. The grey line is the f-evaluations the hand-written step needs, timed "
         "alone; " +
         std::string(state_passes_per_step(solver) > 0
@@ -236,7 +239,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                         : "the implicit pairs stop at n = 100 because the libraries' Jacobian "
                           "and LU are dense (" + solver + "'s is sparse).");
     f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
-               "set xlabel 'rope-chain masses n'\nset ylabel 'time per step (ns, CPU)'\n"
+               "set xlabel " + gnuplot_quote(scene + " size n") + "\nset ylabel 'time per step (ns, CPU)'\n"
                "set key outside right top box opaque font ',10'\n" + plot;
     figures.push_back(f);
   }

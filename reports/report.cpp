@@ -258,7 +258,7 @@ int build_report(const ReportOptions& o) {
     e.title = "Performance: time per step against Boost.Odeint and GSL";
     e.summary =
         "solverlab_bench (scripts/bench.sh; docs/performance.md): CPU time per step of each "
-        "hand-written solver and its library counterparts on rope-chain, with the f-evaluations "
+        "hand-written solver and its library counterparts on the benchmarks' scene, with the f-evaluations "
         "alone and the memory-bandwidth bound of a STREAM-like triad on this machine.";
     return e;
   }();

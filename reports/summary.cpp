@@ -47,7 +47,10 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
   std::map<std::string, std::string> energy_dt;
   for (const auto& [name, t] : tables) {
     const bool convergence = name.rfind("convergence-", 0) == 0, drift = name.rfind("energy-", 0) == 0;
-    if (convergence || drift || name == "stability-harmonic") {
+    // A stability table of one configuration (a scene at its defaults, as harmonic): its
+    // limit in omega_max dt is the scene's; a sweep or several rays have no single one.
+    const bool one_stability = name.rfind("stability-", 0) == 0 && distinct(t, "scene").size() == 1;
+    if (convergence || drift || one_stability) {
       for (const auto& row : t.records()) {
         const std::string problem = problem_of(row.text("scene")), solver = row.text("solver");
         if (convergence) {
@@ -65,7 +68,7 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
           energy.cells[{problem, solver}] =
               report_number(format_number(worst)) + " " + row.text("energy_class");
           energy_dt[problem] = report_number(row.text("dt"));
-        } else if (!drift) {  // stability-harmonic
+        } else if (!drift) {  // a stability table of one configuration
           summary.saw(problem, solver);  // a run of the stability experiment alone has a summary too
           const std::string text = row.text("no_interval") == "1" ? "no interval"
                                    : row.text("bounded_by_failure") == "1" ? "numerical failure"

@@ -42,6 +42,7 @@
 #include "solvers/registry.h"
 #include "support/format.h"
 #include "support/names.h"
+#include "tests/source_scan.h"
 
 namespace solverlab {
 namespace {
@@ -312,75 +313,14 @@ TEST(SolverProperties, ARegisteredStabilityFunctionIsOverlaid) {
 
 // ---- no solver names in experiments/ and reports/ ---------------------------------------
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-// The string literals of C++ source, comments removed first ("..." with escapes; a
-// character literal is skipped so that '"' does not open one).
-std::vector<std::string> string_literals(const std::string& source) {
-  std::vector<std::string> literals;
-  for (size_t i = 0; i < source.size(); ++i) {
-    const char c = source[i];
-    if (c == '/' && i + 1 < source.size() && source[i + 1] == '/') {
-      i = source.find('\n', i);
-      if (i == std::string::npos) break;
-    } else if (c == '/' && i + 1 < source.size() && source[i + 1] == '*') {
-      i = source.find("*/", i + 2);
-      if (i == std::string::npos) break;
-      ++i;
-    } else if (c == '\'') {
-      i += source[i + 1] == '\\' ? 3 : 2;
-    } else if (c == '"') {
-      std::string text;
-      for (++i; i < source.size() && source[i] != '"'; ++i) {
-        if (source[i] == '\\') text += source[i++];
-        text += source[i];
-      }
-      literals.push_back(text);
-    }
-  }
-  return literals;
-}
-
-// `name` as a whole word of `text`: not inside a longer name (letters, digits, '-').
-bool holds_name(const std::string& text, const std::string& name) {
-  const auto part = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-'; };
-  for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
-    const bool starts = at == 0 || !part(text[at - 1]);
-    const bool ends = at + name.size() == text.size() || !part(text[at + name.size()]);
-    if (starts && ends) return true;
-  }
-  return false;
-}
-
 TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
-  namespace fs = std::filesystem;
-  const fs::path root = SOLVERLAB_SOURCE_DIR;
-  std::vector<fs::path> files;
-  for (const char* folder : {"experiments", "experiments/metrics", "reports"})
-    for (const auto& f : fs::directory_iterator(root / folder))
-      if (f.path().extension() == ".cpp" || f.path().extension() == ".h") files.push_back(f.path());
-  ASSERT_GE(files.size(), 30u);
   std::vector<std::string> names;  // the compiled-in solvers (tests register others)
   for (const auto& e : solver_registry())
     if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
   // Still naming its solvers, knowingly: the trajectories experiment draws the lecture's
   // panels issue 15 lists by name (the kepler orbit's ten solvers, the phase-error pairs).
-  // Deriving them from declared properties is issue 18's open work; until then it is the
-  // one exception, and it is listed here so that it cannot grow unseen.
-  const std::set<std::string> exceptions = {"experiments/trajectories_experiment.cpp"};
-  std::string found;
-  for (const auto& file : files) {
-    if (exceptions.count(fs::relative(file, root).string())) continue;
-    for (const auto& literal : string_literals(read_text(file)))
-      for (const auto& name : names)
-        if (holds_name(literal, name))
-          found += "\n  " + fs::relative(file, root).string() + ": \"" + literal + "\" names " + name;
-  }
+  // It is the one exception, listed here so that it cannot grow unseen.
+  const std::string found = names_in_experiments_and_reports(names, {"experiments/trajectories_experiment.cpp"});
   EXPECT_EQ(found, "") << "solver names in experiments/ or reports/ (declare a property instead):" << found;
 }
 

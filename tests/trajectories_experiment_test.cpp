@@ -129,7 +129,8 @@ TEST(TrajectoriesExperiment, TitlesSayTheTablesStepSize) {
     EXPECT_NEAR(t.row(0).number("dt"), 2 * std::numbers::pi / steps, 1e-15);
     const auto figures = figures_of(t);
     ASSERT_EQ(figures.size(), 1u);
-    EXPECT_NE(figures[0].title.find("dt = 2π/" + std::to_string(steps)), std::string::npos) << figures[0].title;
+    // Both periods are 2 pi (omega = 1, mu = 1): the title counts steps a period.
+    EXPECT_NE(figures[0].title.find("dt = period/" + std::to_string(steps)), std::string::npos) << figures[0].title;
   }
   const CsvTable spring = run_table("phase-spring-pendulum");
   EXPECT_EQ(spring.row(0).text("dt"), "0.05");

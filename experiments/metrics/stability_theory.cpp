@@ -138,19 +138,17 @@ double ray_extent(const RationalFunction& r, Complex d) {
 
 std::optional<TheoryLimit> theory_limit(const std::string& solver, const std::string& problem,
                                         const std::vector<std::string>& settings) {
-  Complex direction;
-  if (problem == "harmonic") {
-    direction = {0, 1};
-  } else if (problem == "dahlquist") {
-    const auto p = make_problem(problem, settings);
-    const Complex lambda(p->parameters().get("lambda_re"), p->parameters().get("lambda_im"));
-    if (std::abs(lambda) == 0) return std::nullopt;
-    direction = lambda / std::abs(lambda);
-  } else {
-    return std::nullopt;
-  }
+  // A linear test scene (Problem::test_eigenvalue) is stable where y' = lambda y is, along
+  // lambda's ray; other scenes have no closed-form limit.
+  const auto scene = make_problem(problem, settings);
+  const auto lambda = scene->test_eigenvalue();
+  if (!lambda) return std::nullopt;
+  const Complex direction = *lambda / std::abs(*lambda);
   const SolverProperties& declared = make_solver(solver)->properties();
-  if (problem == "harmonic" && declared.symplectic && !declared.oscillator_trace.empty())
+  // A mechanical oscillator (x'' = -omega^2 x, lambda = i omega): a symplectic method's limit
+  // is that of its step matrix, whose trace it declares.
+  const bool oscillator = scene->position_count() > 0 && lambda->real() == 0;
+  if (oscillator && declared.symplectic && !declared.oscillator_trace.empty())
     return TheoryLimit{oscillator_extent(declared.oscillator_trace), "step matrix"};
   if (!declared.rho.empty()) return TheoryLimit{multistep_extent(declared, direction), "rho - z sigma"};
   if (const auto r = known_stability_function(solver)) return TheoryLimit{ray_extent(*r, direction), "R(z)"};

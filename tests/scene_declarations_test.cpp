@@ -1,0 +1,178 @@
+// Scenes declare how the suite runs them (problems/suite_use.h, issue 18): every registered
+// scene's declarations are complete for its class and valid for its parameters; no
+// experiment or report names a scene; and a scene registered with one entry (the README's
+// planar pendulum, examples/planar_pendulum/) reaches every experiment its declarations fit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "experiments/suite.h"
+#include "problems/registry.h"
+#include "tests/source_scan.h"
+
+namespace solverlab {
+ProblemEntry planar_pendulum_problem();  // examples/planar_pendulum/planar_pendulum.cpp
+
+namespace {
+
+TEST(SceneDeclarations, EveryRegisteredSceneDeclaresWhatItsClassNeeds) {
+  for (const auto& entry : problem_registry()) {
+    SCOPED_TRACE(entry.name);
+    ASSERT_FALSE(entry.suite.empty()) << "declares no suite use: no experiment runs it";
+    for (const auto& use : entry.suite) {
+      const auto missing = missing_declarations(use);
+      std::string words;
+      for (const auto& m : missing) words += " " + m;
+      EXPECT_TRUE(missing.empty()) << scene_class_name(use.scene_class) << " scene misses:" << words;
+      const auto p = make_problem(entry.name, use.settings);  // the settings are valid
+      for (const auto* sweep : {&use.convergence, &use.work_precision})
+        if (*sweep) {
+          EXPECT_GT((*sweep)->horizon.in_time(*p), 0);  // throws on periods without a period
+          EXPECT_GT((*sweep)->dt_min, 0);
+          EXPECT_LT((*sweep)->dt_min, (*sweep)->dt_max);
+          EXPECT_LT((*sweep)->dt_max, (*sweep)->horizon.in_time(*p));
+        }
+      if (use.energy) {
+        EXPECT_TRUE(p->has_energy());
+        EXPECT_LT(use.energy->dt.in_time(*p), use.energy->quick.in_time(*p));
+        EXPECT_LE(use.energy->quick.in_time(*p), use.energy->full.in_time(*p));
+      }
+      if (use.portrait) {
+        EXPECT_NE(use.portrait->a, use.portrait->b);
+        EXPECT_LT(use.portrait->dt.in_time(*p), use.portrait->quick.in_time(*p));
+        if (!use.portrait->coordinates) {
+          EXPECT_GE(p->dim(), 2);
+        }
+      }
+      if (use.snapshots) {
+        EXPECT_GT(p->position_count(), 0);
+        EXPECT_EQ(p->position_count() % 2, 0) << "snapshots draw positions as (x, y) pairs";
+        const double per_instant = use.snapshots->spacing / use.snapshots->dt.in_time(*p);
+        EXPECT_NEAR(per_instant, std::round(per_instant), 1e-9) << "an instant falls between steps";
+      }
+      if (use.stability)
+        for (const auto& config : use.stability->full) {
+          std::vector<std::string> settings = use.settings;
+          settings.insert(settings.end(), config.begin(), config.end());
+          const auto q = make_problem(entry.name, settings);
+          if (use.scene_class == SceneClass::test_equation) {
+            EXPECT_TRUE(q->test_eigenvalue());
+          }
+        }
+    }
+  }
+}
+
+// The decision flips: a conservative scene without a long run lacks what the energy
+// experiment needs, and the same declarations as a smooth scene are complete.
+TEST(SceneDeclarations, AMissingDeclarationIsNamedAndTheClassDecidesWhich) {
+  SuiteUse use{.scene_class = SceneClass::conservative, .purpose = "a test",
+               .convergence = StepSweep{.horizon = {.time = 1}, .dt_min = 1e-3, .dt_max = 0.1},
+               .work_precision = StepSweep{.horizon = {.time = 1}, .dt_min = 1e-3, .dt_max = 0.1},
+               .portrait = Portrait{.a = "x", .b = "v"}};
+  EXPECT_EQ(missing_declarations(use), std::vector<std::string>{"energy"});
+  use.scene_class = SceneClass::smooth;
+  EXPECT_TRUE(missing_declarations(use).empty());
+  use.scene_class = SceneClass::stiff;
+  EXPECT_EQ(missing_declarations(use), std::vector<std::string>{"stability"});
+  use.purpose.clear();
+  EXPECT_EQ(missing_declarations(use).front(), "purpose");
+}
+
+// Spans and steps in periods are multiples of the scene's own period: harmonic's is 2 pi/omega.
+TEST(SceneDeclarations, SpansAndStepsCountTheScenesPeriods) {
+  const auto harmonic = make_problem("harmonic", {"omega=2"});
+  EXPECT_NEAR((Span{.periods = 3}).in_time(*harmonic), 3 * 2 * std::numbers::pi / 2, 1e-14);
+  EXPECT_NEAR((Step{.per_period = 400}).in_time(*harmonic), 2 * std::numbers::pi / 2 / 400, 1e-16);
+  EXPECT_EQ((Span{.time = 5}).in_time(*harmonic), 5);
+  EXPECT_EQ((Span{.periods = 50}).text(*harmonic), "50 periods");
+  EXPECT_EQ((Step{.time = 0.01}).text(*make_problem("spring-pendulum")), "0.01 s");
+  EXPECT_THROW((Span{.periods = 1}).in_time(*make_problem("rope-chain")), std::logic_error);  // no period
+}
+
+TEST(SceneDeclarations, NoSceneNameIsAStringLiteralOfTheExperimentsOrReports) {
+  std::vector<std::string> names;
+  for (const auto& e : problem_registry()) names.push_back(e.name);
+  // Listed so that they cannot grow unseen. These reproduce the course's own demonstrations on
+  // the course's named scenes, as the claims do: the bouncing-ball experiment (the ball's
+  // apex law and its contact modes), verlet-start (position Verlet started from rest on the
+  // oscillator, and on the orbit), backwind-iterations (the course's harmonic and kepler
+  // examples), the trajectories experiment's phase-error-kepler (the along-track error is an
+  // orbit's), and the stability-region measurement, which is defined on Dahlquist's test
+  // equation.
+  const std::string found = names_in_experiments_and_reports(
+      names, {"experiments/bouncing_ball_experiment.cpp", "experiments/bouncing_ball_helpers.cpp",
+              "experiments/bouncing_ball_helpers.h", "experiments/verlet_start_experiment.cpp",
+              "experiments/verlet_start_experiment.h", "experiments/backwind_iterations_experiment.cpp",
+              "experiments/trajectories_experiment.cpp", "experiments/metrics/stability_functions.cpp"});
+  EXPECT_EQ(found, "") << "scene names in experiments/ or reports/ (declare it in the scene instead):" << found;
+}
+
+// The README's worked example: one entry, no other edit, and it is in every experiment its
+// class fits, and in none it does not.
+TEST(SceneDeclarations, ARegisteredSceneReachesEveryExperimentItsDeclarationsFit) {
+  register_problem(planar_pendulum_problem());
+  std::map<std::string, int> cases;  // experiment -> cases on the pendulum
+  for (const auto& listed : list_cases(SuiteConfig{.quick = true}, {}))
+    if (listed.item.id.find("planar-pendulum") != std::string::npos) ++cases[listed.experiment->name];
+  for (const char* fits : {"convergence", "work-precision", "energy", "trajectories"})
+    EXPECT_GT(cases[fits], 5) << fits;
+  for (const char* does_not : {"stability", "bouncing-ball"}) EXPECT_EQ(cases[does_not], 0) << does_not;
+}
+
+// What the pendulum's runs show is physics, not the declarations: velocity Verlet keeps the
+// energy of a conservative scene bounded (symplectic) and Euler's grows (its step multiplies
+// a small oscillation's energy by 1 + (w h)^2).
+TEST(SceneDeclarations, TheRegisteredPendulumsEnergyRunsShowBoundedAndGrowingEnergy) {
+  if (std::none_of(problem_registry().begin(), problem_registry().end(),
+                   [](const auto& e) { return e.name == "planar-pendulum"; }))
+    register_problem(planar_pendulum_problem());
+  std::map<std::string, std::string> energy_class;
+  for (const auto& listed : list_cases(SuiteConfig{.quick = true}, {"energy"})) {
+    const auto& id = listed.item.id;
+    if (id != "energy/planar-pendulum/velocity-verlet" && id != "energy/planar-pendulum/euler") continue;
+    const CsvTable table{"energy", listed.item.header, listed.item.run()};
+    energy_class[id.substr(id.rfind('/') + 1)] = table.record(table.rows.back()).text("energy_class");
+  }
+  EXPECT_EQ(energy_class["velocity-verlet"], "BOUNDED");
+  EXPECT_EQ(energy_class["euler"], "GAIN");
+}
+
+// The pendulum's period against theory: small swings 2 pi sqrt(L/g), and a measured swing
+// (time between the first two crossings of theta = 0 downward, by rk4 at a fine step).
+TEST(SceneDeclarations, ThePendulumsPeriodIsThePhysicalOne) {
+  const auto entry = planar_pendulum_problem();
+  Parameters small = entry.parameters();
+  small.set_all({"theta0=1e-4"}, "planar-pendulum");
+  EXPECT_NEAR(entry.make(small)->period()->value, 2 * std::numbers::pi * std::sqrt(1 / 9.81), 1e-8);
+  Parameters wide = entry.parameters();
+  const auto p = entry.make(wide);
+  // Integrate by rk4 and time the crossings of theta = 0 going negative (linear interpolation).
+  State s = p->initial_state(), k1(2), k2(2), k3(2), k4(2), y(2);
+  const double h = 1e-4;
+  std::vector<double> crossings;
+  for (double t = 0; crossings.size() < 2 && t < 10; t += h) {
+    p->f(t, s, k1), y = s + h / 2 * k1, p->f(t, y, k2), y = s + h / 2 * k2, p->f(t, y, k3), y = s + h * k3;
+    p->f(t, y, k4);
+    const State next = s + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    if (s[0] > 0 && next[0] <= 0) crossings.push_back(t + h * s[0] / (s[0] - next[0]));
+    s = next;
+  }
+  ASSERT_EQ(crossings.size(), 2u);
+  EXPECT_NEAR(crossings[1] - crossings[0], p->period()->value, 1e-6);
+}
+
+// The README shows the example file as it is, so that what a reader copies is what is tested.
+TEST(SceneDeclarations, TheReadmeShowsThePendulumFileAsItIs) {
+  const std::string root = SOLVERLAB_SOURCE_DIR;
+  const std::string readme = read_text(root + "/README.md");
+  const std::string file = read_text(root + "/examples/planar_pendulum/planar_pendulum.cpp");
+  ASSERT_GT(file.size(), 1000u);
+  EXPECT_NE(readme.find("```cpp\n" + file + "```"), std::string::npos)
+      << "README.md's planar pendulum differs from examples/planar_pendulum/planar_pendulum.cpp";
+}
+
+}  // namespace
+}  // namespace solverlab
