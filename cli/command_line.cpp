@@ -24,6 +24,8 @@ const std::vector<Command>& commands() {
       {"cheapest", "per solver, the largest dt or loosest tol meeting a target error, and its cost",
        define_cheapest, command_cheapest},
       {"stability", "the largest stable dt", define_stability, command_stability},
+      {"animate", "an animated GIF of a scene under several solvers, one panel each", define_animate,
+       command_animate},
       {"suite", "every experiment: its data, figures and report", define_suite, command_suite},
       {"claims", "the course's claims: expected and observed verdicts (exit 1 on a mismatch)",
        define_claims, command_claims},

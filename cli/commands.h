@@ -22,6 +22,7 @@ SOLVERLAB_COMMAND(stability)
 SOLVERLAB_COMMAND(suite)
 SOLVERLAB_COMMAND(report)
 SOLVERLAB_COMMAND(claims)
+SOLVERLAB_COMMAND(animate)
 #undef SOLVERLAB_COMMAND
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).

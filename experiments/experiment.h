@@ -33,7 +33,12 @@ struct Figure {
   std::string caption;  // two or three sentences: what it shows, what to notice
   std::string table;    // the table it plots: `data` in the script is its CSV file
   std::string script;   // gnuplot commands that draw it (terminal and output are set outside)
-  int height = 720;     // of the image in pixels (width 1100): taller for stacked panels
+  int height = 720;     // of the image in pixels: taller for stacked panels
+  int width = 1100;
+  // An animation: drawn as NAME.gif only (gnuplot's `gif animate`, one frame per plot or
+  // multiplot of the script, `delay` hundredths of a second apart), no PNG or SVG.
+  bool animation = false;
+  int delay = 10;
 };
 
 using Tables = std::map<std::string, CsvTable>;
@@ -67,7 +72,7 @@ const std::vector<Experiment>& experiment_registry();
 const Experiment& find_experiment(const std::string& name);  // throws UsageError
 
 // Helpers for figure scripts.
-std::string gnuplot_quote(const std::string& s);  // 'text' with quotes escaped
+std::string gnuplot_quote(const std::string& s);  // 'text' with quotes escaped; "a\nb" for lines
 // gnuplot: "field `column` (counted from 1) of this row is `value`", e.g. "strcol(2) eq 'rk4'".
 // A value the CSV writer quotes (a comma, quote or newline in it) can never match: gnuplot
 // 5.4.4's strcol() cuts a quoted field at its first comma ("a, b" reads as "a"; measured,

@@ -25,6 +25,12 @@ const Experiment& find_experiment(const std::string& name) {
 }
 
 std::string gnuplot_quote(const std::string& s) {
+  if (s.find('\n') != std::string::npos) {  // lines: a double-quoted string, its escapes written out
+    std::string r = "\"";
+    for (char c : s) r += c == '\n' ? std::string("\\n") : c == '"' || c == '\\' ? std::string("\\") + c
+                           : c == '`' ? std::string("'") : std::string(1, c);  // no command substitution
+    return r + "\"";
+  }
   std::string r = "'";
   for (char c : s) r += c == '\'' ? std::string("''") : std::string(1, c);
   return r + "'";

@@ -25,16 +25,24 @@ namespace fs = std::filesystem;
 
 std::string gnuplot_script(const Figure& f) {
   std::ostringstream s;
-  s << "# " << f.title << "\n# Draws " << f.name << ".png (default) or " << f.name
-    << ".svg (gnuplot -e \"fmt='svg'\" " << f.name << ".gp) from " << f.table << ".csv.\n"
-    << "if (!exists(\"fmt\")) fmt = 'png'\n"
-    << "if (!exists(\"out\")) out = '" << f.name << ".' . fmt\n"
-    << "if (fmt eq 'svg') {\n"
-    << "  set terminal svg size 1100," << f.height << " dynamic enhanced font 'DejaVu Sans,13' background '#ffffff'\n"
-    << "} else {\n"
-    << "  set terminal pngcairo size 1100," << f.height << " enhanced font 'DejaVu Sans,12' background '#ffffff'\n"
-    << "}\n"
-    << "set output out\n"
+  if (f.animation)
+    s << "# " << f.title << "\n# Draws the animation " << f.name << ".gif from " << f.table << ".csv.\n"
+      << "if (!exists(\"out\")) out = '" << f.name << ".gif'\n"
+      << "set terminal gif animate delay " << f.delay << " size " << f.width << "," << f.height
+      << " font 'DejaVu Sans,11' background '#ffffff'\n";
+  else
+    s << "# " << f.title << "\n# Draws " << f.name << ".png (default) or " << f.name
+      << ".svg (gnuplot -e \"fmt='svg'\" " << f.name << ".gp) from " << f.table << ".csv.\n"
+      << "if (!exists(\"fmt\")) fmt = 'png'\n"
+      << "if (!exists(\"out\")) out = '" << f.name << ".' . fmt\n"
+      << "if (fmt eq 'svg') {\n"
+      << "  set terminal svg size " << f.width << "," << f.height
+      << " dynamic enhanced font 'DejaVu Sans,13' background '#ffffff'\n"
+      << "} else {\n"
+      << "  set terminal pngcairo size " << f.width << "," << f.height
+      << " enhanced font 'DejaVu Sans,12' background '#ffffff'\n"
+      << "}\n";
+  s << "set output out\n"
     << "set datafile separator ','\n"
     << "set datafile missing 'NA'\n"
     << "data = '" << f.table << ".csv'\n"
@@ -119,7 +127,9 @@ DrawResult draw_figure(const std::string& dir, const Figure& figure) {
   }
   const std::string program = gnuplot_path();
   if (program.empty()) return {false, "gnuplot not found on PATH"};
-  for (const char* fmt : {"png", "svg"}) {
+  const std::vector<std::string> formats =
+      figure.animation ? std::vector<std::string>{"gif"} : std::vector<std::string>{"png", "svg"};
+  for (const std::string& fmt : formats) {
     const std::string final_name = figure.name + "." + fmt;
     const std::string temporary = temporary_name(final_name);  // relative to dir
     register_temporary(dir + "/" + temporary);

@@ -20,7 +20,8 @@ struct DrawResult {
 };
 
 bool gnuplot_available();
-// Writes dir/NAME.gp and draws dir/NAME.png and dir/NAME.svg (renamed into place only
+// Writes dir/NAME.gp and draws dir/NAME.png and dir/NAME.svg, or dir/NAME.gif for an
+// animation (Figure::animation) (renamed into place only
 // when gnuplot succeeded).
 DrawResult draw_figure(const std::string& dir, const Figure& figure);
 

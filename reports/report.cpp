@@ -313,7 +313,10 @@ int build_report(const ReportOptions& o) {
     for (const auto& [f, r] : d.figures) {
       const std::string base = name + "/" + f.name;
       html << "<figure id=\"" << html_escape(f.name) << "\">";
-      if (r.ok)
+      if (r.ok && f.animation)  // the GIF itself, playing in the page
+        html << "<a href=\"" << base << ".gif\"><img src=\"" << base << ".gif\" alt=\""
+             << html_escape(f.title) << " (animation)\"></a>";
+      else if (r.ok)
         html << "<a href=\"" << base << ".svg\"><img src=\"" << base << ".png\" alt=\""
              << html_escape(f.title) << "\"></a>";
       else
@@ -322,7 +325,9 @@ int build_report(const ReportOptions& o) {
            << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
            << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate)
            << "</code>)</figcaption></figure>\n";
-      if (r.ok)
+      if (r.ok && f.animation)
+        md << "![" << f.title << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
+      else if (r.ok)
         md << "![" << f.title << "](" << base << ".png)\n\n";
       else
         md << "**Figure not drawn:** " << r.error << "\n\n";

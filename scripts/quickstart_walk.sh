@@ -3,7 +3,8 @@
 # HEAD into a fresh folder, runs exactly the README's first command in its quick form,
 # `bash scripts/main.sh out/quick --quick`, from the clone's root with its default
 # relative output folder, and fails unless the command exits 0, every figure script (.gp)
-# has its PNG and SVG beside it, and index.html reports no figure "not drawn".
+# has its PNG and SVG beside it (an animation's, its GIF), and index.html reports no figure
+# "not drawn".
 # Usage: scripts/quickstart_walk.sh [SCRATCH_DIR]   (default: a new temporary folder)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +27,10 @@ scripts=0
 missing=()
 while IFS= read -r gp; do
   scripts=$((scripts + 1))
-  for ext in png svg; do
+  exts="png svg"
+  # An animation's script (reports/gnuplot.cpp: `set terminal gif animate`) draws only its GIF.
+  if grep -q '^set terminal gif animate' "$gp"; then exts="gif"; fi
+  for ext in $exts; do
     [ -s "${gp%.gp}.$ext" ] || missing+=("${gp%.gp}.$ext")
   done
 done < <(find out/quick -name '*.gp')
@@ -36,4 +40,4 @@ if grep -q 'not drawn' out/quick/index.html; then
   grep -o 'not drawn[^<]*' out/quick/index.html | head -5
   fail "index.html reports figures not drawn"
 fi
-echo "quick start walk: $scripts figures, each with PNG and SVG; index.html draws them all"
+echo "quick start walk: $scripts figures, each with PNG and SVG (animations: GIF); index.html draws them all"

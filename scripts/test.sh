@@ -8,7 +8,8 @@
 #   2. the quick start as a newcomer walks it: a fresh clone of this repository, the
 #      README's first command in its quick form `bash scripts/main.sh out/quick --quick`,
 #      with its default relative output; fails unless it exits 0, every figure script
-#      (.gp) has its PNG and SVG and index.html says no figure was "not drawn"
+#      (.gp) has its PNG and SVG (an animation's: its GIF) and index.html says no figure was
+#      "not drawn"
 #   3. asan: a Debug build with -D_GLIBCXX_ASSERTIONS (bounds-checked standard containers)
 #      and ASan + UBSan (preset asan), the unit tests and `suite --quick`, which must finish
 #      with no sanitizer report or assertion (any halts the process: exit != 0)

@@ -370,9 +370,12 @@ TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
     if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
   // Still naming its solvers, knowingly: the trajectories experiment draws the lecture's
   // panels issue 15 lists by name (the kepler orbit's ten solvers, the phase-error pairs).
-  // Deriving them from declared properties is issue 18's open work; until then it is the
-  // one exception, and it is listed here so that it cannot grow unseen.
-  const std::set<std::string> exceptions = {"experiments/trajectories_experiment.cpp"};
+  // Deriving them from declared properties is issue 18's open work; until then it is an
+  // exception, and it is listed here so that it cannot grow unseen.
+  // The animations experiment likewise: issue 15 item 2 names the kepler and rope solvers
+  // of the lecture's animations (its ball panels come from SolverProperties::showcase).
+  const std::set<std::string> exceptions = {"experiments/trajectories_experiment.cpp",
+                                            "experiments/animations_experiment.cpp"};
   std::string found;
   for (const auto& file : files) {
     if (exceptions.count(fs::relative(file, root).string())) continue;
