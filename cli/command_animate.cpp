@@ -88,7 +88,7 @@ int command_animate(const Arguments& a) {
   an.dt = whole_step(h, a.number("dt"), "animate");
   an.t_end = h.t_end;
   const long frames = a.integer("frames", an.frames, min_frames);
-  an.frames = int(std::min<long>(frames, max_frames + 1L));  // validate() names the range
+  an.frames = int(std::min<long>(frames, 1000000000L));  // validate() names the range
   an.columns = an.panels.size() == 1 ? 1 : an.panels.size() <= 4 ? 2 : 3;
   validate(an, "animate");
   const std::string path = a.required("out");

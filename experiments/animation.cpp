@@ -122,7 +122,14 @@ void validate(const Animation& a, const std::string& command) {
     auto solver = make_solver(panel.solver);                       // unknown solver or option
     check_fits(*solver, *problem);
   }
-  step_count(options_of(a));  // T and dt: positive, finite, a whole number of steps
+  try {
+    step_count(options_of(a));  // T and dt: positive, finite, a whole number of steps
+  } catch (const UsageError& e) {  // its advice names `run`'s --last-step, which this has not
+    std::string why = e.what();
+    why = why.substr(0, why.find("; choose another dt"));
+    throw UsageError(command + ": " + why + "; choose dt and --t-end T with T a whole number of steps, or give " +
+                     "--periods N (which rounds dt)");
+  }
 }
 
 CsvRow animation_header() {
