@@ -83,6 +83,8 @@ int command_animate(const Arguments& a) {
   an.problem = a.required("PROBLEM");
   an.settings = a.all("set");
   make_problem(an.problem, an.settings);  // an unknown problem or setting, before the horizon's checks
+  const std::string path = a.required("out");
+  check_gif_output(path, a.has("force"));  // before whole_step's note: bad input is one line
   for (const auto& spec : a.all("solver")) an.panels.push_back({spec, spec});
   const Horizon h = horizon(a);
   an.dt = whole_step(h, a.number("dt"), "animate");
@@ -91,8 +93,6 @@ int command_animate(const Arguments& a) {
   an.frames = int(std::min<long>(frames, 1000000000L));  // validate() names the range
   an.columns = an.panels.size() == 1 ? 1 : an.panels.size() <= 4 ? 2 : 3;
   validate(an, "animate");
-  const std::string path = a.required("out");
-  check_gif_output(path, a.has("force"));
   if (!gnuplot_available()) {
     std::cerr << "solverlab: error: animate: gnuplot not found on PATH (install gnuplot-nox); nothing written\n";
     return exit_figures_missing;

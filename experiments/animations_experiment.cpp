@@ -31,38 +31,38 @@ std::vector<AnimationPanel> panels_of(const std::vector<std::string>& solvers) {
 
 std::vector<Animation> animations() {
   const double orbit = 2 * std::numbers::pi;
-  Animation kepler;
-  kepler.name = "animation-kepler";
-  kepler.title = "Kepler orbit (e = 0.6), dt = 2π/200, 3 orbits";
-  kepler.problem = "kepler";
-  kepler.panels = panels_of({"euler", "midpoint", "rk4", "velocity-verlet", "implicit-euler"});
-  kepler.dt = orbit / 200;
-  kepler.t_end = 3 * orbit;
-  kepler.frames = 51;
-
-  Animation rope;
-  rope.name = "animation-rope-chain";
-  rope.title = "Rope chain (10 masses), dt = 0.002 s";
-  rope.problem = "rope-chain";
-  rope.settings = {"masses=10"};
-  rope.panels = panels_of({"euler", "symplectic-euler", "velocity-verlet", "implicit-euler"});
-  rope.dt = 0.002;
-  rope.t_end = 2;
-  rope.frames = 51;
-  rope.columns = 2;
-
-  Animation ball;
-  ball.name = "animation-bouncing-ball";
-  ball.title = "Bouncing ball (e = 0.8), dt = 0.02 s";
-  ball.problem = "bouncing-ball";
-  ball.settings = {"drag=0"};
+  constexpr int frames = 51;  // 50 intervals: a whole number of steps (and samples) each
+  const Animation kepler{.name = "animation-kepler",
+                         .title = "Kepler orbit (e = 0.6), dt = 2π/200, 3 orbits",
+                         .problem = "kepler",
+                         .settings = {},
+                         .panels = panels_of({"euler", "midpoint", "rk4", "velocity-verlet", "implicit-euler"}),
+                         .dt = orbit / 200,
+                         .t_end = 3 * orbit,
+                         .frames = frames};
+  const Animation rope{.name = "animation-rope-chain",
+                       .title = "Rope chain (10 masses), dt = 0.002 s",
+                       .problem = "rope-chain",
+                       .settings = {"masses=10"},
+                       .panels = panels_of({"euler", "symplectic-euler", "velocity-verlet", "implicit-euler"}),
+                       .dt = 0.002,
+                       .t_end = 2,
+                       .frames = frames,
+                       .columns = 2};
+  // The course's headline solvers, each with the course's contacts and with event contacts.
+  std::vector<AnimationPanel> ball_panels;
   for (const auto& solver : showcase_solvers(1))
     for (const std::string contact : {"course", "event"})
-      ball.panels.push_back({solver + " (" + contact + " contacts)", solver, {"contact=" + contact}});
-  ball.dt = 0.02;
-  ball.t_end = 4;
-  ball.frames = 51;
-  ball.columns = 2;
+      ball_panels.push_back({solver + " (" + contact + " contacts)", solver, {"contact=" + contact}});
+  const Animation ball{.name = "animation-bouncing-ball",
+                       .title = "Bouncing ball (e = 0.8), dt = 0.02 s",
+                       .problem = "bouncing-ball",
+                       .settings = {"drag=0"},
+                       .panels = ball_panels,
+                       .dt = 0.02,
+                       .t_end = 4,
+                       .frames = frames,
+                       .columns = 2};
   return {kepler, rope, ball};
 }
 
