@@ -320,14 +320,14 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
   fig.table = a.name;
   fig.title = title;
   fig.caption =
-      "An animation, " + std::to_string(a.frames) + " frames over t = 0 to " + format_number(a.t_end) +
+      "An animation, " + std::to_string(a.frames) + " frames over t = 0 to " + format_significant(a.t_end, 4) +
       ": each panel one solver's " +
       (in_space ? (configuration(*problem, problem->initial_state()).size() > 1 ? "configuration (the points, linked)"
                                                                              : "position (with a trail of its last "
                                                                                "positions)")
                 : "phase point (" + x_label + ", " + y_label + ") with a trail") +
       " at the same instant, on the same axes and scale in every panel" +
-      (has_exact ? ", over the exact solution in grey" : "") + "; dt = " + format_number(a.dt) + "." +
+      (has_exact ? ", over the exact solution in grey" : "") + "; dt = " + format_significant(a.dt, 4) + "." +
       (energy_words.empty() ? ""
                             : " Each panel prints the time and the relative energy error ΔE/|E0| = (E - E*)/|E(0)|, E* the " +
                                   std::string(problem->has_exact() ? "exact solution's energy at that time"

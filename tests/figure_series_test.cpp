@@ -116,6 +116,7 @@ TEST(SuiteFigures, EverySeriesOfTheDataIsDrawnAndInTheLegend) {
       ++figures;
       const std::string name = entry.path().stem().string();
       const std::string script = testing::read_file(entry.path().string());
+      if (script.find("\nset terminal gif animate") != std::string::npos) continue;  // a GIF: animations_test.cpp
       const auto data = script.find("data = '");
       ASSERT_NE(data, std::string::npos) << name;
       const std::string csv = script.substr(data + 8, script.find('\'', data + 8) - data - 8);
@@ -150,6 +151,7 @@ TEST(SuiteFigures, EveryTitleIsDrawnAsWritten) {
       if (entry.path().extension() != ".gp") continue;
       const std::string name = entry.path().stem().string();
       const std::string script = testing::read_file(entry.path().string());
+      if (script.find("\nset terminal gif animate") != std::string::npos) continue;  // a GIF has no SVG text
       const std::string title = script.substr(2, script.find('\n') - 2);  // its first line: "# <title>"
       const auto texts = svg_texts(testing::read_file(folder + "/" + name + ".svg"));
       EXPECT_NE(std::find(texts.begin(), texts.end(), title), texts.end()) << name << ": title '" << title << "'";

@@ -62,12 +62,18 @@ TEST(SuiteQuick, DrawsEveryFigureAsARealPngAndAWellFormedSvg) {
       ++figures;
       const std::string base = s.dir + "/" + e.name + "/" + f.name;
       EXPECT_TRUE(fs::exists(base + ".gp")) << base;
+      EXPECT_FALSE(f.title.empty() || f.caption.empty()) << base;
+      if (f.animation) {  // a GIF only (its frames: animations_test.cpp)
+        ASSERT_TRUE(fs::exists(base + ".gif")) << base;
+        EXPECT_EQ(testing::read_file(base + ".gif").substr(0, 6), "GIF89a") << base;
+        EXPECT_FALSE(fs::exists(base + ".png") || fs::exists(base + ".svg")) << base;
+        continue;
+      }
       ASSERT_TRUE(fs::exists(base + ".png")) << base;
       EXPECT_GT(fs::file_size(base + ".png"), 0u) << base;
       EXPECT_TRUE(testing::is_png(base + ".png")) << base << ".png lacks the PNG signature";
       ASSERT_TRUE(fs::exists(base + ".svg")) << base;
       EXPECT_EQ(testing::xml_problem(testing::read_file(base + ".svg")), "") << base << ".svg";
-      EXPECT_FALSE(f.title.empty() || f.caption.empty()) << base;
     }
   }
   EXPECT_GT(figures, 0);
