@@ -319,8 +319,11 @@ TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
     if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
   // Still naming its solvers, knowingly: the trajectories experiment draws the lecture's
   // panels issue 15 lists by name (the kepler orbit's ten solvers, the phase-error pairs).
-  // It is the one exception, listed here so that it cannot grow unseen.
-  const std::string found = names_in_experiments_and_reports(names, {"experiments/trajectories_experiment.cpp"});
+  // The animations experiment likewise: issue 15 item 2 names the kepler and rope solvers
+  // of the lecture's animations (its ball panels come from SolverProperties::showcase).
+  // They are the exceptions, listed here so that they cannot grow unseen.
+  const std::string found = names_in_experiments_and_reports(
+      names, {"experiments/trajectories_experiment.cpp", "experiments/animations_experiment.cpp"});
   EXPECT_EQ(found, "") << "solver names in experiments/ or reports/ (declare a property instead):" << found;
 }
 
