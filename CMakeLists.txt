@@ -33,6 +33,7 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode nvecserial sunmatrixdense su
   sunlinsoldense sunlinsolband sunnonlinsolnewton sunnonlinsolfixedpoint)
 # CLI11 (Debian libcli11-dev 2.1, header-only): the command line of cli/.
 find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED)  # plan files (experiments/plan.cpp)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)  # optional: benchmarks/ is built when it is installed
 find_program(GNUPLOT_EXECUTABLE gnuplot)
@@ -101,6 +102,8 @@ target_link_libraries(solverlab_solvers PUBLIC SUNDIALS::cvode SUNDIALS::nvecser
   SUNDIALS::sunlinsolband SUNDIALS::sunnonlinsolnewton SUNDIALS::sunnonlinsolfixedpoint)
 solverlab_layer(experiments SOURCES experiments/*.cpp experiments/metrics/*.cpp experiments/claims/*.cpp
                 BELOW solverlab_solvers)
+# Header-only, used inside experiments/plan.cpp alone: not part of the installed interface.
+target_link_libraries(solverlab_experiments PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 solverlab_layer(reports SOURCES reports/*.cpp BELOW solverlab_experiments)
 solverlab_layer(cli SOURCES cli/*.cpp BELOW solverlab_reports)
 target_link_libraries(solverlab_cli PUBLIC CLI11::CLI11)

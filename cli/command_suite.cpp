@@ -1,9 +1,11 @@
-// `solverlab suite [--quick] [--only EXPERIMENT,...] [--jobs N] [--shard I/N] --out DIR [--force]`
-// runs the experiments (experiments/suite.h) and, unless sharded, builds the report
-// (reports/report.h; `solverlab report`, cli/command_report.cpp, rebuilds it from the CSVs).
+// `solverlab suite [--quick] [--only EXPERIMENT,...] [--plan FILE.json] [--jobs N] [--shard I/N]
+// --out DIR [--force]` runs the experiments (experiments/suite.h), the built-in ones or a
+// plan's (experiments/plan.h, copied into DIR/plan.json), and, unless sharded, builds the
+// report (reports/report.h; `solverlab report`, cli/command_report.cpp, rebuilds it from the CSVs).
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -11,6 +13,8 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "experiments/metrics/convergence.h"
+#include "experiments/plan.h"
+#include "support/output_file.h"
 #include "support/interrupt.h"
 #include "experiments/suite.h"
 #include "reports/report.h"
@@ -47,14 +51,16 @@ void prepare_output(const std::string& out, bool force) {
 
 void define_suite(CLI::App& c) {
   add_option(c, "--only", "EXPERIMENT,...", "run only these experiments (comma-separated)");
-  add_switch(c, "--quick", "the CI size: fewer steps and shorter horizons");
+  add_option(c, "--plan", "FILE.json", "run the experiments a plan file describes (README: plans)");
+  add_switch(c, "--quick", "the CI size: fewer steps and shorter horizons (a plan runs as written)");
   add_option(c, "--jobs", "N", "cases run in parallel", "the number of cores");
   add_option(c, "--shard", "I/N", "run the I-th of N parts (merge them with `solverlab report`)");
   add_required(c, "--out", "DIR", "the output folder (data, figures, report)");
   add_switch(c, "--force", "overwrite an earlier result in --out");
   add_switch(c, "--quiet", "no progress (on a terminal: one live line with an ETA; else a line per experiment)");
   add_examples(c, {"solverlab suite --out out/suite", "solverlab suite --quick --only convergence,energy --out out/q",
-                   "solverlab suite --shard 1/2 --out out/s1"});
+                   "solverlab suite --shard 1/2 --out out/s1",
+                   "solverlab suite --plan examples/plans/eccentric-orbit.json --out out/orbit"});
 }
 
 int command_suite(const Arguments& a) {
@@ -71,8 +77,23 @@ int command_suite(const Arguments& a) {
       throw UsageError("suite: --shard='" + *shard + "' must be I/N with 1 <= I <= N");
   }
   o.out = a.required("out");
+  // A plan is read and checked whole before anything is written; --quick leaves it as written.
+  std::vector<Experiment> planned;
+  if (auto plan = a.value("plan")) {
+    if (a.has("only")) throw UsageError("suite: --plan runs the whole plan; --only is for the built-in experiments");
+    planned = plan_experiments(read_plan(*plan));
+    o.config.quick = false;
+    o.experiments = &planned;
+    o.plan = "plan.json";
+  }
   list_cases(o.config, o.only);  // unknown experiments are refused before anything is written
   prepare_output(o.out, o.force);
+  if (auto plan = a.value("plan")) {  // its copy, which `solverlab report --from` reads
+    std::ifstream in(*plan, std::ios::binary);
+    OutputFile copy(o.out + "/" + o.plan);
+    copy.stream() << in.rdbuf();
+    copy.commit();
+  }
   o.quiet = a.has("quiet");
   // One line for the whole suite on a terminal, its cases and then its figures.
   ProgressLine progress("suite", 0, stderr_is_terminal() && !o.quiet);
@@ -89,6 +110,7 @@ int command_suite(const Arguments& a) {
   }
   std::string command = std::string("solverlab suite") + (o.config.quick ? " --quick" : "");
   if (auto only = a.value("only")) command += " --only " + shell_word(*only);
+  if (auto plan = a.value("plan")) command += " --plan " + shell_word(*plan);
   command += " --out " + shell_word(o.out) + (o.force ? " --force" : "");
   const int code = build_report({{o.out}, o.out, command, &progress});
   progress.finish();

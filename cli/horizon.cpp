@@ -22,24 +22,15 @@ Horizon horizon(const Arguments& a) {
   if (!(n > 0) || !std::isfinite(n))
     throw UsageError(command + ": --periods must be a positive finite number, got " + *a.value("periods"));
   const auto problem = make_problem(a.required("PROBLEM"), a.all("set"));
-  const auto period = problem->period();
-  if (!period)
-    throw UsageError(command + ": " + problem->name() +
-                     " has no natural period with these parameters; give --t-end T");
-  h.periods = n;
-  h.period = period->value;
-  h.t_end = n * period->value;
-  return h;
+  return periods_horizon(*problem, n, command, "give --t-end T");
 }
 
 double whole_step(const Horizon& h, double dt, const std::string& command) {
-  if (!h.periods || !(dt > 0) || !std::isfinite(dt) || dt > h.t_end) return dt;  // validated later
-  const double steps = std::max(1.0, std::round(h.t_end / dt));
-  const double rounded = h.t_end / steps;
+  const double rounded = rounded_step(h, dt);
   if (rounded != dt)
     std::cerr << command << ": --periods " << format_number(*h.periods) << " is T = " << format_number(h.t_end)
               << "; dt " << format_number(dt) << " rounded to " << format_number(rounded) << " ("
-              << format_number(steps) << " steps)\n";
+              << format_number(std::round(h.t_end / rounded)) << " steps)\n";
   return rounded;
 }
 

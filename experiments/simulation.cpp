@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "solvers/adaptive_solver.h"
+#include "solvers/registry.h"
 #include "support/errors.h"
 #include "support/format.h"
 
@@ -159,6 +160,25 @@ RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& opt
   result.f_evals = sys.f_evals();
   result.jac_evals = sys.jac_evals();
   return result;
+}
+
+Track track(const Problem& p, const std::string& spec, double dt, double t_end, long every) {
+  auto solver = make_solver(spec);
+  RunOptions options;
+  options.dt = dt;
+  options.t_end = t_end;
+  options.max_rel_energy_error = 1e6;
+  Track tr;
+  long last_step = -1;
+  double last_t = 0;
+  State last;
+  tr.run = simulate(p, *solver, options, [&](long step, double t, const State& s) {
+    if (step % every == 0) tr.steps.push_back(step), tr.t.push_back(t), tr.s.push_back(s);
+    last_step = step, last_t = t, last = s;
+  });
+  if (last_step >= 0 && tr.steps.back() != last_step)
+    tr.steps.push_back(last_step), tr.t.push_back(last_t), tr.s.push_back(last);
+  return tr;
 }
 
 }  // namespace solverlab

@@ -53,4 +53,14 @@ long step_count(const RunOptions& options);
 RunResult simulate(const Problem& problem, Solver& solver, const RunOptions& options,
                    const Observer& observe = {});
 
+// A run's states every `every` steps (output rows for an adaptive solver) and its last one,
+// stopping at a blow-up (relative energy error above 1e6 too): what trajectory figures draw.
+struct Track {
+  std::vector<long> steps;
+  std::vector<double> t;
+  std::vector<State> s;
+  RunResult run;
+};
+Track track(const Problem& p, const std::string& spec, double dt, double t_end, long every);
+
 }  // namespace solverlab

@@ -21,10 +21,11 @@ namespace solverlab {
 
 namespace fs = std::filesystem;
 
-std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only) {
+std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only,
+                                   const std::vector<Experiment>& experiments) {
   for (const auto& name : only) find_experiment(name);  // unknown names fail here
   std::vector<ListedCase> all;
-  for (const auto& e : experiment_registry()) {
+  for (const auto& e : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), e.name) == only.end()) continue;
     for (auto& c : e.cases(config)) all.push_back({&e, std::move(c)});
   }
@@ -45,7 +46,9 @@ void write_manifest(const std::string& dir, const Manifest& m) {
   std::ostream& o = out.stream();
   o << "solverlab-suite 1\nversion=" << m.version << "\nquick=" << (m.quick ? 1 : 0) << "\nonly=";
   for (size_t i = 0; i < m.only.size(); ++i) o << (i ? "," : "") << m.only[i];
-  o << "\nshard=" << m.shard_index << "/" << m.shard_count << "\ncases=" << m.case_ids.size() << "\n";
+  o << "\nshard=" << m.shard_index << "/" << m.shard_count;
+  if (!m.plan.empty()) o << "\nplan=" << m.plan;
+  o << "\ncases=" << m.case_ids.size() << "\n";
   for (const auto& id : m.case_ids) o << "case " << id << "\n";
   out.commit();
 }
@@ -82,6 +85,8 @@ Manifest read_manifest(const std::string& dir) {
       if (!value.empty()) m.only = split_list(value);
     } else if (key == "shard") {
       if (std::sscanf(value.c_str(), "%d/%d", &m.shard_index, &m.shard_count) != 2) bad("bad shard");
+    } else if (key == "plan") {
+      m.plan = value;
     } else if (key == "cases") {
       declared = std::stol(value);
     } else {
@@ -144,8 +149,9 @@ class Progress {
 }  // namespace
 
 int run_suite(const SuiteOptions& o) {
-  const auto all = list_cases(o.config, o.only);
+  const auto all = list_cases(o.config, o.only, o.experiments ? *o.experiments : experiment_registry());
   Manifest manifest;
+  manifest.plan = o.plan;
   manifest.version = solverlab_version();
   manifest.quick = o.config.quick;
   manifest.only = o.only;

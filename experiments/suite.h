@@ -17,6 +17,9 @@ namespace solverlab {
 
 struct SuiteOptions {
   SuiteConfig config;
+  // The experiments to run: a plan's (experiments/plan.h), or null for the registry's.
+  const std::vector<Experiment>* experiments = nullptr;
+  std::string plan;  // the plan's file name in `out`, recorded in the manifest ("" none)
   std::vector<std::string> only;  // experiment names; empty: all
   int jobs = 1;
   int shard_index = 1, shard_count = 1;  // 1-based
@@ -31,7 +34,10 @@ struct ListedCase {
   Case item;
 };
 
-std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only);
+// The cases of `experiments` (default: the registry), in order; `only` names registered
+// experiments.
+std::vector<ListedCase> list_cases(const SuiteConfig& config, const std::vector<std::string>& only,
+                                   const std::vector<Experiment>& experiments = experiment_registry());
 
 // Relative path of a case's file under DIR: cases/<id>.csv with '/' kept as folders.
 std::string case_path(const std::string& id);
@@ -42,6 +48,7 @@ struct Manifest {
   bool quick = false;
   std::vector<std::string> only;
   int shard_index = 1, shard_count = 1;
+  std::string plan;  // the plan file beside it ("plan.json"), for a `suite --plan` run
   std::vector<std::string> case_ids;
 };
 void write_manifest(const std::string& dir, const Manifest& m);

@@ -75,33 +75,6 @@ std::pair<double, double> coordinates(const Problem& p, const State& s) {
 
 std::string reference_name(const PhaseScene& s) { return s.exact ? "exact" : "reference"; }
 
-// A run's states every `every` steps (output rows for the adaptive one) and its last one.
-struct Track {
-  std::vector<long> steps;
-  std::vector<double> t;
-  std::vector<State> s;
-  RunResult run;
-};
-
-Track track(const Problem& p, const std::string& spec, double dt, double t_end, long every) {
-  auto solver = make_solver(spec);
-  RunOptions options;
-  options.dt = dt;
-  options.t_end = t_end;
-  options.max_rel_energy_error = 1e6;
-  Track tr;
-  long last_step = -1;
-  double last_t = 0;
-  State last;
-  tr.run = simulate(p, *solver, options, [&](long step, double t, const State& s) {
-    if (step % every == 0) tr.steps.push_back(step), tr.t.push_back(t), tr.s.push_back(s);
-    last_step = step, last_t = t, last = s;
-  });
-  if (last_step >= 0 && tr.steps.back() != last_step)
-    tr.steps.push_back(last_step), tr.t.push_back(last_t), tr.s.push_back(last);
-  return tr;
-}
-
 std::string spec_of(const std::string& solver) {
   return make_solver(solver)->is_adaptive()
              ? solver + ":rtol=" + format_number(adaptive_tol) + ",atol=" + format_number(adaptive_tol)

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/output_file.h"
+#include "experiments/plan.h"
 #include "experiments/suite.h"
 #include "support/build_info.h"
 #include "reports/gnuplot.h"
@@ -53,7 +54,7 @@ std::vector<std::string> locate_cases(const std::vector<std::string>& dirs, Mani
   for (size_t i = 0; i < dirs.size(); ++i) {
     const Manifest& m = manifests[i];
     if (m.case_ids != first.case_ids || m.quick != first.quick || m.only != first.only ||
-        m.shard_count != first.shard_count)
+        m.shard_count != first.shard_count || m.plan != first.plan)
       throw UsageError("'" + dirs[i] + "' is not a shard of the same suite as '" + dirs[0] +
                        "' (different configuration or case list)");
     if (!shard_dir.emplace(m.shard_index, dirs[i]).second)
@@ -137,6 +138,9 @@ void write_report_table(std::ostream& html, std::ostream& md, const ReportTable&
 std::string regenerate_command(const Manifest& m, const std::string& experiment, const std::string& out) {
   fs::path folder = fs::path(out).lexically_normal();
   if (folder.filename().empty()) folder = folder.parent_path();
+  if (!m.plan.empty())  // a plan runs whole: its copy beside the report
+    return "solverlab suite --plan " + shell_word((folder / m.plan).string()) + " --out " +
+           shell_word(folder.string() + "-again");
   return std::string("solverlab suite") + (m.quick ? " --quick" : "") + " --only " + experiment + " --out " +
          shell_word(folder.string() + "-" + experiment);
 }
@@ -184,7 +188,10 @@ int build_report(const ReportOptions& o) {
   // The case list of this binary must be the manifest's: same experiments, same cases.
   SuiteConfig config;
   config.quick = manifest.quick;
-  const auto listed = list_cases(config, manifest.only);
+  // A plan run's experiments come from the plan copied beside its manifest.
+  std::vector<Experiment> planned;
+  if (!manifest.plan.empty()) planned = plan_experiments(read_plan(o.from[0] + "/" + manifest.plan));
+  const auto listed = list_cases(config, manifest.only, manifest.plan.empty() ? experiment_registry() : planned);
   if (listed.size() != manifest.case_ids.size())
     throw UsageError("report: '" + o.from[0] + "' was written by a different case list (" +
                      std::to_string(manifest.case_ids.size()) + " cases, this solverlab lists " +

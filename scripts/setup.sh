@@ -13,7 +13,7 @@
 set -euo pipefail
 profile=${1:-run}
 run_packages=(build-essential cmake pkg-config libeigen3-dev libboost-dev libgsl-dev
-              libsundials-dev libcli11-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+              libsundials-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev gnuplot-nox)
 case "$profile" in
   run) packages=("${run_packages[@]}") ;;
   test) packages=("${run_packages[@]}" clang libclang-rt-14-dev chromium git ccache) ;;

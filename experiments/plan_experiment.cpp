@@ -1,0 +1,422 @@
+// The experiments of a plan (experiments/plan.h): each case of the file becomes one
+// Experiment, whose suite cases run the figures it asks for, one solver (and step or
+// tolerance) a case, through the metrics the built-in experiments use (trace_energy,
+// track, converge, score, stability), and whose figures are drawn from the assembled
+// tables alone. Captions describe what is plotted from the plan; every measured fact they
+// or the legends state (drift classes, fitted orders, where a run stopped, stability
+// limits) is read from the table.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "experiments/case_helpers.h"
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/energy_trace.h"
+#include "experiments/metrics/score.h"
+#include "experiments/metrics/stability.h"
+#include "experiments/metrics/truth.h"
+#include "experiments/panel_grid.h"
+#include "experiments/plan.h"
+#include "experiments/simulation.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+#include "support/names.h"
+
+namespace solverlab {
+namespace {
+
+constexpr int energy_samples = 300;
+constexpr long adaptive_outputs = 1000;  // an adaptive run is sampled this many times over T
+constexpr long max_trajectory_rows = 1000;   // at most, per run
+
+// One run of a case: a fixed-step solver at one dt, or an adaptive one at one tolerance.
+struct Run {
+  std::string solver, label;  // label: the solver, with its dt or tol when it has several
+  std::optional<double> dt, tol;
+  std::string spec() const { return tol ? spec_with_tolerance(solver, tol, 0) : solver; }
+  std::string id() const { return solver + (dt ? "/dt=" + format_number(*dt) : "/tol=" + format_number(*tol)); }
+};
+
+bool adaptive(const std::string& solver) { return make_solver(solver)->is_adaptive(); }
+
+std::vector<Run> runs_of(const PlanCase& pc) {
+  std::vector<Run> runs;
+  for (const auto& s : pc.solvers) {
+    const bool a = adaptive(s);
+    const auto& values = a ? pc.tols : pc.dts;
+    for (size_t j = 0; j < values.size(); ++j) {
+      Run r{s, s, std::nullopt, std::nullopt};
+      (a ? r.tol : r.dt) = values[j];
+      if (values.size() > 1) r.label += (a ? " tol=" : " dt=") + format_number(a ? values[j] : pc.given_dts[j]);
+      runs.push_back(r);
+    }
+  }
+  return runs;
+}
+
+// The sampling step of a run: its dt, or T / adaptive_outputs for an adaptive one.
+double sample_step(const Run& r, const PlanCase& pc) {
+  return r.dt ? *r.dt : pc.horizon.t_end / double(adaptive_outputs);
+}
+
+std::string optional_csv(const std::optional<double>& x) { return x ? csv_number(*x) : missing_value; }
+
+// "kepler (eccentricity = 0.9)"
+std::string scene_text(const PlanCase& pc) {
+  std::string s;
+  for (const auto& kv : pc.settings) {
+    const auto eq = kv.find('=');
+    s += (s.empty() ? "" : ", ") + kv.substr(0, eq) + " = " + kv.substr(eq + 1);
+  }
+  return pc.problem + (s.empty() ? "" : " (" + s + ")");
+}
+
+std::string horizon_text(const PlanCase& pc) {
+  const std::string t = "T = " + format_significant(pc.horizon.t_end, 6);
+  return pc.horizon.periods ? format_number(*pc.horizon.periods) + " periods (" + t + ")" : t;
+}
+
+// "dt = 0.001 (rounded to 0.000998 for a whole number of steps); tol = 1e-06 (rtol = atol)"
+std::string steps_text(const PlanCase& pc) {
+  std::vector<std::string> given, rounded;
+  for (size_t j = 0; j < pc.given_dts.size(); ++j) {
+    given.push_back(format_number(pc.given_dts[j]));
+    if (pc.dts[j] != pc.given_dts[j]) rounded.push_back(format_significant(pc.dts[j], 6));
+  }
+  std::vector<std::string> tols;
+  for (double t : pc.tols) tols.push_back(format_number(t));
+  std::string s;
+  if (!given.empty())
+    s = "dt = " + join_words(given) +
+        (rounded.empty() ? "" : " (rounded to " + join_words(rounded) + " for a whole number of steps of T)");
+  if (!tols.empty()) s += (s.empty() ? "" : "; ") + std::string("tol = ") + join_words(tols) + " (rtol = atol)";
+  return s;
+}
+
+std::string col(const CsvTable& t, const std::string& name) { return std::to_string(t.column(name) + 1); }
+
+// The last row of each value of `series`, in first-seen order.
+std::vector<CsvRecord> last_rows(const CsvTable& t, const std::string& series) {
+  std::vector<CsvRecord> out;
+  for (const auto& value : distinct(t, series)) {
+    const CsvRow* last = nullptr;
+    for (const auto& row : t.rows)
+      if (row[t.column(series)] == value) last = &row;
+    out.push_back(t.record(*last));
+  }
+  return out;
+}
+
+// " Stopped early: euler at t = 3.1 (why)." from the last rows' failure columns, or "".
+std::string stopped_sentence(const std::vector<CsvRecord>& last, const std::string& series) {
+  std::string text;
+  for (const auto& r : last)
+    if (!r.text("failure").empty())
+      text += (text.empty() ? "" : "; ") + r.text(series) +
+              (r.text("failure_time") == missing_value ? "" : " at t = " + csv_significant(r.text("failure_time"), 3)) +
+              " (" + r.text("failure") + ")";
+  return text.empty() ? "" : " Stopped early: " + text + ".";
+}
+
+// The curves' column: the solver (palette colours) unless a solver has several runs.
+std::string series_of(const CsvTable& t) {
+  return distinct(t, "run").size() == distinct(t, "solver").size() ? "solver" : "run";
+}
+
+const std::string log_axes = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n";
+const std::string key_outside = "set key outside right top box opaque font ',10' spacing 0.9\n";
+
+// ---- energy ----------------------------------------------------------------------------
+
+const CsvRow energy_header = {"run", "solver", "dt", "tol", "t", "energy_error", "energy_envelope", "last",
+                              "energy_class", "failure", "failure_time"};
+
+std::vector<CsvRow> energy_rows(const PlanCase& pc, const Run& r) {
+  const auto p = make_problem(pc.problem, pc.settings);
+  const EnergyTrace tr = trace_energy(*p, r.spec(), sample_step(r, pc), pc.horizon.t_end, energy_samples);
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < tr.samples.size(); ++i) {
+    const EnergySample& s = tr.samples[i];
+    const bool last = i + 1 == tr.samples.size();
+    rows.push_back({r.label, r.solver, optional_csv(r.dt), optional_csv(r.tol), csv_number(s.t),
+                    csv_number(s.energy_error), csv_number(s.energy_envelope), last ? "1" : "0",
+                    last ? drift_name(classify_drift(tr.energy, tr.run.failed)) : "", last ? tr.run.failure : "",
+                    last && tr.run.failed ? csv_number(tr.run.failure_time) : missing_value});
+  }
+  return rows;
+}
+
+Figure energy_figure(const PlanCase& pc, const CsvTable& t) {
+  const std::string series = series_of(t);
+  const auto last = last_rows(t, series);
+  std::vector<std::string> titles, names;
+  for (const auto& r : last) titles.push_back(r.text(series) + ": " + r.text("energy_class")), names.push_back(r.text(series));
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = "Energy error on " + scene_text(pc) + ", " + horizon_text(pc);
+  f.caption = "Relative energy error |E - E0|/E_scale against time, log-log, for " + join_words(names) + " on " +
+              scene_text(pc) + ", " + steps_text(pc) + ", " + horizon_text(pc) +
+              "; each point is the largest error since the previous one. The legend gives each run's class "
+              "over the horizon: " + drift_rule() + "." + stopped_sentence(last, series);
+  f.script = log_axes + "set xlabel 't (" + make_problem(pc.problem, pc.settings)->time_unit() +
+             ")'\nset ylabel '|E - E_0| / E_{scale}'\n" + key_outside +
+             plot_per_value(t, series, col(t, "t"), "$" + col(t, "energy_envelope"), "lines", titles);
+  return f;
+}
+
+// ---- trajectory ------------------------------------------------------------------------
+
+CsvRow trajectory_header(const PlanCase& pc) {
+  const auto names = make_problem(pc.problem, pc.settings)->component_names();
+  return {"run", "solver", "t", names[0], names[1], "failure", "failure_time"};
+}
+
+const std::string exact_run = "exact";
+
+std::vector<CsvRow> trajectory_rows(const PlanCase& pc, const std::optional<Run>& r) {
+  const auto p = make_problem(pc.problem, pc.settings);
+  const double step = r ? sample_step(*r, pc) : pc.horizon.t_end / double(max_trajectory_rows);
+  const long steps = std::lround(pc.horizon.t_end / step);
+  Track tr;
+  if (r) {
+    tr = track(*p, r->spec(), step, pc.horizon.t_end, std::max(1L, (steps + max_trajectory_rows - 1) / max_trajectory_rows));
+  } else {  // the exact solution
+    for (long k = 0; k <= steps; ++k) {
+      tr.t.push_back(double(k) * step);
+      tr.s.emplace_back();
+      p->exact(tr.t.back(), tr.s.back());
+    }
+  }
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < tr.t.size(); ++i) {
+    const bool last = i + 1 == tr.t.size();
+    rows.push_back({r ? r->label : exact_run, r ? r->solver : exact_run, csv_number(tr.t[i]), csv_number(tr.s[i][0]),
+                    csv_number(tr.s[i][1]), last ? tr.run.failure : "",
+                    last && tr.run.failed ? csv_number(tr.run.failure_time) : missing_value});
+  }
+  return rows;
+}
+
+// The window every panel shows: the exact solution's extent, else every run's that
+// reached T (all runs when none did), padded.
+std::string panel_ranges(const CsvTable& t) {
+  const auto last = last_rows(t, "run");
+  const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
+  const bool any_whole = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("failure").empty(); });
+  std::vector<std::string> shown;
+  for (const auto& r : last)
+    if (exact ? r.text("run") == exact_run : !any_whole || r.text("failure").empty()) shown.push_back(r.text("run"));
+  double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+  for (const auto& r : t.records()) {
+    if (std::find(shown.begin(), shown.end(), r.text("run")) == shown.end()) continue;
+    for (int k = 0; k < 2; ++k) {
+      const double v = r.number(t.header[3 + k]);
+      if (std::isfinite(v)) lo[k] = std::min(lo[k], v), hi[k] = std::max(hi[k], v);
+    }
+  }
+  std::string out;
+  for (int k = 0; k < 2; ++k) {
+    if (!(lo[k] <= hi[k])) continue;
+    const double pad = 0.1 * (hi[k] - lo[k]) + 1e-9;
+    out += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(lo[k] - pad, 3) + ":" +
+           format_significant(hi[k] + (k ? 3 : 1) * pad, 3) + "]\n";
+  }
+  return out;
+}
+
+Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
+  const std::string a = t.header[3], b = t.header[4];
+  const auto last = last_rows(t, "run");
+  const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
+  PanelGrid g;
+  g.title = "(" + a + ", " + b + ") on " + scene_text(pc) + ", " + horizon_text(pc) + ": one panel per run";
+  g.axes = panel_ranges(t) + "set xlabel " + gnuplot_quote(a) + " offset 0,0.5\nset ylabel " + gnuplot_quote(b) +
+           " offset 1,0\nset key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
+  g.columns = int(std::min<size_t>(3, std::max<size_t>(1, last.size() - exact)));
+  const std::string A = col(t, a), B = col(t, b);
+  for (const auto& r : last) {
+    const std::string run = r.text("run");
+    if (run == exact_run) continue;
+    const std::string select = gnuplot_column_is(1, run);
+    Panel p;
+    p.title = run + (r.text("failure").empty() ? "" : " (stopped at t = " + csv_significant(r.text("failure_time"), 3) + ")");
+    p.plot = "plot " + (exact ? "data using " + A + ":(" + gnuplot_column_is(1, exact_run) + " ? $" + B +
+                                    " : NaN) with lines lw 5 lc rgb '#bbbbbb' title 'exact', \\\n     "
+                              : std::string()) +
+             "data using " + A + ":(" + select + " ? $" + B + " : NaN) with lines lw 1.5 lc rgb '" +
+             solver_line(r.text("solver")).colour + "' title " + gnuplot_quote(run);
+    if (!r.text("failure").empty())
+      p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + col(t, "failure") + ") ne '' ? $" + B +
+                " : NaN) with points pt 7 ps 1.3 lc rgb 'black' title 'stopped'";
+    g.panels.push_back(p);
+  }
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = g.title;
+  f.caption = "Each panel: one run's (" + a + ", " + b + "), the state's first two components, " +
+              (exact ? "over the exact solution in thick grey, " : "") + "on the same axes in every panel; " +
+              steps_text(pc) + (pc.tols.empty() ? "" : ", adaptive runs sampled " + std::to_string(adaptive_outputs) +
+                                                       " times over T") + "." + stopped_sentence(last, "run");
+  f.script = panel_grid_script(g);
+  f.height = panel_grid_height(g);
+  return f;
+}
+
+// ---- convergence -----------------------------------------------------------------------
+
+const CsvRow convergence_header = {"solver", "dt", "tol", "error", "f_evals", "fitted_order", "truth", "failure"};
+
+std::vector<CsvRow> convergence_rows(const PlanCase& pc, const std::string& solver) {
+  ConvergenceRequest rq{pc.problem, pc.settings, solver, {}, pc.horizon.t_end};
+  (adaptive(solver) ? rq.tols : rq.dts) = adaptive(solver) ? pc.tols : pc.dts;
+  const Convergence c = converge(rq);
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < c.dts.size(); ++i)
+    rows.push_back({solver, csv_number(c.dts[i]), c.tols.empty() ? missing_value : csv_number(c.tols[i]),
+                    std::isfinite(c.errors[i]) ? csv_number(c.errors[i]) : missing_value, std::to_string(c.f_evals[i]),
+                    optional_csv(c.order), c.truth, c.failures[i]});
+  return rows;
+}
+
+std::string against(const CsvTable& t) {
+  return t.rows.empty() || t.row(0).text("truth") == "exact" ? "the exact solution"
+                                                              : "the " + truth_label() + " reference";
+}
+
+Figure convergence_figure(const PlanCase& pc, const CsvTable& t) {
+  std::vector<std::string> titles;
+  for (const auto& r : last_rows(t, "solver"))
+    titles.push_back(r.text("solver") + " (p = " +
+                     (r.text("fitted_order") == missing_value ? "n/a" : format_order(r.number("fitted_order"))) + ")");
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = "Convergence on " + scene_text(pc) + ", " + horizon_text(pc);
+  f.caption = "Global error at T against the step size, log-log, " + steps_text(pc) +
+              (pc.tols.empty() ? "" : "; an adaptive solver's step is its mean step T/steps at each tolerance") +
+              "; errors against " + against(t) + ". The legend gives each solver's order fitted over its "
+              "asymptotic window (errors below 1e-1, above the truth's or round-off's floor).";
+  f.script = log_axes + "set xlabel 'step size dt (" + make_problem(pc.problem, pc.settings)->time_unit() +
+             ")'\nset ylabel 'global error at T, max norm'\n" + key_outside +
+             plot_per_value(t, "solver", col(t, "dt"), "$" + col(t, "error"), "linespoints", titles);
+  return f;
+}
+
+// ---- work-precision --------------------------------------------------------------------
+
+const CsvRow work_header = {"solver", "kind", "dt", "tol", "error", "f_evals", "truth", "failure"};
+
+std::vector<CsvRow> work_rows(const PlanCase& pc, const std::string& solver) {
+  std::vector<CsvRow> rows;
+  for (const auto& r : runs_of(pc)) {
+    if (r.solver != solver) continue;
+    const Score s = score({pc.problem, pc.settings, solver, r.dt.value_or(0), r.tol, pc.horizon.t_end});
+    rows.push_back({solver, r.tol ? "adaptive" : "fixed", optional_csv(r.dt), optional_csv(r.tol),
+                    optional_csv(s.final_error), std::to_string(s.rhs_evals), s.truth, s.failure.value_or("")});
+  }
+  return rows;
+}
+
+Figure work_figure(const PlanCase& pc, const CsvTable& t) {
+  std::vector<std::string> failed;
+  for (const auto& r : t.records())
+    if (r.text("error") == missing_value)
+      failed.push_back(r.text("solver") + " at " + (r.text("dt") != missing_value ? "dt = " + r.text("dt") : "tol = " + r.text("tol")));
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = "Work-precision on " + scene_text(pc) + ", " + horizon_text(pc);
+  f.caption = "Error at T against f-evaluations (counted by the harness), log-log, " + steps_text(pc) +
+              "; errors against " + against(t) + "." +
+              (failed.empty() ? "" : " Failed runs (error NA, no point; the failure is in the CSV): " + join_words(failed) + ".");
+  f.script = log_axes + "set xlabel 'f-evaluations'\nset ylabel 'error at T, max norm'\n" + key_outside +
+             plot_per_value(t, "solver", col(t, "f_evals"), "$" + col(t, "error"), "linespoints");
+  return f;
+}
+
+// ---- stability -------------------------------------------------------------------------
+
+const CsvRow stability_header = {"solver", "max_stable_dt", "limit_above_search", "criterion", "verdict"};
+
+std::vector<CsvRow> stability_rows(const PlanCase& pc, const std::string& solver) {
+  const Stability s = stability({pc.problem, pc.settings, solver});
+  return {{solver, optional_csv(s.max_stable_dt), s.limit_above_search ? "1" : "0", s.criterion, s.verdict}};
+}
+
+Figure stability_figure(const PlanCase& pc, const CsvTable& t) {
+  const double largest = *std::max_element(pc.dts.begin(), pc.dts.end());
+  std::vector<std::string> stable, unstable;
+  for (const auto& r : t.records())
+    (r.text("max_stable_dt") != missing_value && r.number("max_stable_dt") >= largest ? stable : unstable)
+        .push_back(r.text("solver"));
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = "Largest stable dt on " + scene_text(pc);
+  f.caption = "Bars: the largest stable dt of each fixed-step solver, log scale, " +
+              (t.rows.empty() ? std::string() : t.row(0).text("criterion")) + "; dashed lines: the plan's dt. " +
+              "Stable at the largest plan dt (" + format_number(largest) + "): " +
+              (stable.empty() ? "none" : join_words(stable)) + "; not: " + (unstable.empty() ? "none" : join_words(unstable)) + ".";
+  f.script = "set logscale y\nset format y '10^{%L}'\nset style fill solid 0.6\nset boxwidth 0.6\n"
+             "set xtics rotate by -30\nset ylabel 'largest stable dt'\nset offsets 0.7, 0.7, 0, 0\n" + key_outside + "plot data using 0:" + col(t, "max_stable_dt") +
+             ":xtic(1) with boxes lc rgb '#0072B2' title 'largest stable dt'";
+  for (double dt : pc.dts)
+    f.script += ", \\\n     " + format_number(dt) + " with lines dt 2 lw 2 lc rgb 'black' title " +
+                gnuplot_quote("plan dt = " + format_significant(dt, 4));
+  return f;
+}
+
+// ---- the experiment --------------------------------------------------------------------
+
+Experiment experiment_of(const Plan& plan, size_t k) {
+  const PlanCase pc = plan.cases[k];
+  Experiment e;
+  e.name = "case" + std::to_string(k + 1);
+  e.title = plan.title + (plan.cases.size() > 1 ? " (case " + std::to_string(k + 1) + ": " + pc.problem + ")" : "");
+  e.summary = "From the plan: " + join_words(pc.solvers) + " on " + scene_text(pc) + ", " + horizon_text(pc) + ", " +
+              steps_text(pc) + ". Figures: " + join_words(pc.figures) + ".";
+  e.cases = [pc, name = e.name](const SuiteConfig&) {  // --quick does not change a plan
+    std::vector<Case> all;
+    auto add = [&](const std::string& kind, const std::string& id, CsvRow header, std::function<std::vector<CsvRow>()> run) {
+      all.push_back({name + "/" + kind + "/" + id, name + "-" + kind, std::move(header), std::move(run)});
+    };
+    for (const auto& kind : pc.figures) {
+      if (kind == "energy")
+        for (const auto& r : runs_of(pc)) add(kind, r.id(), energy_header, [pc, r] { return energy_rows(pc, r); });
+      if (kind == "trajectory") {
+        if (make_problem(pc.problem, pc.settings)->has_exact())
+          add(kind, exact_run, trajectory_header(pc), [pc] { return trajectory_rows(pc, std::nullopt); });
+        for (const auto& r : runs_of(pc)) add(kind, r.id(), trajectory_header(pc), [pc, r] { return trajectory_rows(pc, r); });
+      }
+      for (const auto& s : pc.solvers) {
+        if (kind == "convergence") add(kind, s, convergence_header, [pc, s] { return convergence_rows(pc, s); });
+        if (kind == "work-precision") add(kind, s, work_header, [pc, s] { return work_rows(pc, s); });
+        if (kind == "stability" && !adaptive(s)) add(kind, s, stability_header, [pc, s] { return stability_rows(pc, s); });
+      }
+    }
+    return all;
+  };
+  e.figures = [pc, name = e.name](const Tables& tables) {
+    std::vector<Figure> all;
+    for (const auto& kind : pc.figures) {
+      const auto it = tables.find(name + "-" + kind);
+      if (it == tables.end() || it->second.rows.empty()) continue;
+      const CsvTable& t = it->second;
+      all.push_back(kind == "energy"           ? energy_figure(pc, t)
+                    : kind == "trajectory"     ? trajectory_figure(pc, t)
+                    : kind == "convergence"    ? convergence_figure(pc, t)
+                    : kind == "work-precision" ? work_figure(pc, t)
+                                               : stability_figure(pc, t));
+    }
+    return all;
+  };
+  return e;
+}
+
+}  // namespace
+
+std::vector<Experiment> plan_experiments(const Plan& plan) {
+  std::vector<Experiment> all;
+  for (size_t k = 0; k < plan.cases.size(); ++k) all.push_back(experiment_of(plan, k));
+  return all;
+}
+
+}  // namespace solverlab
