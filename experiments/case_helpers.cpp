@@ -88,7 +88,7 @@ std::string solver_style(const std::string& spec) { return gnuplot_style(solver_
 
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,
-                           const std::vector<std::string>& titles) {
+                           const std::vector<std::string>& titles, const std::vector<std::string>& looks) {
   const auto values = distinct(table, column);
   const int c = table.column(column) + 1;  // gnuplot columns count from 1
   std::string plot;
@@ -96,7 +96,10 @@ std::string plot_per_value(const CsvTable& table, const std::string& column, con
     const std::string title = i < titles.size() ? titles[i] : values[i];
     plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + x + ":(strcol(" +
             std::to_string(c) + ") eq " + gnuplot_quote(values[i]) + " ? " + y + " : NaN) with " +
-            style + " lw 2 " + (column == "solver" ? solver_style(values[i]) + " " : std::string()) +
+            style + " lw 2 " +
+            (i < looks.size()       ? looks[i] + " "
+             : column == "solver" ? solver_style(values[i]) + " "
+                                  : std::string()) +
             "title " + gnuplot_quote(title);
   }
   return plot.empty() ? "plot NaN notitle" : plot;

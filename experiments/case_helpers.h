@@ -70,8 +70,10 @@ std::string solver_style(const std::string& spec);
 // gnuplot: one curve per value of `column` in the table (styled by solver_style when the
 // column is "solver"), `using` applied to the rows of
 // that value, e.g. plot_per_value(t, "solver", "3:5", "linespoints", titles).
+// `looks`, when given, styles curve i instead (gnuplot_style of a palette slot, say).
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,
-                           const std::vector<std::string>& titles = {});
+                           const std::vector<std::string>& titles = {},
+                           const std::vector<std::string>& looks = {});
 
 }  // namespace solverlab

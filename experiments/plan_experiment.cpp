@@ -28,7 +28,7 @@ namespace {
 
 constexpr int energy_samples = 300;
 constexpr long adaptive_outputs = 1000;  // an adaptive run is sampled this many times over T
-constexpr long max_trajectory_rows = 1000;   // at most, per run
+constexpr long max_trajectory_rows = 20000;  // at most, per run: smooth over many orbits
 
 // One run of a case: a fixed-step solver at one dt, or an adaptive one at one tolerance.
 struct Run {
@@ -74,7 +74,8 @@ std::string scene_text(const PlanCase& pc) {
 
 std::string horizon_text(const PlanCase& pc) {
   const std::string t = "T = " + format_significant(pc.horizon.t_end, 6);
-  return pc.horizon.periods ? format_number(*pc.horizon.periods) + " periods (" + t + ")" : t;
+  if (!pc.horizon.periods) return t;
+  return format_number(*pc.horizon.periods) + (*pc.horizon.periods == 1 ? " period (" : " periods (") + t + ")";
 }
 
 // "dt = 0.001 (rounded to 0.000998 for a whole number of steps); tol = 1e-06 (rtol = atol)"
@@ -124,6 +125,13 @@ std::string series_of(const CsvTable& t) {
   return distinct(t, "run").size() == distinct(t, "solver").size() ? "solver" : "run";
 }
 
+// One palette slot per curve, in order: a plan's few curves all in different colours.
+std::vector<std::string> looks_of(const CsvTable& t, const std::string& series) {
+  std::vector<std::string> looks;
+  for (size_t i = 0; i < distinct(t, series).size(); ++i) looks.push_back(gnuplot_style(palette_style(i)));
+  return looks;
+}
+
 const std::string log_axes = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n";
 const std::string key_outside = "set key outside right top box opaque font ',10' spacing 0.9\n";
 
@@ -161,7 +169,8 @@ Figure energy_figure(const PlanCase& pc, const CsvTable& t) {
               "over the horizon: " + drift_rule() + "." + stopped_sentence(last, series);
   f.script = log_axes + "set xlabel 't (" + make_problem(pc.problem, pc.settings)->time_unit() +
              ")'\nset ylabel '|E - E_0| / E_{scale}'\n" + key_outside +
-             plot_per_value(t, series, col(t, "t"), "$" + col(t, "energy_envelope"), "lines", titles);
+             plot_per_value(t, series, col(t, "t"), "$" + col(t, "energy_envelope"), "lines", titles,
+                            looks_of(t, series));
   return f;
 }
 
@@ -235,6 +244,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
            " offset 1,0\nset key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   g.columns = int(std::min<size_t>(3, std::max<size_t>(1, last.size() - exact)));
   const std::string A = col(t, a), B = col(t, b);
+  size_t slot = 0;
   for (const auto& r : last) {
     const std::string run = r.text("run");
     if (run == exact_run) continue;
@@ -245,7 +255,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
                                     " : NaN) with lines lw 5 lc rgb '#bbbbbb' title 'exact', \\\n     "
                               : std::string()) +
              "data using " + A + ":(" + select + " ? $" + B + " : NaN) with lines lw 1.5 lc rgb '" +
-             solver_line(r.text("solver")).colour + "' title " + gnuplot_quote(run);
+             palette_style(slot++).colour + "' title " + gnuplot_quote(run);
     if (!r.text("failure").empty())
       p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + col(t, "failure") + ") ne '' ? $" + B +
                 " : NaN) with points pt 7 ps 1.3 lc rgb 'black' title 'stopped'";
@@ -298,7 +308,8 @@ Figure convergence_figure(const PlanCase& pc, const CsvTable& t) {
               "asymptotic window (errors below 1e-1, above the truth's or round-off's floor).";
   f.script = log_axes + "set xlabel 'step size dt (" + make_problem(pc.problem, pc.settings)->time_unit() +
              ")'\nset ylabel 'global error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", col(t, "dt"), "$" + col(t, "error"), "linespoints", titles);
+             plot_per_value(t, "solver", col(t, "dt"), "$" + col(t, "error"), "linespoints", titles,
+                            looks_of(t, "solver"));
   return f;
 }
 
@@ -329,7 +340,8 @@ Figure work_figure(const PlanCase& pc, const CsvTable& t) {
               "; errors against " + against(t) + "." +
               (failed.empty() ? "" : " Failed runs (error NA, no point; the failure is in the CSV): " + join_words(failed) + ".");
   f.script = log_axes + "set xlabel 'f-evaluations'\nset ylabel 'error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", col(t, "f_evals"), "$" + col(t, "error"), "linespoints");
+             plot_per_value(t, "solver", col(t, "f_evals"), "$" + col(t, "error"), "linespoints", {},
+                            looks_of(t, "solver"));
   return f;
 }
 
