@@ -45,6 +45,21 @@ std::string Scene::id() const {
   return s;
 }
 
+std::string gnuplot_column(const CsvTable& table, const std::string& name) {
+  return std::to_string(table.column_index(name) + 1);
+}
+
+std::vector<CsvRecord> last_row_per(const CsvTable& table, const std::string& series) {
+  std::vector<CsvRecord> out;
+  for (const auto& name : distinct(table, series)) {
+    const CsvRow* last = nullptr;
+    for (const auto& row : table.rows)
+      if (row[table.column_index(series)] == name) last = &row;
+    if (last) out.push_back(table.record(*last));
+  }
+  return out;
+}
+
 // Seven colours told apart with any colour vision: Okabe & Ito's set ("Color Universal
 // Design", 2008) without its yellow (#F0E442), which vanishes on white; darkest first.
 const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#000000", "#56B4E9", "#E69F00"};

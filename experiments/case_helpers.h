@@ -51,6 +51,12 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
   return all;
 }
 
+// gnuplot's number of a column (counting from 1); throws MissingColumn when absent.
+std::string gnuplot_column(const CsvTable& table, const std::string& name);
+// The last row of each value of `series` (its run's end: failure, where it stopped), in
+// first-seen order.
+std::vector<CsvRecord> last_row_per(const CsvTable& table, const std::string& series);
+
 // A curve's look: colour, gnuplot point type and dash type (1 solid, 2 dashed, 3 dotted).
 struct LineStyle {
   const char* colour;

@@ -95,20 +95,6 @@ std::string steps_text(const PlanCase& pc) {
   return s;
 }
 
-std::string col(const CsvTable& t, const std::string& name) { return std::to_string(t.column(name) + 1); }
-
-// The last row of each value of `series`, in first-seen order.
-std::vector<CsvRecord> last_rows(const CsvTable& t, const std::string& series) {
-  std::vector<CsvRecord> out;
-  for (const auto& value : distinct(t, series)) {
-    const CsvRow* last = nullptr;
-    for (const auto& row : t.rows)
-      if (row[t.column(series)] == value) last = &row;
-    out.push_back(t.record(*last));
-  }
-  return out;
-}
-
 // " Stopped early: euler at t = 3.1 (why)." from the last rows' failure columns, or "".
 std::string stopped_sentence(const std::vector<CsvRecord>& last, const std::string& series) {
   std::string text;
@@ -157,7 +143,7 @@ std::vector<CsvRow> energy_rows(const PlanCase& pc, const Run& r) {
 
 Figure energy_figure(const PlanCase& pc, const CsvTable& t) {
   const std::string series = series_of(t);
-  const auto last = last_rows(t, series);
+  const auto last = last_row_per(t, series);
   std::vector<std::string> titles, names;
   for (const auto& r : last) titles.push_back(r.text(series) + ": " + r.text("energy_class")), names.push_back(r.text(series));
   Figure f;
@@ -169,7 +155,7 @@ Figure energy_figure(const PlanCase& pc, const CsvTable& t) {
               "over the horizon: " + drift_rule() + "." + stopped_sentence(last, series);
   f.script = log_axes + "set xlabel 't (" + make_problem(pc.problem, pc.settings)->time_unit() +
              ")'\nset ylabel '|E - E_0| / E_{scale}'\n" + key_outside +
-             plot_per_value(t, series, col(t, "t"), "$" + col(t, "energy_envelope"), "lines", titles,
+             plot_per_value(t, series, gnuplot_column(t, "t"), "$" + gnuplot_column(t, "energy_envelope"), "lines", titles,
                             looks_of(t, series));
   return f;
 }
@@ -210,7 +196,7 @@ std::vector<CsvRow> trajectory_rows(const PlanCase& pc, const std::optional<Run>
 // The window every panel shows: the exact solution's extent, else every run's that
 // reached T (all runs when none did), padded.
 std::string panel_ranges(const CsvTable& t) {
-  const auto last = last_rows(t, "run");
+  const auto last = last_row_per(t, "run");
   const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
   const bool any_whole = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("failure").empty(); });
   std::vector<std::string> shown;
@@ -236,14 +222,14 @@ std::string panel_ranges(const CsvTable& t) {
 
 Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
   const std::string a = t.header[3], b = t.header[4];
-  const auto last = last_rows(t, "run");
+  const auto last = last_row_per(t, "run");
   const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
   PanelGrid g;
   g.title = "(" + a + ", " + b + ") on " + scene_text(pc) + ", " + horizon_text(pc) + ": one panel per run";
   g.axes = panel_ranges(t) + "set xlabel " + gnuplot_quote(a) + " offset 0,0.5\nset ylabel " + gnuplot_quote(b) +
            " offset 1,0\nset key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
   g.columns = int(std::min<size_t>(3, std::max<size_t>(1, last.size() - exact)));
-  const std::string A = col(t, a), B = col(t, b);
+  const std::string A = gnuplot_column(t, a), B = gnuplot_column(t, b);
   size_t slot = 0;
   for (const auto& r : last) {
     const std::string run = r.text("run");
@@ -257,7 +243,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
              "data using " + A + ":(" + select + " ? $" + B + " : NaN) with lines lw 1.5 lc rgb '" +
              palette_style(slot++).colour + "' title " + gnuplot_quote(run);
     if (!r.text("failure").empty())
-      p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + col(t, "failure") + ") ne '' ? $" + B +
+      p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + gnuplot_column(t, "failure") + ") ne '' ? $" + B +
                 " : NaN) with points pt 7 ps 1.3 lc rgb 'black' title 'stopped'";
     g.panels.push_back(p);
   }
@@ -296,7 +282,7 @@ std::string against(const CsvTable& t) {
 
 Figure convergence_figure(const PlanCase& pc, const CsvTable& t) {
   std::vector<std::string> titles;
-  for (const auto& r : last_rows(t, "solver"))
+  for (const auto& r : last_row_per(t, "solver"))
     titles.push_back(r.text("solver") + " (p = " +
                      (r.text("fitted_order") == missing_value ? "n/a" : format_order(r.number("fitted_order"))) + ")");
   Figure f;
@@ -308,7 +294,7 @@ Figure convergence_figure(const PlanCase& pc, const CsvTable& t) {
               "asymptotic window (errors below 1e-1, above the truth's or round-off's floor).";
   f.script = log_axes + "set xlabel 'step size dt (" + make_problem(pc.problem, pc.settings)->time_unit() +
              ")'\nset ylabel 'global error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", col(t, "dt"), "$" + col(t, "error"), "linespoints", titles,
+             plot_per_value(t, "solver", gnuplot_column(t, "dt"), "$" + gnuplot_column(t, "error"), "linespoints", titles,
                             looks_of(t, "solver"));
   return f;
 }
@@ -340,7 +326,7 @@ Figure work_figure(const PlanCase& pc, const CsvTable& t) {
               "; errors against " + against(t) + "." +
               (failed.empty() ? "" : " Failed runs (error NA, no point; the failure is in the CSV): " + join_words(failed) + ".");
   f.script = log_axes + "set xlabel 'f-evaluations'\nset ylabel 'error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", col(t, "f_evals"), "$" + col(t, "error"), "linespoints", {},
+             plot_per_value(t, "solver", gnuplot_column(t, "f_evals"), "$" + gnuplot_column(t, "error"), "linespoints", {},
                             looks_of(t, "solver"));
   return f;
 }
@@ -368,7 +354,7 @@ Figure stability_figure(const PlanCase& pc, const CsvTable& t) {
               "Stable at the largest plan dt (" + format_number(largest) + "): " +
               (stable.empty() ? "none" : join_words(stable)) + "; not: " + (unstable.empty() ? "none" : join_words(unstable)) + ".";
   f.script = "set logscale y\nset format y '10^{%L}'\nset style fill solid 0.6\nset boxwidth 0.6\n"
-             "set xtics rotate by -30\nset ylabel 'largest stable dt'\nset offsets 0.7, 0.7, 0, 0\n" + key_outside + "plot data using 0:" + col(t, "max_stable_dt") +
+             "set xtics rotate by -30\nset ylabel 'largest stable dt'\nset offsets 0.7, 0.7, 0, 0\n" + key_outside + "plot data using 0:" + gnuplot_column(t, "max_stable_dt") +
              ":xtic(1) with boxes lc rgb '#0072B2' title 'largest stable dt'";
   for (double dt : pc.dts)
     f.script += ", \\\n     " + format_number(dt) + " with lines dt 2 lw 2 lc rgb 'black' title " +

@@ -201,20 +201,6 @@ std::vector<Case> cases(const SuiteConfig& config) {
 
 // ---- figures -------------------------------------------------------------------------
 
-std::string col(const CsvTable& t, const std::string& name) { return std::to_string(t.column_index(name) + 1); }
-
-// The last row of each series (its failure, where it stopped), in first-seen order.
-std::vector<CsvRecord> last_rows(const CsvTable& t, const std::string& series) {
-  std::vector<CsvRecord> out;
-  for (const auto& name : distinct(t, series)) {
-    const CsvRow* last = nullptr;
-    for (const auto& row : t.rows)
-      if (row[t.column_index(series)] == name) last = &row;
-    if (last) out.push_back(t.record(*last));
-  }
-  return out;
-}
-
 // " Stopped early (the curve ends at the black dot): a at t = 1.2 (why); b ...." or that
 // every run reached T.
 std::string stop_sentence(const std::vector<CsvRecord>& last, const std::string& t_end) {
@@ -254,7 +240,7 @@ std::vector<Curve> solver_curves(const CsvTable& t, const PhaseScene& s) {
 
 Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
   const auto problem = make_problem(s.scene.problem, s.scene.settings);
-  const std::string ref = reference_name(s), A = col(t, s.a), B = col(t, s.b), F = col(t, "failure");
+  const std::string ref = reference_name(s), A = gnuplot_column(t, s.a), B = gnuplot_column(t, s.b), F = gnuplot_column(t, "failure");
   double t_end = 0;
   for (const auto& r : t.records())
     if (r.text("solver") == ref) t_end = std::max(t_end, r.number("t"));
@@ -263,7 +249,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
       period && s.scene.problem != "spring-pendulum"  // its period is the small swing's: say seconds
           ? format_significant(t_end / period->value, 3) + (s.scene.problem == "kepler" ? " orbits" : " periods")
           : format_significant(t_end, 3) + " s";
-  const auto last = last_rows(t, "solver");
+  const auto last = last_row_per(t, "solver");
   PanelGrid g;
   g.title = (s.scene.problem == "kepler"            ? "Kepler orbits (e = 0.6)"
              : s.scene.problem == "harmonic"        ? "Phase portraits (x, v) of the harmonic oscillator"
@@ -320,7 +306,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
 }
 
 Figure snapshots_figure(const CsvTable& t) {
-  const std::string X = col(t, "x"), Y = col(t, "y"), M = col(t, "mass"), I = col(t, "instant");
+  const std::string X = gnuplot_column(t, "x"), Y = gnuplot_column(t, "y"), M = gnuplot_column(t, "mass"), I = gnuplot_column(t, "instant");
   double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
   std::vector<std::string> instants;  // index -> time, from the reference's rows
   for (const auto& r : t.records()) {
@@ -342,7 +328,7 @@ Figure snapshots_figure(const CsvTable& t) {
             " s: one panel per solver";
   g.axes = window + "set size ratio -1\nset xlabel 'x (m)' offset 0,0.5\nset ylabel 'y (m)' offset 1,0\n"
            "set key outside right top nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
-  const auto last = last_rows(t, "solver");
+  const auto last = last_row_per(t, "solver");
   for (const auto& r : last) {
     const std::string solver = r.text("solver");
     if (solver == "reference") continue;
@@ -401,8 +387,8 @@ Figure phase_error_figure(const CsvTable& t) {
     const std::string slope = slope_text(loglog_slope(points, fit_from));
     const std::string title = solver + " (dt = 2π/" + per_orbit + "): slope " + slope;
     slopes += (slopes.empty() ? "" : "; ") + solver + " " + slope;
-    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + col(t, "orbit") + ":(strcol(1) eq " +
-            gnuplot_quote(solver) + " ? abs($" + col(t, "phase_error") + ") : NaN) with linespoints pi 8 lw 2 " +
+    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + gnuplot_column(t, "orbit") + ":(strcol(1) eq " +
+            gnuplot_quote(solver) + " ? abs($" + gnuplot_column(t, "phase_error") + ") : NaN) with linespoints pi 8 lw 2 " +
             solver_style(solver) + " title " + gnuplot_quote(title);
   }
   Figure f;
@@ -417,7 +403,7 @@ Figure phase_error_figure(const CsvTable& t) {
               "symplectic velocity-verlet and odeint-mclachlan4 and 2 (quadratic) for midpoint and rk4." +
               (sign_changes.empty() ? std::string(" No curve changes sign.")
                                     : " Δλ changes sign (|Δλ| dips towards 0) for " + sign_changes + ".") +
-              stop_sentence(last_rows(t, "solver"), format_significant(orbits, 3) + " orbits");
+              stop_sentence(last_row_per(t, "solver"), format_significant(orbits, 3) + " orbits");
   f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel 't (orbits)'\n"
              "set ylabel '|phase error Δλ| (rad)'\nset key inside top left box opaque font ',10'\n" + plot;
   return f;
