@@ -351,7 +351,7 @@ Figure stability_figure(const PlanCase& pc, const CsvTable& t) {
   f.title = "Largest stable dt on " + scene_text(pc);
   f.caption = "Bars: the largest stable dt of each fixed-step solver, log scale, " +
               (t.rows.empty() ? std::string() : t.row(0).text("criterion")) + "; dashed lines: the plan's dt. " +
-              "Stable at the largest plan dt (" + format_number(largest) + "): " +
+              "Stable at the largest plan dt (" + format_significant(largest, 4) + "): " +
               (stable.empty() ? "none" : join_words(stable)) + "; not: " + (unstable.empty() ? "none" : join_words(unstable)) + ".";
   f.script = "set logscale y\nset format y '10^{%L}'\nset style fill solid 0.6\nset boxwidth 0.6\n"
              "set xtics rotate by -30\nset ylabel 'largest stable dt'\nset offsets 0.7, 0.7, 0, 0\n" + key_outside + "plot data using 0:" + gnuplot_column(t, "max_stable_dt") +
