@@ -47,6 +47,21 @@ std::string Scene::id() const {
   return s;
 }
 
+std::string gnuplot_column(const CsvTable& table, const std::string& name) {
+  return std::to_string(table.column_index(name) + 1);
+}
+
+std::vector<CsvRecord> last_row_per(const CsvTable& table, const std::string& series) {
+  std::vector<CsvRecord> out;
+  for (const auto& name : distinct(table, series)) {
+    const CsvRow* last = nullptr;
+    for (const auto& row : table.rows)
+      if (row[table.column_index(series)] == name) last = &row;
+    if (last) out.push_back(table.record(*last));
+  }
+  return out;
+}
+
 // Seven colours told apart with any colour vision: Okabe & Ito's set ("Color Universal
 // Design", 2008) without its yellow (#F0E442), which vanishes on white; darkest first.
 const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#000000", "#56B4E9", "#E69F00"};
@@ -90,7 +105,7 @@ std::string solver_style(const std::string& spec) { return gnuplot_style(solver_
 
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,
-                           const std::vector<std::string>& titles) {
+                           const std::vector<std::string>& titles, const std::vector<std::string>& looks) {
   const auto values = distinct(table, column);
   const int c = table.column(column) + 1;  // gnuplot columns count from 1
   std::string plot;
@@ -98,7 +113,10 @@ std::string plot_per_value(const CsvTable& table, const std::string& column, con
     const std::string title = i < titles.size() ? titles[i] : values[i];
     plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + x + ":(strcol(" +
             std::to_string(c) + ") eq " + gnuplot_quote(values[i]) + " ? " + y + " : NaN) with " +
-            style + " lw 2 " + (column == "solver" ? solver_style(values[i]) + " " : std::string()) +
+            style + " lw 2 " +
+            (i < looks.size()       ? looks[i] + " "
+             : column == "solver" ? solver_style(values[i]) + " "
+                                  : std::string()) +
             "title " + gnuplot_quote(title);
   }
   return plot.empty() ? "plot NaN notitle" : plot;

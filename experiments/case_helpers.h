@@ -80,6 +80,12 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
   return all;
 }
 
+// gnuplot's number of a column (counting from 1); throws MissingColumn when absent.
+std::string gnuplot_column(const CsvTable& table, const std::string& name);
+// The last row of each value of `series` (its run's end: failure, where it stopped), in
+// first-seen order.
+std::vector<CsvRecord> last_row_per(const CsvTable& table, const std::string& series);
+
 // A curve's look: colour, gnuplot point type and dash type (1 solid, 2 dashed, 3 dotted).
 struct LineStyle {
   const char* colour;
@@ -99,8 +105,10 @@ std::string solver_style(const std::string& spec);
 // gnuplot: one curve per value of `column` in the table (styled by solver_style when the
 // column is "solver"), `using` applied to the rows of
 // that value, e.g. plot_per_value(t, "solver", "3:5", "linespoints", titles).
+// `looks`, when given, styles curve i instead (gnuplot_style of a palette slot, say).
 std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
                            const std::string& y, const std::string& style,
-                           const std::vector<std::string>& titles = {});
+                           const std::vector<std::string>& titles = {},
+                           const std::vector<std::string>& looks = {});
 
 }  // namespace solverlab
