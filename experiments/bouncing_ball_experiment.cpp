@@ -35,7 +35,7 @@ std::vector<std::string> trajectory_solvers() { return showcase_solvers(2); }
 
 const CsvRow bounce_header = {"solver", "family", "contact", "dt", "tol", "k", "t", "t_exact",
                               "t_error", "energy_ratio", "energy_ratio_exact", "energy_rel_error",
-                              "rested", "failure"};
+                              "rested", "failure", "f_evals"};
 const CsvRow trajectory_header = {"solver", "t", "y", "y_exact"};
 
 std::vector<std::string> with_contact(const std::string& contact) {
@@ -63,13 +63,13 @@ std::vector<CsvRow> bounce_rows(const std::string& solver, const std::string& co
                            csv_number(std::abs(b.t - b.t_exact)), csv_number(b.energy_ratio),
                            csv_number(b.energy_ratio_exact),
                            csv_number(std::abs(b.energy_ratio - b.energy_ratio_exact) / b.energy_ratio_exact),
-                           b.rested ? "1" : "0", run.failure});
+                           b.rested ? "1" : "0", run.failure, std::to_string(run.f_evals)});
     rows.push_back(std::move(row));
   }
   if (rows.empty()) {
     CsvRow row = head;
     row.insert(row.end(), {"0", missing_value, missing_value, missing_value, missing_value,
-                           missing_value, missing_value, "0", run.failure});
+                           missing_value, missing_value, "0", run.failure, std::to_string(run.f_evals)});
     rows.push_back(std::move(row));
   }
   return rows;

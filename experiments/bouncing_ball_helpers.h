@@ -34,6 +34,10 @@ struct Bounce {
 };
 std::vector<Bounce> floor_bounces(const BallLaw& law, const RunResult& run);
 
+// The impacts a bounce run is scored over (the experiment's metrics, the report's guide): later
+// ones come ever faster as the ball settles, where the course's contact makes spurious ones.
+inline constexpr int scored_impacts = 5;
+
 // Over the first `first` impacts (fewer if the run made fewer): max |t_k - t_k exact| and
 // max |E_k/(g h) - e^(2k)| / e^(2k); none when the run made no impact.
 struct BounceErrors {
@@ -41,6 +45,6 @@ struct BounceErrors {
   int impacts = 0;                 // floor impacts made
   std::optional<int> rest_impact;  // the impact that left it at rest, if any
 };
-BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first = 5);
+BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first = scored_impacts);
 
 }  // namespace solverlab

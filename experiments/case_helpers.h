@@ -26,8 +26,11 @@ std::vector<std::string> showcase_solvers(int level);
 struct Scene {
   std::string problem;
   std::vector<std::string> settings;
+  std::string preset = {};    // SuiteUse::preset
   std::string label() const;  // problem and settings, for titles and ids
   std::string id() const;     // label with spaces as '_'
+  // What its tables are named after: "rope-chain", or "rope-chain-stiff" for a preset.
+  std::string table_name() const { return preset.empty() ? problem : problem + "-" + preset; }
 };
 
 // A scene the suite runs, with one of its declarations (problems/suite_use.h).
@@ -44,7 +47,7 @@ std::vector<Declared<T>> declared_scenes(std::optional<T> SuiteUse::*member) {
   std::vector<Declared<T>> all;
   for (const auto& entry : problem_registry())
     for (const auto& use : entry.suite)
-      if (use.*member) all.push_back({{entry.name, use.settings}, *(use.*member)});
+      if (use.*member) all.push_back({{entry.name, use.settings, use.preset}, *(use.*member)});
   return all;
 }
 
@@ -71,7 +74,7 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
     for (const auto& solver : solvers_for(*problem, SolverKind::fixed_step)) {
       Case c;
       c.id = experiment + "/" + s.scene.id() + "/" + solver;
-      c.table = experiment + "-" + s.scene.problem;
+      c.table = experiment + "-" + s.scene.table_name();
       c.header = header;
       c.run = [s, solver, run] { return run(s, solver); };
       all.push_back(std::move(c));

@@ -89,7 +89,7 @@ std::vector<Figure> figures(const Tables& tables) {
                            "dashed floor.") +
                   coincidence_sentence(curves_of(part, "solver", "dt", "error"));
       f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
-                 make_problem(name.substr(std::string("convergence-").size()), {})->time_unit() + ")'\n"
+                 make_problem(scene.substr(0, scene.find(' ')), {})->time_unit() + ")'\n"
                  "set ylabel 'global error at T, max norm'\nset key outside right top box opaque "
                  "font ',10' spacing 0.9\n" +
                  plot_per_value(part, "solver", "5", "$6", "linespoints", titles) +

@@ -144,7 +144,7 @@ std::vector<CsvRecord> last_rows(const CsvTable& table) {
 const EnergyScene& scene_of(const std::string& table) {
   static const auto all = scenes();
   for (const auto& s : all)
-    if ("energy-" + s.scene.problem == table) return s;
+    if ("energy-" + s.scene.table_name() == table) return s;
   return all.front();
 }
 

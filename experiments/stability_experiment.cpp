@@ -61,7 +61,7 @@ std::vector<StabilityScene> scenes(bool quick) {
         return std::any_of(config.begin(), config.end(), [&](const std::string& c) { return key(c) == key(kv); });
       });
       scene.settings.insert(scene.settings.end(), config.begin(), config.end());
-      all.push_back({"stability-" + scene.problem, scene, make_scene(scene)->test_eigenvalue().has_value()});
+      all.push_back({"stability-" + scene.table_name(), scene, make_scene(scene)->test_eigenvalue().has_value()});
     }
   return all;
 }

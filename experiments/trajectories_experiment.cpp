@@ -61,7 +61,7 @@ std::vector<PhaseScene> phase_scenes() {
   for (const auto& d : declared_scenes(&SuiteUse::portrait)) {
     const auto p = make_scene(d.scene);
     const Portrait& v = d.use;
-    all.push_back({std::string(v.in_space ? "trajectory-" : "phase-") + d.scene.problem, d.scene, v,
+    all.push_back({std::string(v.in_space ? "trajectory-" : "phase-") + d.scene.table_name(), d.scene, v,
                    v.dt.in_time(*p), v.dt.text(*p), v.quick.in_time(*p), v.full.in_time(*p), v.a, v.b,
                    p->has_exact()});
   }
@@ -195,7 +195,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
       all.push_back({"trajectories/" + s.name + "/" + solver, s.name, phase_header(s),
                      [s, solver, quick] { return phase_rows(s, solver, quick); }});
   for (const auto& c : chain_scenes()) {
-    const std::string name = "snapshots-" + c.scene.problem;
+    const std::string name = "snapshots-" + c.scene.table_name();
     for (const auto& solver : series_for(c.scene, "reference"))
       all.push_back({"trajectories/" + name + "/" + solver, name, snapshot_header,
                      [c, solver] { return snapshot_rows(c, solver); }});
@@ -421,7 +421,7 @@ std::vector<Figure> figures(const Tables& tables) {
   for (const auto& s : phase_scenes())
     if (auto it = tables.find(s.name); it != tables.end()) all.push_back(phase_figure(s, it->second));
   for (const auto& c : chain_scenes())
-    if (auto it = tables.find("snapshots-" + c.scene.problem); it != tables.end()) all.push_back(snapshots_figure(c, it->second));
+    if (auto it = tables.find("snapshots-" + c.scene.table_name()); it != tables.end()) all.push_back(snapshots_figure(c, it->second));
   if (auto it = tables.find("phase-error-kepler"); it != tables.end()) all.push_back(phase_error_figure(it->second));
   return all;
 }

@@ -132,7 +132,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
   for (const auto& s : scenes()) {
     auto problem = make_scene(s.scene);
     for (const auto& solver : solvers_for(*problem, SolverKind::any)) {
-      Case c{"work-precision/" + s.scene.id() + "/" + solver, "work-precision-" + s.scene.problem, header, {}};
+      Case c{"work-precision/" + s.scene.id() + "/" + solver, "work-precision-" + s.scene.table_name(), header, {}};
       c.run = [s, solver, quick = config.quick] {
         std::vector<CsvRow> rows;
         for (const Score& r : sweep(s, solver, quick)) {
@@ -148,7 +148,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
       };
       all.push_back(c);
       c.id = "work-precision-time/" + s.scene.id() + "/" + solver;
-      c.table = "work-precision-time-" + s.scene.problem;
+      c.table = "work-precision-time-" + s.scene.table_name();
       c.header = time_header;
       c.run = [s, solver, quick = config.quick] {
         std::vector<CsvRow> rows;
@@ -354,7 +354,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 
 Experiment work_precision_experiment() {
   std::vector<std::string> timing;
-  for (const auto& s : scenes()) timing.push_back("work-precision-time-" + s.scene.problem);
+  for (const auto& s : scenes()) timing.push_back("work-precision-time-" + s.scene.table_name());
   return {"work-precision", "Work-precision: error against cost",
           "Error at T against f-evaluations (reproducible) and against wall time (minimum of 3 "
           "repeats after a warm-up; machine-dependent, kept in separate tables) for every solver: "

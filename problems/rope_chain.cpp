@@ -247,9 +247,9 @@ ProblemEntry rope_chain_problem() {
             return std::make_unique<RopeChain>(p);
           },
           {{.settings = {"masses=10"},
-            .scene_class = SceneClass::stiff,
+            .scene_class = SceneClass::conservative,
             .purpose = "The rope chain: ten masses on springs falling from rest, its highest frequency "
-                       "199 rad/s; stiffer and longer chains for the stability limits.",
+                       "199 rad/s, undamped: its energy over a long run.",
             // symplectic-euler's O(dt) term overtakes its O(dt^2) one only below dt ~ 1e-4: the full
             // run goes down to 1e-5 to show it (the quick one stays cheap, 10x less).
             .convergence = StepSweep{.horizon = {.time = 1}, .dt_min = 1e-4, .dt_max = 4e-3, .dt_min_full = 1e-5},
@@ -262,7 +262,18 @@ ProblemEntry rope_chain_problem() {
             // errors grow); omega dt = 0.2 at 199 rad/s, 10x inside velocity Verlet's limit.
             .energy = LongRun{.dt = {.time = 1e-3}, .quick = {.time = 20}, .full = {.time = 50}},
             // At dt = 0.002 (omega dt = 0.4) euler blows up before the last instant.
-            .snapshots = Snapshots{.dt = {.time = 0.002}, .spacing = 0.4, .instants = 6},
+            .snapshots = Snapshots{.dt = {.time = 0.002}, .spacing = 0.4, .instants = 6}},
+           // The stiff preset (issue 15's guide): K = 1e4, highest frequency ~1990 rad/s, so an explicit
+           // solver needs dt below ~1.4e-3 (RK4) whatever accuracy is asked, while an implicit one is
+           // limited by accuracy alone. The chain is then nearly inextensible: a swinging rope.
+           {.settings = {"masses=10", "stiffness=1e4"},
+            .preset = "stiff",
+            .scene_class = SceneClass::stiff,
+            .purpose = "The stiff rope: the same chain with K = 1e4 (highest frequency about 1990 rad/s), "
+                       "stiffer and longer chains for the stability limits.",
+            .convergence = StepSweep{.horizon = {.time = 0.5}, .dt_min = 2e-5, .dt_max = 1e-3},
+            .work_precision = StepSweep{.horizon = {.time = 0.5}, .dt_min = 2e-5, .dt_max = 1e-2,
+                                        .newton_dt_min = 1e-4, .order_scale = INFINITY},
             // K outer, n inner: omega_max ~ 2 n sqrt(K) then increases along the table.
             .stability = StabilitySweep{
                 .full = {{"masses=4", "stiffness=1e2"}, {"masses=8", "stiffness=1e2"}, {"masses=16", "stiffness=1e2"},

@@ -93,6 +93,9 @@ struct StabilitySweep {
 
 struct SuiteUse {
   std::vector<std::string> settings = {};  // "k=v" over the defaults
+  // A second use of the same problem needs a name for its tables and figures
+  // ("convergence-rope-chain-stiff"); the problem's first use has none.
+  std::string preset = {};
   SceneClass scene_class = SceneClass::smooth;
   std::string purpose = {};  // what the scene is for in the report: one sentence
   std::optional<StepSweep> convergence = {}, work_precision = {};

@@ -14,6 +14,7 @@
 #include "support/build_info.h"
 #include "reports/gnuplot.h"
 #include "reports/performance.h"
+#include "reports/guide.h"
 #include "reports/summary.h"
 #include "support/errors.h"
 #include "support/names.h"
@@ -303,11 +304,17 @@ int build_report(const ReportOptions& o) {
     html << "<tr><td>" << html_escape(label) << "</td><td>" << html_escape(value) << "</td></tr>\n";
     md << "| " << label << " | " << md_cell(value) << " |\n";
   }
-  html << "</table>\n<nav><a href=\"#summary\">Summary</a>";
+  const auto guide = guide_tables(tables);
+  html << "</table>\n<nav><a href=\"#summary\">Summary</a>" << (guide.empty() ? "" : "<a href=\"#guide\">Which solver</a>");
   for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
   html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
   md << "\n## Summary\n\n";
   for (const auto& t : summary_tables(tables)) write_report_table(html, md, t, "", {});
+  if (!guide.empty()) {
+    html << "<h2 id=\"guide\">Which solver for which scene</h2>\n";
+    md << "## Which solver for which scene\n\n";
+  }
+  for (const auto& t : guide) write_report_table(html, md, t, "", {});
   for (const auto& d : drawn) {
     const std::string& name = d.experiment->name;
     DrawnFigures drawn_here;

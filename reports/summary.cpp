@@ -13,8 +13,6 @@ namespace solverlab {
 
 namespace {
 
-std::string problem_of(const std::string& scene) { return scene.substr(0, scene.find(' ')); }
-
 // Three significant digits, or n/a for a run without the number.
 std::string report_number(const std::string& cell) {
   return cell.empty() || cell == missing_value ? "n/a" : csv_significant(cell, 3);
@@ -52,7 +50,8 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
     const bool one_stability = name.rfind("stability-", 0) == 0 && distinct(t, "scene").size() == 1;
     if (convergence || drift || one_stability) {
       for (const auto& row : t.records()) {
-        const std::string problem = problem_of(row.text("scene")), solver = row.text("solver");
+        // One summary per scene ("rope-chain masses=10"): a problem's presets are apart.
+        const std::string problem = row.text("scene"), solver = row.text("solver");
         if (convergence) {
           summary.saw(problem, solver);
           if (!row.text("declared_order").empty()) declared.cells[{problem, solver}] = row.text("declared_order");
@@ -81,7 +80,7 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
     }
     if (name.rfind("work-precision-", 0) == 0 && name.rfind("work-precision-time-", 0) != 0 &&
         !t.rows.empty()) {
-      const std::string problem = problem_of(t.row(0).text("scene"));
+      const std::string problem = t.row(0).text("scene");
       const auto points = work_points(t);
       std::map<std::string, std::vector<WorkPoint>> per_solver;
       for (const auto& p : points) per_solver[p.solver].push_back(p);
