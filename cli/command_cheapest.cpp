@@ -2,7 +2,9 @@
 //  [--set k=v]... [--metric final|energy] [--format text|json|csv] [--out FILE] [--force]
 //  [--max-steps N] [--repeat N]`: per solver, the cheapest run meeting the target (the
 // largest dt that is a whole number of steps of T, or the loosest tol), with its cost and
-// the neighbouring run that misses the target (experiments/metrics/cheapest.h).
+// the neighbouring run that misses the target (experiments/metrics/cheapest.h). Progress
+// (a terminal, after 2 s): solvers done of those given, with the current search's run
+// (a search's length is not known ahead, so the ETA comes from the solvers finished).
 #include <iostream>
 
 #include "cli/arguments.h"
@@ -28,6 +30,7 @@ void define_cheapest(CLI::App& c) {
   add_max_steps(c);
   add_option(c, "--repeat", "N", "time the answer's run N times and report the median wall time",
              std::to_string(CheapestRequest{}.repeat));
+  add_quiet(c);
   add_examples(c, {"solverlab cheapest spring-pendulum --target-error 1e-6 --solver rk4 --solver odeint-dopri5 --t-end 10",
                    "solverlab cheapest kepler --target-error 1e-3 --metric energy --solver velocity-verlet --solver rk4 --periods 10",
                    "solverlab cheapest harmonic --target-error 1e-8 --solver rk4 --t-end 10 --format json"});
@@ -60,11 +63,22 @@ int command_cheapest(const Arguments& a) {
     o << "cheapest run per solver on " << requests.front().problem << " over T=" << format_number(h.t_end)
       << " to " << (metric == "energy" ? "max_rel_energy_error" : "final_error")
       << " <= " << *a.value("target-error") << "\n";
+  ProgressLine progress = command_progress(a, "cheapest");
+  const long solvers = long(requests.size());
+  long done = 0;
+  ProgressReport report;
+  if (progress.live())
+    report = [&](long runs, long, const std::string& doing) {
+      progress.update(done, solvers, requests[size_t(done)].solver + ": run " + std::to_string(runs + 1) + ", " + doing);
+    };
   for (const auto& r : requests) {
-    const Cheapest c = cheapest(r);
+    const Cheapest c = cheapest(r, report);
+    progress.clear();  // the answer's line, on a terminal, starts at the margin
     o << (format == "json" ? cheapest_json(c) : format == "csv" ? cheapest_csv_row(c) : cheapest_text(c))
       << "\n" << std::flush;
+    progress.update(++done, solvers, r.solver);
   }
+  progress.finish();
   out.commit();
   return 0;
 }

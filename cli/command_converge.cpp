@@ -2,7 +2,8 @@
 //  --tol-range LO:HI:N] --t-end T [--set k=v]... [--format text|json] [--out FILE] [--force]`:
 // global error at T and f-evaluations per dt (or per tolerance, for an adaptive solver)
 // and the fitted order (experiments/metrics/convergence.h says how the window and the
-// round-off floor are found).
+// round-off floor are found). Progress (a terminal, after 2 s): steps done of all the
+// runs' steps, or runs done of the tolerances.
 #include <sstream>
 
 #include "cli/arguments.h"
@@ -29,6 +30,7 @@ void define_converge(CLI::App& c) {
   add_choice(c, "--format", {"text", "json"}, "how the result is written");
   add_output(c, "the result");
   add_max_steps(c);
+  add_quiet(c);
   add_examples(c, {"solverlab converge harmonic --solver rk4 --dts 0.1,0.05,0.025 --t-end 10",
                    "solverlab converge kepler --solver velocity-verlet --dt-range 1e-3:1e-1:8 --periods 1",
                    "solverlab converge spring-pendulum --solver odeint-dopri5 --tol-range 1e-10:1e-4:7 --t-end 5",
@@ -56,7 +58,9 @@ int command_converge(const Arguments& a) {
   validate(rq);
   const std::string path = a.value("out").value_or("-");
   check_outputs("converge", {"--out"}, {path}, a.has("force"));
-  const Convergence c = converge(rq);
+  ProgressLine progress = command_progress(a, "converge");
+  const Convergence c = converge(rq, progress.report());
+  progress.finish();
   OutputFile out(path);
   out.stream() << (format == "json" ? convergence_json(c) + "\n" : convergence_text(c, rq));
   out.commit();

@@ -239,4 +239,8 @@ void add_output(CLI::App& c, const std::string& what) {
   add_switch(c, "--force", "overwrite an existing --out file");
 }
 
+void add_quiet(CLI::App& c) {
+  add_switch(c, "--quiet", "no progress line (drawn on a terminal's stderr once the work takes over 2 s)");
+}
+
 }  // namespace solverlab

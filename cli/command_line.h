@@ -57,5 +57,6 @@ void add_settings(CLI::App& c);                    // --set NAME=VALUE...
 void add_t_end(CLI::App& c);
 void add_max_steps(CLI::App& c);
 void add_output(CLI::App& c, const std::string& what);  // --out FILE|-, --force
+void add_quiet(CLI::App& c);  // a single command's --quiet (commands.h: command_progress)
 
 }  // namespace solverlab

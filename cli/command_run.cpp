@@ -3,6 +3,11 @@
 // Adaptive references take --tol TOL (rtol = atol = TOL) in place of --dt; --dt then only
 // sets the output interval (rows at each multiple of it, by dense output or by stepping
 // to each output time; without it, a row per accepted step). The last row is the state at T.
+// Progress (a terminal, after 2 s): steps done of the total, or for an adaptive solver,
+// whose step count is not known ahead, the simulated time in thousandths of T; none
+// while the CSV itself goes to the terminal.
+#include <unistd.h>
+
 #include <cmath>
 #include <iostream>
 
@@ -32,6 +37,7 @@ void define_run(CLI::App& c) {
   add_choice(c, "--last-step", {"exact", "shorten"},
              "exact: T must be a whole number of steps; shorten: the last step ends at T");
   add_max_steps(c);
+  add_quiet(c);
   add_examples(c, {"solverlab run kepler --solver rk4 --dt 0.01 --t-end 6.28 --out kepler.csv",
                    "solverlab run harmonic --solver odeint-dopri5 --tol 1e-8 --dt 0.1 --periods 2",
                    "solverlab run bouncing-ball --solver velocity-verlet --dt 0.01 --t-end 3 --contacts bounces.csv"});
@@ -95,12 +101,23 @@ int command_run(const Arguments& a) {
     csv << "\n";
   };
   double last_written = -1;  // the time of the last row
+  // Not while the rows themselves stream to the terminal: they would break the line.
+  const bool rows_on_terminal = a.value("out").value_or("-") == "-" && ::isatty(1) == 1;
+  ProgressLine progress = command_progress(a, "run", !rows_on_terminal);
+  const long total = adaptive ? 1000 : n;
+  long calls = 0;
   RunResult result = simulate(*problem, *solver, options, [&](long i, double t, const State& s) {
     if (i % every == 0 || i == n || (adaptive && t >= options.t_end)) {
       write_row(t, s);
       last_written = t;
     }
+    // Every 256th call: a clock read each step would slow the cheapest steps measurably.
+    if (progress.live() && ++calls % 256 == 0)
+      progress.update(adaptive ? long(1000 * t / options.t_end) : i, total,
+                      "t=" + format_significant(t, 4) + " of " + format_number(options.t_end));
   });
+  progress.update(adaptive ? long(1000 * result.t_final / options.t_end) : result.steps, total);
+  progress.finish();
   if (result.failed && last_written != result.t_final) write_row(result.t_final, result.final_state);
   out.commit();
 

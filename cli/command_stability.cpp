@@ -1,7 +1,8 @@
 // `solverlab stability PROBLEM --solver SPEC [--steps N] [--set k=v]... [--format text|json]
 //  [--out FILE] [--force]`:
 // the largest stable dt under the documented criterion (experiments/metrics/stability.h),
-// beside the limit from the method's stability function where one is known.
+// beside the limit from the method's stability function where one is known. Progress (a
+// terminal, after 2 s): the search's runs done of those expected.
 #include <cmath>
 #include <ostream>
 
@@ -22,6 +23,7 @@ void define_stability(CLI::App& c) {
   add_settings(c);
   add_choice(c, "--format", {"text", "json"}, "how the result is written");
   add_output(c, "the result");
+  add_quiet(c);
   add_examples(c, {"solverlab stability harmonic --solver rk3",
                    "solverlab stability rope-chain --solver velocity-verlet --set stiffness=1e4",
                    "solverlab stability dahlquist --solver rk4 --steps 4000 --format json"});
@@ -37,7 +39,9 @@ int command_stability(const Arguments& a) {
   validate(rq);
   const std::string path = a.value("out").value_or("-");
   check_outputs("stability", {"--out"}, {path}, a.has("force"));
-  const Stability s = stability(rq);
+  ProgressLine progress = command_progress(a, "stability");
+  const Stability s = stability(rq, progress.report());
+  progress.finish();
   OutputFile file(path);
   std::ostream& out = file.stream();
   if (format == "json") {

@@ -6,6 +6,7 @@
 
 #include "cli/arguments.h"
 #include "cli/command_line.h"
+#include "support/progress.h"
 
 namespace solverlab {
 
@@ -24,6 +25,13 @@ SOLVERLAB_COMMAND(report)
 SOLVERLAB_COMMAND(claims)
 SOLVERLAB_COMMAND(animate)
 #undef SOLVERLAB_COMMAND
+
+// A single command's live progress line on stderr (support/progress.h): on a terminal,
+// unless --quiet (add_quiet), and only once its work has taken command_progress_delay.
+// allowed: false where the command's own output would interleave with it on the terminal.
+inline ProgressLine command_progress(const Arguments& a, const std::string& label, bool allowed = true) {
+  return ProgressLine(label, 0, allowed && stderr_is_terminal() && !a.has("quiet"), command_progress_delay);
+}
 
 // Exit code of a run that stopped early on a numerical failure (blow-up, Newton).
 inline constexpr int exit_numerical_failure = 3;

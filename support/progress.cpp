@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 
@@ -11,8 +12,23 @@ namespace solverlab {
 
 bool stderr_is_terminal() { return ::isatty(2) == 1; }
 
-ProgressLine::ProgressLine(std::string label, long total, bool live)
-    : label_(std::move(label)), total_(total), live_(live) {}
+static double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+ProgressLine::ProgressLine(std::string label, long total, bool live, double delay_seconds, Clock clock)
+    : label_(std::move(label)), total_(total), live_(live), delay_(delay_seconds),
+      clock_(clock ? clock : Clock(steady_seconds)), start_(clock_()) {
+  if (live_ && delay_ > 0 && !clock) ticker_ = std::thread(&ProgressLine::tick, this);
+}
+
+void ProgressLine::tick() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!finished_) {
+    stop_.wait_for(lock, std::chrono::milliseconds(100));
+    draw();
+  }
+}
 
 ProgressLine::~ProgressLine() { finish(); }
 
@@ -33,34 +49,70 @@ std::string ProgressLine::eta_text(double elapsed, long done, long total) {
 }
 
 std::string ProgressLine::line(const std::string& label, long done, long total, double elapsed,
-                               const std::string& now_doing) {
+                               const std::string& now_doing, double counted_from) {
   const long percent = total > 0 ? long(100.0 * double(done) / double(total)) : 0;
-  std::string s = label + ": " + std::to_string(done) + "/" + std::to_string(total) + " (" +
-                  std::to_string(percent) + "%), " + format_fixed(elapsed, 1) + " s elapsed";
-  const std::string eta = eta_text(elapsed, done, total);
+  std::string s = label + ": ";
+  if (total > 0 || done > 0)
+    s += std::to_string(done) + "/" + std::to_string(total) + " (" + std::to_string(percent) + "%), ";
+  s += format_fixed(elapsed, 1) + " s elapsed";
+  const std::string eta = eta_text(elapsed - counted_from, done, total);
   if (!eta.empty()) s += ", " + eta;
   if (!now_doing.empty()) s += ": " + now_doing;
   return s;
 }
 
+// At most ten times a second (and always the last unit), and not before the delay.
+void ProgressLine::draw() {
+  if (!live_ || finished_) return;
+  const double now = clock_();
+  if (now - start_ < delay_) return;
+  if (drawn_any_ && done_ < total_ && now - drawn_ < 0.1) return;
+  drawn_ = now;
+  drawn_any_ = true;
+  std::cerr << "\r\033[K" << line(label_, done_, total_, now - start_, now_doing_, counted_from_) << std::flush;
+}
+
 void ProgressLine::advance(const std::string& now_doing) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
-  if (!live_ || finished_) return;
-  const auto now = std::chrono::steady_clock::now();
-  if (done_ < total_ && now - drawn_ < std::chrono::milliseconds(100)) return;
-  drawn_ = now;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();
-  std::cerr << "\r\033[K" << line(label_, done_, total_, elapsed, now_doing) << std::flush;
+  now_doing_ = now_doing;
+  draw();
 }
 
-void ProgressLine::finish() {
+void ProgressLine::update(long done, long total, const std::string& now_doing) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (finished_) return;
-  finished_ = true;
-  if (!live_ || done_ == 0) return;
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::cerr << "\r\033[K" << line(label_, done_, total_, elapsed, "done") << "\n" << std::flush;
+  done_ = done;
+  total_ = total;
+  now_doing_ = now_doing;
+  if (total == 0 || uncounted_) counted_from_ = clock_() - start_;  // until the counting starts
+  uncounted_ = total == 0;
+  draw();
+}
+
+ProgressReport ProgressLine::report() {
+  if (!live_) return {};
+  return [this](long done, long total, const std::string& now_doing) { update(done, total, now_doing); };
+}
+
+void ProgressLine::clear() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!drawn_any_ || finished_) return;
+  std::cerr << "\r\033[K" << std::flush;
+  drawn_ = -INFINITY;  // redrawn at once
+}
+
+// The final line only where a line was drawn: a command done before its delay adds nothing.
+void ProgressLine::finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return;
+    finished_ = true;
+    if (drawn_any_)
+      std::cerr << "\r\033[K" << line(label_, done_, total_, clock_() - start_, "done", counted_from_) << "\n"
+                << std::flush;
+  }
+  stop_.notify_all();
+  if (ticker_.joinable()) ticker_.join();
 }
 
 }  // namespace solverlab

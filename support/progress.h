@@ -4,39 +4,73 @@
 // step. `quiet` silences it. The ETA assumes the remaining units take as long on average as
 // the finished ones; work whose size is learnt on the way (the figures, once the tables
 // exist) adds to the total as it becomes known.
+// The single commands (run, converge, stability, cheapest) draw the line only once their
+// work has taken `delay_seconds` (command_progress_delay), so a quick command's terminal
+// shows its results and nothing else; a ticker thread keeps it moving through a long
+// stretch without reports (the truth's reference run, one long run). Work before the
+// counting starts (update with total 0: "the truth") is left out of the ETA.
 #pragma once
 
-#include <chrono>
+#include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <string>
+#include <thread>
 
 namespace solverlab {
 
+// How long a single command works silently before its progress line appears.
+inline constexpr double command_progress_delay = 2.0;
+
+// What a long computation reports as it goes (experiments/metrics take one, empty by
+// default): units done of the total known so far, and what it is doing now.
+using ProgressReport = std::function<void(long done, long total, const std::string& now_doing)>;
+
 class ProgressLine {
  public:
-  // live: draw the line (the caller decides: a terminal and not --quiet).
-  ProgressLine(std::string label, long total, bool live);
+  // Monotonic seconds; injectable so that the delay is tested without sleeping.
+  using Clock = std::function<double()>;
+  // live: draw the line (the caller decides: a terminal and not --quiet). Nothing is drawn
+  // before delay_seconds have passed since construction. With a delay and the real clock
+  // the ticker runs.
+  ProgressLine(std::string label, long total, bool live, double delay_seconds = 0, Clock clock = {});
   ~ProgressLine();  // ends the line: finish()
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
   void add_total(long n);
   void advance(const std::string& now_doing = "");  // one unit done; thread-safe
+  // done of total units, replacing the counts (for work measured in steps or runs);
+  // total 0: work not counted yet, shown as elapsed time and now_doing, left out of the ETA.
+  void update(long done, long total, const std::string& now_doing = "");
+  // update() as a ProgressReport, for the metrics; empty when not live (no cost).
+  ProgressReport report();
+  // Erases the drawn line, so that the caller's own line (a result on a terminal stdout)
+  // starts at the margin; the next update or advance draws it again.
+  void clear();
   void finish();  // once: the final line ("...: done") and a newline, when any was drawn
   bool live() const { return live_; }
 
   // "ETA 35 s", "ETA 2 min 5 s", or "" before the first unit: elapsed / done per unit left.
   static std::string eta_text(double elapsed_seconds, long done, long total);
-  // The line as drawn, without the carriage return.
+  // The line as drawn, without the carriage return; the ETA from the time since
+  // counted_from (the end of the uncounted work).
   static std::string line(const std::string& label, long done, long total, double elapsed_seconds,
-                          const std::string& now_doing);
+                          const std::string& now_doing, double counted_from = 0);
 
  private:
-  std::string label_;
+  void draw();  // with mutex_ held
+  void tick();  // the ticker thread: draw() every 0.1 s until finish()
+
+  std::string label_, now_doing_;
   long total_ = 0, done_ = 0;
-  bool live_ = false, finished_ = false;
+  bool live_ = false, finished_ = false, drawn_any_ = false, uncounted_ = false;
+  double delay_ = 0;
+  Clock clock_;
+  double start_ = 0, drawn_ = 0, counted_from_ = 0;  // counted_from_: since start_
   std::mutex mutex_;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), drawn_{};
+  std::condition_variable stop_;
+  std::thread ticker_;  // last: started once the rest is initialised
 };
 
 // Standard error is a terminal (progress lines are drawn there).

@@ -69,6 +69,22 @@ inline CliResult run_cli_in(const std::string& cwd, const std::string& arguments
 
 inline CliResult run_cli(const std::string& arguments) { return run_cli_in("", arguments); }
 
+// `arguments` (no double quotes) run on a pseudo-terminal, as from a user's shell
+// (util-linux `script`): `out` is what the terminal received, stdout and stderr together
+// (script's own log, with its header and footer lines, goes to /dev/null).
+inline CliResult run_cli_on_terminal(const std::string& arguments) {
+  static int counter = 0;
+  const std::string log = work_dir() + "/pty_" + std::to_string(counter++) + ".log";
+  const std::string command = "script -qfec \"" + std::string(SOLVERLAB_BINARY) + " " + arguments +
+                              "\" /dev/null </dev/null >" + log + " 2>&1";
+  const int status = std::system(command.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(log);
+  std::remove(log.c_str());
+  return r;
+}
+
 // The contract for bad input: exit code 2, one line on stderr that names `part`, and
 // nothing on stdout (no work started).
 inline void expect_usage_error(const CliResult& r, const std::string& part) {

@@ -4,7 +4,10 @@
 // pseudo-terminal (`script`, util-linux), as a user's shell gives.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <regex>
+#include <sstream>
+#include <thread>
 
 #include "support/progress.h"
 #include "tests/cli_helpers.h"
@@ -12,7 +15,6 @@
 namespace solverlab {
 namespace {
 
-using testing::read_file;
 using testing::run_cli;
 
 // The ETA is the mean time per finished unit times the units left.
@@ -24,14 +26,69 @@ TEST(ProgressLine, EtaIsTheMeanTimePerUnitTimesTheUnitsLeft) {
   EXPECT_EQ(ProgressLine::line("suite", 1, 4, 2.5, "energy"), "suite: 1/4 (25%), 2.5 s elapsed, ETA 8 s: energy");
 }
 
+// std::cerr into a string while alive (the line is drawn on standard error).
+struct CapturedStderr {
+  std::ostringstream text;
+  std::streambuf* saved = std::cerr.rdbuf(text.rdbuf());
+  ~CapturedStderr() { std::cerr.rdbuf(saved); }
+};
+
+// A single command's line waits for its delay (command_progress_delay): nothing before,
+// the line with an ETA after; a command done before the delay gets no final line either.
+TEST(ProgressLine, DrawsNothingBeforeTheDelay) {
+  double now = 100;
+  const ProgressLine::Clock clock = [&] { return now; };
+  CapturedStderr err;
+  ProgressLine slow("run", 10, true, 2.0, clock);
+  now = 101.9;
+  slow.update(3, 10);
+  EXPECT_EQ(err.text.str(), "") << "drawn before the delay";
+  now = 102.1;
+  slow.update(4, 10);
+  EXPECT_EQ(err.text.str(), "\r\033[Krun: 4/10 (40%), 2.1 s elapsed, ETA 3 s");
+  err.text.str("");
+  ProgressLine quick("run", 10, true, 2.0, clock);
+  now += 1;
+  quick.update(10, 10);
+  quick.finish();
+  EXPECT_EQ(err.text.str(), "") << "a command done within the delay printed progress";
+  ProgressLine suite("suite", 2, true, 0, clock);  // the suite's: no delay
+  suite.advance("energy");
+  EXPECT_NE(err.text.str().find("suite: 1/2 (50%)"), std::string::npos) << err.text.str();
+}
+
+// Work before the counting starts (the truth's reference run) is no part of the ETA.
+TEST(ProgressLine, UncountedWorkIsLeftOutOfTheEta) {
+  double now = 0;
+  CapturedStderr err;
+  ProgressLine p("converge", 0, true, 2.0, [&] { return now; });
+  now = 3;
+  p.update(0, 0, "the truth");
+  EXPECT_EQ(err.text.str(), "\r\033[Kconverge: 3.0 s elapsed: the truth");
+  now = 10;
+  p.update(0, 100);  // the truth took 10 s
+  now = 12;
+  p.update(50, 100);
+  EXPECT_NE(err.text.str().find("converge: 50/100 (50%), 12.0 s elapsed, ETA 2 s"), std::string::npos)
+      << err.text.str();
+}
+
+// A long stretch without reports still gets its line once the delay is over: the ticker.
+TEST(ProgressLine, TheTickerDrawsWithoutReports) {
+  CapturedStderr err;
+  ProgressLine p("run", 10, true, 0.2);
+  p.update(1, 10, "one long unit");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  p.finish();
+  EXPECT_NE(err.text.str().find("run: 1/10 (10%), 0."), std::string::npos) << err.text.str();
+}
+
 const std::string kSuite = "suite --quick --only backwind-iterations,verlet-start --out out/progress_";
 
 TEST(SuiteProgress, ATerminalGetsOneLiveLineWithAnEta) {
-  const std::string log = testing::work_dir() + "/progress_pty.log";
-  const std::string command = "script -qec \"" + std::string(SOLVERLAB_BINARY) + " " + kSuite +
-                              "tty\" " + log + " >/dev/null 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_file(log);
-  const std::string out = read_file(log);
+  const auto tty = testing::run_cli_on_terminal(kSuite + "tty");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out;
+  const std::string& out = tty.out;
   EXPECT_NE(out.find("\r\033[Ksuite: "), std::string::npos) << out;   // redrawn in place
   EXPECT_TRUE(std::regex_search(out, std::regex(R"(suite: \d+/\d+ \(\d+%\), [0-9.]+ s elapsed, ETA \d+)"))) << out;
   EXPECT_NE(out.find(": drawing backwind-iterations/"), std::string::npos) << "the figures are not counted: " << out;

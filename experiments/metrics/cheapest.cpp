@@ -58,7 +58,7 @@ void validate(const CheapestRequest& rq) {
   validate(s);
 }
 
-Cheapest cheapest(const CheapestRequest& rq) {
+Cheapest cheapest(const CheapestRequest& rq, const ProgressReport& progress) {
   validate(rq);
   const bool adaptive = is_adaptive(rq.solver);
   Cheapest c;
@@ -86,6 +86,9 @@ Cheapest cheapest(const CheapestRequest& rq) {
     auto found = probes.find(x);
     if (found != probes.end()) return found->second;
     Probe p;
+    if (progress)
+      progress(c.runs, c.runs + 1, adaptive ? "tol=" + format_significant(x, 4)
+                                            : "dt=" + format_significant(rq.t_end / x, 4));
     p.score = score(request(x, 1));
     ++c.runs;
     if (p.score.stable)
@@ -162,6 +165,7 @@ Cheapest cheapest(const CheapestRequest& rq) {
     if (!std::isfinite(best)) answer = probes.begin()->first;
   }
 
+  if (progress) progress(c.runs, c.runs + 1, "timing the answer");
   const Score s = score(request(answer, rq.repeat));
   if (adaptive)
     c.tol = answer;

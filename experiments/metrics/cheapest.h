@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "experiments/metrics/score.h"
+#include "support/progress.h"
 
 namespace solverlab {
 
@@ -58,7 +59,9 @@ struct Cheapest {
 // Throws UsageError for a bad request (target <= 0 or not finite, an unknown problem or
 // solver, a solver that does not fit the problem), before any work.
 void validate(const CheapestRequest& request);
-Cheapest cheapest(const CheapestRequest& request);
+// progress: before each run, the runs done and, as total, those plus the one starting (the
+// search's length is not known ahead), with its dt or tol.
+Cheapest cheapest(const CheapestRequest& request, const ProgressReport& progress = {});
 
 std::string cheapest_json(const Cheapest& c);
 std::string cheapest_csv_header();

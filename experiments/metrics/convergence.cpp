@@ -70,10 +70,11 @@ void validate(const ConvergenceRequest& rq) {
 namespace {
 
 // The tolerance sweep: one scored run per tolerance, ordered by mean step, largest first.
-void sweep_tolerances(const ConvergenceRequest& rq, Convergence& c) {
+void sweep_tolerances(const ConvergenceRequest& rq, Convergence& c, const ProgressReport& progress) {
   struct Point { double mean_dt, tol, error; std::string failure; long f_evals, steps; };
   std::vector<Point> points;
   for (double tol : rq.tols) {
+    if (progress) progress(long(points.size()), long(rq.tols.size()), "tol=" + format_number(tol));
     ScoreRequest r;
     r.problem = rq.problem;
     r.settings = rq.settings;
@@ -99,27 +100,43 @@ void sweep_tolerances(const ConvergenceRequest& rq, Convergence& c) {
 
 }  // namespace
 
-Convergence converge(const ConvergenceRequest& rq) {
+Convergence converge(const ConvergenceRequest& rq, const ProgressReport& progress) {
   validate(rq);
   auto problem = make_problem(rq.problem, rq.settings);
   Convergence c;
   // An adaptive solver's tolerance options differ per point: it is named as given.
   c.solver = rq.tols.empty() ? make_solver(rq.solver)->spec() : rq.solver;
   c.declared_order = make_solver(rq.solver)->order();
+  // Not counted (its cost is not known ahead): the reference runs before the sweep.
+  if (progress && !problem->has_exact()) progress(0, 0, "the truth (" + truth_label() + " reference runs)");
   const Truth& truth = truth_at(*problem, rq.t_end);
   c.truth = truth.kind;
   c.reference_error_bar = truth.error_bar;
   c.truth_sufficient = truth.sufficient;
   if (const auto period = problem->period()) c.horizon_periods = rq.t_end / period->value;
-  if (!rq.tols.empty()) sweep_tolerances(rq, c);
+  if (!rq.tols.empty()) sweep_tolerances(rq, c, progress);
   else c.dts = whole_steps(rq.dts, rq.t_end);
+  long steps_done = 0, steps_total = 0;
+  for (double dt : rq.tols.empty() ? c.dts : std::vector<double>{})
+    steps_total += step_count(RunOptions{dt, rq.t_end, rq.max_steps});
   for (double dt : rq.tols.empty() ? c.dts : std::vector<double>{}) {
     auto solver = make_solver(rq.solver);
-    const RunResult r = simulate(*problem, *solver, RunOptions{dt, rq.t_end, rq.max_steps});
+    const std::string doing = "dt=" + format_number(dt);
+    Observer observe;
+    if (progress)  // every 256th step: a report each step would slow the cheapest steps
+      observe = [&](long i, double, const State&) {
+        if (i % 256 == 0) progress(steps_done + i, steps_total, doing);
+      };
+    const RunResult r = simulate(*problem, *solver, RunOptions{dt, rq.t_end, rq.max_steps}, observe);
+    steps_done += step_count(RunOptions{dt, rq.t_end, rq.max_steps});
     c.errors.push_back(r.failed ? NAN : (r.final_state - truth.state).lpNorm<Eigen::Infinity>());
     c.failures.push_back(r.failed ? r.failure : "");
     c.f_evals.push_back(r.f_evals);
     c.steps.push_back(r.steps);
+  }
+  if (progress) {
+    const long total = rq.tols.empty() ? steps_total : long(rq.tols.size());
+    progress(total, total, "");
   }
   const double scale = truth.state.lpNorm<Eigen::Infinity>();
   const OrderWindow w = order_window({c.dts, c.errors, c.declared_order, c.reference_error_bar,

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 #include "support/errors.h"
+#include "support/progress.h"
 
 namespace solverlab {
 
@@ -47,7 +48,9 @@ struct Convergence {
 };
 
 void validate(const ConvergenceRequest& request);
-Convergence converge(const ConvergenceRequest& request);
+// progress: steps done of all the dts' steps (a run's cost is its step count), or for
+// tolerances, whose step counts are not known ahead, runs done.
+Convergence converge(const ConvergenceRequest& request, const ProgressReport& progress = {});
 std::string convergence_json(const Convergence& c);
 
 // "LO:HI:N": N log-spaced values from LO to HI; throws UsageError when malformed, naming

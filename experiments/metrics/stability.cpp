@@ -60,13 +60,27 @@ void validate(const StabilityRequest& rq) {
 
 namespace {
 
+// Runs left after the halving that finds a stable dt: the bisection from a factor 2 down
+// to stability_precision, and the two runs at half and a quarter of the limit.
+long runs_after_bracket() { return long(std::ceil(std::log2(1 / stability_precision))) + 2; }
+
 struct Search {
   Stability& s;
   const StabilityRequest& rq;
+  const ProgressReport& progress;
   bool upper_failed = false;
+  long runs = 0;
+
+  // Before a run: the runs done and those left, this one included (an estimate until the
+  // bracket is found: one more halving, then runs_after_bracket()).
+  void report(double dt, long left) {
+    if (progress) progress(runs, runs + left, "dt=" + format_significant(dt, 4));
+  }
 
   // The run's verdict, keeping the smallest dt that failed numerically.
-  RunVerdict run(double dt) {
+  RunVerdict run(double dt, long left) {
+    report(dt, left);
+    ++runs;
     const StepVerdict v = stability_run(rq, dt);
     if (v.verdict == RunVerdict::failed && (!s.failure_dt || dt < *s.failure_dt)) {
       s.failure_dt = dt;
@@ -76,7 +90,7 @@ struct Search {
   }
 
   void largest_stable_dt() {
-    if (run(s.dt_max) == RunVerdict::stable) {
+    if (run(s.dt_max, 1 + 1 + runs_after_bracket()) == RunVerdict::stable) {
       s.max_stable_dt = s.dt_max;
       s.limit_above_search = true;
       return;
@@ -85,7 +99,7 @@ struct Search {
     upper_failed = s.failure_dt.has_value();
     for (int halving = 1; halving <= 30; ++halving) {
       const double dt = s.dt_max * std::ldexp(1.0, -halving);
-      const RunVerdict v = run(dt);
+      const RunVerdict v = run(dt, 1 + runs_after_bracket());
       if (v == RunVerdict::stable) {
         stable = dt;
         break;
@@ -96,7 +110,8 @@ struct Search {
     if (stable == 0) return;
     while (upper - stable > stability_precision * stable) {
       const double mid = 0.5 * (stable + upper);
-      const RunVerdict v = run(mid);
+      const long bisections = long(std::ceil(std::log2((upper - stable) / (stability_precision * stable))));
+      const RunVerdict v = run(mid, std::max(1L, bisections) + 2);
       if (v == RunVerdict::stable) {
         stable = mid;
       } else {
@@ -133,7 +148,7 @@ std::string stability_verdict(const Stability& s) {
   return "largest stable " + at(*s.max_stable_dt);
 }
 
-Stability stability(const StabilityRequest& rq) {
+Stability stability(const StabilityRequest& rq, const ProgressReport& progress) {
   validate(rq);
   auto problem = make_problem(rq.problem, rq.settings);
   Stability s;
@@ -148,11 +163,16 @@ Stability stability(const StabilityRequest& rq) {
                 format_number(stability_norm_factor) + " (1 + |s0|_inf); a failed step is a numerical "
                 "failure, not an instability";
   s.theory = theory_limit(rq.solver, rq.problem, rq.settings);
-  Search{s, rq}.largest_stable_dt();
+  Search search{s, rq, progress};
+  search.largest_stable_dt();
   if (s.max_stable_dt && s.omega_max) s.omega_max_dt = *s.omega_max * *s.max_stable_dt;
   if (s.max_stable_dt && !s.limit_above_search && !s.bounded_by_failure) {
+    search.report(0.5 * *s.max_stable_dt, 2);
     const StepVerdict half = stability_run(rq, 0.5 * *s.max_stable_dt);
+    ++search.runs;
+    search.report(0.25 * *s.max_stable_dt, 1);
     const StepVerdict quarter = stability_run(rq, 0.25 * *s.max_stable_dt);
+    ++search.runs;
     if (half.verdict != RunVerdict::failed) s.growth_at_half = half.growth;
     // Growth from the method, |R| - 1 ~ c h^p with p >= 2, falls by >= 4 from h/2 to h/4;
     // growth of the motion itself (a falling rope speeding up) is a rate per unit time,
@@ -161,6 +181,7 @@ Stability stability(const StabilityRequest& rq) {
                     *s.growth_at_half > stability_growth_threshold / 100 &&
                     *s.growth_at_half > 3 * quarter.growth;
   }
+  if (progress) progress(search.runs, search.runs, "");
   s.verdict = stability_verdict(s);
   return s;
 }

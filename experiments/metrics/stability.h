@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "experiments/metrics/stability_theory.h"
+#include "support/progress.h"
 
 namespace solverlab {
 
@@ -75,7 +76,9 @@ inline constexpr double stability_growth_threshold = 1e-3;
 inline constexpr double stability_precision = 0.001;
 
 void validate(const StabilityRequest& request);
-Stability stability(const StabilityRequest& request);
+// progress: runs done of the search's runs (the total an estimate until the limit is
+// bracketed: the bisection's length follows from the bracket).
+Stability stability(const StabilityRequest& request, const ProgressReport& progress = {});
 std::string stability_json(const Stability& s);
 // One run of request.steps steps at dt under the criterion above.
 StepVerdict stability_run(const StabilityRequest& request, double dt);
