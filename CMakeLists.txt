@@ -100,6 +100,19 @@ solverlab_layer(solvers SOURCES solvers/*.cpp solvers/references/*.cpp BELOW sol
 target_link_libraries(solverlab_solvers PUBLIC SUNDIALS::cvode SUNDIALS::nvecserial
   SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixband SUNDIALS::sunlinsoldense
   SUNDIALS::sunlinsolband SUNDIALS::sunnonlinsolnewton SUNDIALS::sunnonlinsolfixedpoint)
+# Each solver's opening comment (its formula, order, cost and source), as data: generated at
+# build time from the solver files themselves into a fragment that only solvers/source_headers.cpp
+# includes (solver_source_header(), shown on the report's solver cards).
+file(GLOB SOLVERLAB_SOLVER_PATHS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solvers/*.cpp
+     ${CMAKE_SOURCE_DIR}/solvers/references/*.cpp)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/solver_headers.inc
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/solver_headers.inc -P ${CMAKE_SOURCE_DIR}/cmake/solver_headers.cmake
+  DEPENDS ${SOLVERLAB_SOLVER_PATHS} ${CMAKE_SOURCE_DIR}/cmake/solver_headers.cmake
+  COMMENT "Collecting the solvers' header comments")
+target_sources(solverlab_solvers PRIVATE ${CMAKE_BINARY_DIR}/generated/solver_headers.inc)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/source_headers.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated
+  OBJECT_DEPENDS ${CMAKE_BINARY_DIR}/generated/solver_headers.inc)
 solverlab_layer(experiments SOURCES experiments/*.cpp experiments/metrics/*.cpp experiments/claims/*.cpp
                 BELOW solverlab_solvers)
 # Header-only, used inside experiments/plan.cpp alone: not part of the installed interface.

@@ -13,7 +13,9 @@
 #include "experiments/suite.h"
 #include "support/build_info.h"
 #include "reports/gnuplot.h"
+#include "reports/markup.h"
 #include "reports/performance.h"
+#include "reports/solver_cards.h"
 #include "reports/summary.h"
 #include "support/errors.h"
 #include "support/names.h"
@@ -23,26 +25,6 @@ namespace solverlab {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string html_escape(const std::string& s) {
-  std::string r;
-  for (char c : s) {
-    switch (c) {
-      case '&': r += "&amp;"; break;
-      case '<': r += "&lt;"; break;
-      case '>': r += "&gt;"; break;
-      case '"': r += "&quot;"; break;
-      default: r += c;
-    }
-  }
-  return r;
-}
-
-std::string md_cell(const std::string& s) {
-  std::string r;
-  for (char c : s) r += c == '|' ? std::string("\\|") : std::string(1, c);
-  return r;
-}
 
 // Checks that the folders are one suite run or the complete shards of one, and returns
 // which folder holds each case (manifest order).
@@ -305,6 +287,7 @@ int build_report(const ReportOptions& o) {
   }
   html << "</table>\n<nav><a href=\"#summary\">Summary</a>";
   for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
+  html << "<a href=\"#solver-cards\">Solver cards</a>";
   html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
   md << "\n## Summary\n\n";
   for (const auto& t : summary_tables(tables)) write_report_table(html, md, t, "", {});
@@ -343,6 +326,10 @@ int build_report(const ReportOptions& o) {
     }
     for (const auto& t : d.tables) write_report_table(html, md, t, name, drawn_here);
   }
+  std::vector<CardFigure> card_figures;
+  for (const auto& d : drawn)
+    for (const auto& [f, r] : d.figures) card_figures.push_back({d.experiment->name, f, r.ok});
+  write_solver_cards(out, tables, card_figures, style, html, md);
   // Footer: how this report was made, and the way back.
   const std::string generated_by = o.command.empty() ? report_command(o) : o.command;
   const std::string readme = readme_link(out);

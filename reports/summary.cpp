@@ -15,17 +15,6 @@ namespace {
 
 std::string problem_of(const std::string& scene) { return scene.substr(0, scene.find(' ')); }
 
-// Three significant digits, or n/a for a run without the number.
-std::string report_number(const std::string& cell) {
-  return cell.empty() || cell == missing_value ? "n/a" : csv_significant(cell, 3);
-}
-
-// An order as every figure and table shows it (format_order), or n/a.
-std::string report_order(const std::string& cell) {
-  const auto x = parse_number(cell);
-  return x ? format_order(*x) : "n/a";
-}
-
 // (problem, solver) -> text, and the solvers of each problem in first-seen order.
 struct Column {
   std::map<std::pair<std::string, std::string>, std::string> cells;
@@ -40,6 +29,22 @@ struct Summary {
 };
 
 }  // namespace
+
+std::string report_number(const std::string& cell) {
+  return cell.empty() || cell == missing_value ? "n/a" : csv_significant(cell, 3);
+}
+
+std::string report_order(const std::string& cell) {
+  const auto x = parse_number(cell);
+  return x ? format_order(*x) : "n/a";
+}
+
+std::string stability_limit_text(const CsvRecord& row) {
+  return row.text("no_interval") == "1"          ? "no interval"
+         : row.text("bounded_by_failure") == "1" ? "numerical failure"
+         : row.text("limit_above_search") == "1" ? ">= " + report_number(row.text("omega_max_dt"))
+                                                 : report_number(row.text("omega_max_dt"));
+}
 
 std::vector<ReportTable> summary_tables(const Tables& tables) {
   Summary summary;
@@ -70,12 +75,7 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
           energy_dt[problem] = report_number(row.text("dt"));
         } else if (!drift) {  // a stability table of one configuration
           summary.saw(problem, solver);  // a run of the stability experiment alone has a summary too
-          const std::string text = row.text("no_interval") == "1" ? "no interval"
-                                   : row.text("bounded_by_failure") == "1" ? "numerical failure"
-                                   : row.text("limit_above_search") == "1"
-                                       ? ">= " + report_number(row.text("omega_max_dt"))
-                                       : report_number(row.text("omega_max_dt"));
-          stable.cells[{problem, solver}] = text;
+          stable.cells[{problem, solver}] = stability_limit_text(row);
         }
       }
     }

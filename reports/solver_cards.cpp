@@ -1,0 +1,304 @@
+#include "reports/solver_cards.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <ostream>
+#include <set>
+#include <sstream>
+
+#include "experiments/metrics/stability_functions.h"
+#include "experiments/metrics/stability_theory.h"
+#include "reports/markup.h"
+#include "reports/summary.h"
+#include "solvers/registry.h"
+#include "solvers/source_headers.h"
+#include "support/format.h"
+#include "support/output_file.h"
+
+namespace solverlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The stability-regions experiment's grid of one solver (experiments/stability_regions_experiment.cpp,
+// grid_table): columns re, im, stable.
+const std::string regions_prefix = "stability-regions-";
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The names of the tables a figure reads: its own, and every table whose CSV file its
+// script names ('NAME.csv', "NAME.csv" or .../NAME.csv).
+std::vector<std::string> tables_read(const Figure& figure, const Tables& tables) {
+  std::vector<std::string> read;
+  for (const auto& [name, table] : tables) {
+    const std::string file = name + ".csv";
+    bool named = name == figure.table;
+    for (size_t at = figure.script.find(file); !named && at != std::string::npos;
+         at = figure.script.find(file, at + 1)) {
+      const char before = at == 0 ? '\'' : figure.script[at - 1];
+      const size_t after = at + file.size();
+      named = (before == '\'' || before == '"' || before == '/') &&
+              (after == figure.script.size() || figure.script[after] == '\'' || figure.script[after] == '"');
+    }
+    if (named) read.push_back(name);
+  }
+  return read;
+}
+
+// The registered solver a table without a "solver" column belongs to: the longest
+// registered name S with the table's name ending in "-S"; "" for none.
+std::string table_owner(const std::string& table) {
+  std::string owner;
+  for (const auto& e : solver_registry()) {
+    const std::string suffix = "-" + e.name;
+    if (table.size() > suffix.size() && table.compare(table.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+        e.name.size() > owner.size())
+      owner = e.name;
+  }
+  return owner;
+}
+
+// Whether a gnuplot script names the solver as the start of a quoted string: 'S' or "S"
+// followed by the closing quote, a spec (':'), a space, '(', ',' or a line break ('\n').
+bool script_names_solver(const std::string& script, const std::string& solver) {
+  for (const char quote : {'\'', '"'}) {
+    const std::string opening = quote + solver;
+    for (size_t at = script.find(opening); at != std::string::npos; at = script.find(opening, at + 1)) {
+      const size_t after = at + opening.size();
+      if (after < script.size() && (std::string(1, quote) + ": (,\\").find(script[after]) != std::string::npos)
+        return true;
+    }
+  }
+  return false;
+}
+
+// Where the grid's stable points reach from z = 0 along one axis (`along` is "re" going
+// negative, or "im" going positive, with the other coordinate 0): the last grid point up to
+// which every point is stable; ">= x" when that is the grid's edge.
+std::string measured_extent(const CsvTable& grid, bool real_axis) {
+  std::map<double, bool> line;  // distance from 0 -> stable
+  for (const auto& r : grid.records()) {
+    const double re = r.number("re"), im = r.number("im");
+    const double across = real_axis ? im : re, along = real_axis ? -re : im;
+    if (std::abs(across) < 1e-9 && along > -1e-9) line[along] = r.text("stable") == "1";
+  }
+  if (line.empty()) return "-";
+  double reach = 0, spacing = 0, previous = line.begin()->first;  // spacing: the smallest step
+  for (const auto& point : line) {
+    const double step = point.first - previous;
+    if (step > 1e-9 && (spacing == 0 || step < spacing)) spacing = step;
+    previous = point.first;
+  }
+  bool to_edge = true;
+  for (const auto& [distance, stable] : line) {
+    if (!stable) {
+      to_edge = false;
+      break;
+    }
+    reach = distance;
+  }
+  return (to_edge ? ">= " : "") + format_significant(reach, 3) +
+         (spacing > 0 ? " (grid step " + format_significant(spacing, 3) + ")" : "");
+}
+
+std::string theory_extent(const RationalFunction& r, Complex direction) {
+  const double x = ray_extent(r, direction);
+  return std::isinf(x) ? "unbounded" : format_significant(x, 3);
+}
+
+std::string figure_href(const CardFigure& f, const std::string& up) {
+  return up + f.experiment + "/" + f.figure.name + (f.figure.animation ? ".gif" : ".png");
+}
+
+}  // namespace
+
+bool figure_shows_solver(const Figure& figure, const std::string& solver, const Tables& tables) {
+  if (script_names_solver(figure.script, solver)) return true;
+  for (const auto& name : tables_read(figure, tables))
+    if (tables.at(name).column("solver") < 0 && table_owner(name) == solver) return true;
+  return false;
+}
+
+SolverCard solver_card(const SolverEntry& entry, const Tables& tables, const std::vector<CardFigure>& figures) {
+  SolverCard c;
+  c.name = entry.name;
+  c.summary = entry.summary;
+  c.family = entry.family;
+  c.properties = property_words(entry.properties);
+  const auto solver = make_solver(entry.name);
+  c.order = std::to_string(solver->order());
+  c.cost = solver->f_evals_per_step() < 0 ? "varies (Newton iterations or adaptive steps)"
+                                           : std::to_string(solver->f_evals_per_step());
+  if (const auto h = solver_source_header(entry.name)) {
+    c.source_file = h->file;
+    c.title = h->title;
+    c.formula = h->formula;
+    c.notes = h->notes;
+  }
+
+  // Per scene, in the tables' order: convergence-*, energy-*, stability-* (the summary's).
+  std::vector<std::string> scenes;
+  std::map<std::string, CardScene> by_scene;
+  auto scene_of = [&](const std::string& scene) -> CardScene& {
+    if (!by_scene.count(scene)) {
+      scenes.push_back(scene);
+      by_scene[scene].scene = scene;
+    }
+    return by_scene[scene];
+  };
+  for (const auto& [name, t] : tables) {
+    const bool convergence = starts_with(name, "convergence-"), energy = starts_with(name, "energy-");
+    const bool stability = starts_with(name, "stability-") && !starts_with(name, regions_prefix);
+    if (!(convergence || energy || stability) || t.column("scene") < 0 || t.column("solver") < 0) continue;
+    for (const auto& row : t.records()) {
+      CardScene& s = scene_of(row.text("scene"));
+      std::string& cell = convergence ? s.observed_order : energy ? s.energy_class : s.stability_limit;
+      if (cell == "-") cell = "not run";  // the experiment ran this scene
+      if (row.text("solver") != entry.name) continue;
+      if (convergence) {
+        cell = report_order(row.text("fitted_order")) + (row.text("order_flag") == "1" ? " (!)" : "");
+      } else if (energy) {  // its class is on the run's last row; n/a until there is one
+        if (row.text("last") == "1") cell = row.text("energy_class").empty() ? "n/a" : row.text("energy_class");
+        else if (cell == "not run") cell = "n/a";
+      } else {
+        cell = stability_limit_text(row);
+        const std::string theory = row.text("theory_omega_max_dt");
+        if (!theory.empty() && theory != missing_value)
+          cell += " (theory " + report_number(theory) + ", " + row.text("theory_source") + ")";
+      }
+    }
+  }
+  for (const auto& s : scenes) c.scenes.push_back(by_scene[s]);
+
+  if (auto it = tables.find(regions_prefix + entry.name); it != tables.end()) {
+    c.extents.measured = true;
+    c.extents.real = measured_extent(it->second, true);
+    c.extents.imaginary = measured_extent(it->second, false);
+  }
+  if (const auto r = known_stability_function(entry.name)) {
+    c.extents.theory_real = theory_extent(*r, Complex(-1, 0));
+    c.extents.theory_imaginary = theory_extent(*r, Complex(0, 1));
+  }
+  // Every figure that shows it; among them, its stability-region figure: the one that reads its grid.
+  for (const auto& f : figures) {
+    if (!figure_shows_solver(f.figure, entry.name, tables)) continue;
+    c.figures.push_back(f);
+    for (const auto& name : tables_read(f.figure, tables))
+      if (name == regions_prefix + entry.name) {
+        c.regions.push_back(f);
+        break;
+      }
+  }
+  return c;
+}
+
+namespace {
+
+std::vector<std::pair<std::string, std::string>> facts(const SolverCard& c) {
+  return {{"summary", c.summary},
+          {"family", c.family},
+          {"properties", c.properties},
+          {"order", c.order + " (Solver::order(), default options)"},
+          {"f-evaluations per step", c.cost + " (Solver::f_evals_per_step())"},
+          {"source", c.source_file.empty() ? "no source header (registered at run time)" : c.source_file}};
+}
+
+}  // namespace
+
+std::string card_html(const SolverCard& c, const std::string& style) {
+  std::ostringstream h;
+  h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html_escape(c.name)
+    << " - solverlab solver card</title><style>" << style
+    << "pre{background:#f6f6fb;border:1px solid #dde;padding:.6em;overflow-x:auto;font-size:.9em}"
+       "img.region{width:560px;max-width:100%;height:auto}</style></head><body>\n"
+    << "<p><a href=\"../index.html#solver-cards\">&larr; report</a></p>\n<h1 id=\"top\">" << html_escape(c.name)
+    << "</h1>\n<p>" << html_escape(c.title.empty() ? c.summary : c.title) << "</p>\n<table class=\"info\">\n";
+  for (const auto& [k, v] : facts(c)) h << "<tr><td>" << k << "</td><td>" << html_escape(v) << "</td></tr>\n";
+  h << "</table>\n<h2>Formula</h2>\n";
+  if (!c.formula.empty())
+    h << "<pre class=\"formula\">" << html_escape(c.formula) << "</pre>\n";
+  else
+    h << "<p>The header writes no formula lines; its description:</p>\n";
+  if (!c.notes.empty())
+    h << "<p>From <code>" << html_escape(c.source_file) << "</code>:</p>\n<pre class=\"notes\">"
+      << html_escape(c.notes) << "</pre>\n";
+  h << "<h2>Stability region</h2>\n<table><tr><th></th><th>measured (grid)</th><th>theory (declared R(z))</th></tr>\n"
+    << "<tr><td>negative real axis</td><td>" << html_escape(c.extents.real) << "</td><td>"
+    << html_escape(c.extents.theory_real) << "</td></tr>\n<tr><td>imaginary axis</td><td>"
+    << html_escape(c.extents.imaginary) << "</td><td>" << html_escape(c.extents.theory_imaginary)
+    << "</td></tr>\n</table>\n";
+  if (!c.extents.measured)
+    h << "<p>No stability-regions grid for it in this run (the experiment maps one-step, fixed-step "
+         "solvers of first-order problems, when it runs).</p>\n";
+  if (c.regions.empty()) h << "<p>Stability-region figure: none.</p>\n";
+  for (const auto& f : c.regions)
+    h << "<figure><a href=\"" << html_escape(figure_href(f, "../")) << "\"><img class=\"region\" src=\""
+      << html_escape(figure_href(f, "../")) << "\" alt=\"" << html_escape(f.figure.title) << "\"></a><figcaption>"
+      << html_escape(f.figure.title) << " (its panel " << html_escape(c.name) << ")</figcaption></figure>\n";
+  h << "<h2>On every scene</h2>\n<div class=\"table-wrap\"><table><thead><tr><th>scene</th><th>observed order</th>"
+       "<th>energy class</th><th>largest stable omega dt</th></tr></thead><tbody>\n";
+  for (const auto& s : c.scenes)
+    h << "<tr><td>" << html_escape(s.scene) << "</td><td>" << html_escape(s.observed_order) << "</td><td>"
+      << html_escape(s.energy_class) << "</td><td>" << html_escape(s.stability_limit) << "</td></tr>\n";
+  h << "</tbody></table></div>\n<p>'-': the experiment did not run the scene; 'not run': it ran the scene "
+       "without this solver; (!): the observed order differs from the declared one.</p>\n<h2>Figures</h2>\n";
+  if (c.figures.empty()) h << "<p>None.</p>\n";
+  else h << "<ul>\n";
+  for (const auto& f : c.figures)
+    h << "<li><a href=\"../index.html#" << html_escape(f.figure.name) << "\">" << html_escape(f.figure.title)
+      << "</a> (" << html_escape(f.experiment) << (f.drawn ? "" : ", not drawn") << ")</li>\n";
+  if (!c.figures.empty()) h << "</ul>\n";
+  h << "</body></html>\n";
+  return h.str();
+}
+
+std::string card_markdown(const SolverCard& c) {
+  std::ostringstream m;
+  m << "### " << c.name << "\n\n" << (c.title.empty() ? c.summary : c.title) << " ([card](solvers/" << c.name
+    << ".html))\n\n| | |\n| --- | --- |\n";
+  for (const auto& [k, v] : facts(c)) m << "| " << k << " | " << md_cell(v) << " |\n";
+  m << "\n";
+  if (!c.formula.empty()) m << "```\n" << c.formula << "```\n\n";
+  if (!c.notes.empty()) m << "From `" << c.source_file << "`:\n\n```\n" << c.notes << "```\n\n";
+  m << "| stability extent | measured | theory |\n| --- | --- | --- |\n| negative real axis | " << c.extents.real
+    << " | " << c.extents.theory_real << " |\n| imaginary axis | " << c.extents.imaginary << " | "
+    << c.extents.theory_imaginary << " |\n\n";
+  if (c.regions.empty()) m << "Stability-region figure: none.\n\n";
+  for (const auto& f : c.regions) m << "Stability-region figure: [" << f.figure.title << "](" << figure_href(f, "") << ")\n\n";
+  m << "| scene | observed order | energy class | largest stable omega dt |\n| --- | --- | --- | --- |\n";
+  for (const auto& s : c.scenes)
+    m << "| " << md_cell(s.scene) << " | " << md_cell(s.observed_order) << " | " << md_cell(s.energy_class) << " | "
+      << md_cell(s.stability_limit) << " |\n";
+  m << "\nFigures:";
+  if (c.figures.empty()) m << " none.";
+  m << "\n\n";
+  for (const auto& f : c.figures) m << "- [" << f.figure.title << "](" << figure_href(f, "") << ")\n";
+  m << "\n";
+  return m.str();
+}
+
+void write_solver_cards(const std::string& out, const Tables& tables, const std::vector<CardFigure>& figures,
+                        const std::string& style, std::ostream& index_html, std::ostream& report_md) {
+  fs::create_directories(out + "/solvers");
+  index_html << "<h2 id=\"solver-cards\">Solver cards</h2>\n<p>One page per registered solver: its formula, "
+                "order and cost from its source, its stability region, its results on every scene and "
+                "the figures it appears in.</p>\n<ul>\n";
+  report_md << "## Solver cards\n\nOne card per registered solver (also as solvers/NAME.html): its formula, "
+               "order and cost from its source, its stability region, its results on every scene and the "
+               "figures it appears in. '-': the experiment did not run the scene; 'not run': it ran the scene "
+               "without this solver; (!): the observed order differs from the declared one.\n\n";
+  for (const auto& entry : solver_registry()) {
+    const SolverCard card = solver_card(entry, tables, figures);
+    OutputFile page(out + "/solvers/" + entry.name + ".html");
+    page.stream() << card_html(card, style);
+    page.commit();
+    index_html << "<li><a href=\"solvers/" << html_escape(entry.name) << ".html\">" << html_escape(entry.name)
+               << "</a>: " << html_escape(entry.summary) << "</li>\n";
+    report_md << card_markdown(card);
+  }
+  index_html << "</ul>\n";
+}
+
+}  // namespace solverlab

@@ -1,0 +1,76 @@
+// One card per registered solver (issue 15 item 4): DIR/solvers/NAME.html and a section of
+// report.md. Every fact comes from data: the formula, order and cost from the solver's own
+// source header (solvers/source_headers.h, generated from the file at build time) and its
+// registry entry; the observed orders, energy classes and stability limits per scene from
+// the suite's tables; the measured stability extents from its stability-regions grid, beside
+// the extents of its declared R(z); the figures from the report's figure list.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.h"
+#include "solvers/solver.h"
+
+namespace solverlab {
+
+// A figure of the report, as the cards link to it.
+struct CardFigure {
+  std::string experiment;  // the folder it is drawn in
+  Figure figure;
+  bool drawn = false;
+};
+
+// One scene's line on a card: "-" where the experiment did not run the scene, "not run"
+// where it ran the scene without this solver.
+struct CardScene {
+  std::string scene;
+  std::string observed_order = "-";  // convergence-*: fitted_order ("(!)": flagged)
+  std::string energy_class = "-";    // energy-*, the row with last = 1
+  std::string stability_limit = "-"; // stability-*: largest stable omega dt (theory beside it)
+};
+
+// Where |R| <= 1 reaches from z = 0 along the negative real and the positive imaginary
+// axis: measured on the stability-regions grid, and from the declared R(z).
+struct CardExtents {
+  bool measured = false;        // the solver has a stability-regions grid in the tables
+  std::string real = "-", imaginary = "-";                // measured, "-" without a grid
+  std::string theory_real = "-", theory_imaginary = "-";  // "-" without a declared R(z)
+};
+
+struct SolverCard {
+  std::string name, summary, family, properties;
+  std::string order, cost;     // Solver::order(), f_evals_per_step() at the default options
+  std::string source_file, title, formula, notes;  // from the source header; empty: none
+  std::vector<CardScene> scenes;
+  CardExtents extents;
+  std::vector<CardFigure> figures;   // every figure it appears in
+  std::vector<CardFigure> regions;   // its stability-region figure(s)
+};
+
+// Whether a figure shows the solver. The rule: its gnuplot script names the solver as the
+// start of a quoted string ('S', 'S:key=value', 'S (p = 4.02)', "S\n..."), which is how
+// every figure selects a solver's rows (gnuplot_column_is: strcol(n) eq 'S') and titles its
+// curve or panel; or it reads the solver's own table, one without a "solver" column whose
+// name ends in "-S", S the longest registered name that does (the stability-regions grids).
+// A table's rows alone do not decide: a figure often plots a few of the solvers its table
+// holds (the hand-written ones of a convergence table, the panels' curves of the shared
+// stability-regions-boundary table).
+bool figure_shows_solver(const Figure& figure, const std::string& solver, const Tables& tables);
+
+SolverCard solver_card(const SolverEntry& entry, const Tables& tables,
+                       const std::vector<CardFigure>& figures);
+
+// The card as a page of its own (links relative to DIR/solvers/) and as a markdown
+// subsection of report.md (links relative to DIR).
+std::string card_html(const SolverCard& card, const std::string& style);
+std::string card_markdown(const SolverCard& card);
+
+// Writes DIR/solvers/NAME.html for every registered solver (atomically, support/output_file.h)
+// and appends to `index_html` the list of links to them and to `report_md` the "Solver
+// cards" section.
+void write_solver_cards(const std::string& out, const Tables& tables,
+                        const std::vector<CardFigure>& figures, const std::string& style,
+                        std::ostream& index_html, std::ostream& report_md);
+
+}  // namespace solverlab

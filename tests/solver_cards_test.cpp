@@ -1,0 +1,212 @@
+// Issue 15 item 4: one card per registered solver (DIR/solvers/NAME.html and a section of
+// report.md). A card exists for every solver in the registry (a solver registered here
+// included, so that a new one is covered without a new test); its observed orders, energy
+// classes and stability limits are the tables' (small tables written here, in the columns
+// the experiments write: a change in a table changes the card); its formula is the text of
+// its own source file's opening comment, read here from the file; it links to every figure
+// that selects or titles it, or reads its own table, and to no other.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "reports/solver_cards.h"
+#include "solvers/registry.h"
+#include "solvers/source_headers.h"
+#include "tests/suite_helpers.h"
+
+namespace solverlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+CsvTable table(const std::string& name, CsvRow header, std::vector<CsvRow> rows) {
+  CsvTable t;
+  t.name = name;
+  t.header = std::move(header);
+  t.rows = std::move(rows);
+  return t;
+}
+
+const CsvRow convergence_header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
+                                   "fitted_order", "in_window", "roundoff", "reference_error_bar", "truth",
+                                   "order_flag", "order_note"};
+const CsvRow energy_header = {"scene", "solver", "family", "dt", "last", "energy_class"};
+const CsvRow stability_header = {"scene", "solver", "family", "omega_max_dt", "theory_omega_max_dt",
+                                 "theory_source", "limit_above_search", "bounded_by_failure", "no_interval"};
+
+CsvRow convergence_row(const std::string& solver, const std::string& fitted, const std::string& flag) {
+  return {"harmonic", solver, "hand-written", "4", "0.01", "1e-9", "4000", fitted, "1", "0", "0", "exact", flag, ""};
+}
+
+// rk4 on harmonic (convergence, stability) and kepler (energy); euler alone on pendulum.
+Tables small_tables(const std::string& rk4_order, const std::string& rk4_energy_class) {
+  return {{"convergence-harmonic", table("convergence-harmonic", convergence_header,
+                                         {convergence_row("rk4", rk4_order, "0"), convergence_row("euler", "1.01", "0")})},
+          {"convergence-pendulum",
+           table("convergence-pendulum", convergence_header,
+                 {{"pendulum", "euler", "hand-written", "1", "0.01", "1e-3", "100", "0.98", "1", "0", "0", "exact", "0", ""}})},
+          {"energy-kepler", table("energy-kepler", energy_header,
+                                  {{"kepler", "rk4", "hand-written", "0.01", "0", "GAIN"},
+                                   {"kepler", "rk4", "hand-written", "0.01", "1", rk4_energy_class}})},
+          {"stability-harmonic", table("stability-harmonic", stability_header,
+                                       {{"harmonic", "rk4", "hand-written", "2.8274", "2.8284", "R(z)", "0", "0", "0"}})}};
+}
+
+const CardScene& scene(const SolverCard& card, const std::string& name) {
+  for (const auto& s : card.scenes)
+    if (s.scene == name) return s;
+  throw std::runtime_error("no scene " + name + " on the card of " + card.name);
+}
+
+TEST(SolverCards, ObservedOrderEnergyClassAndStabilityLimitAreTheTables) {
+  const SolverCard card = solver_card(find_solver("rk4"), small_tables("4.0196", "BOUNDED"), {});
+  EXPECT_EQ(scene(card, "harmonic").observed_order, "4.02");
+  EXPECT_EQ(scene(card, "kepler").energy_class, "BOUNDED");  // the row with last = 1, not the GAIN before it
+  EXPECT_EQ(scene(card, "harmonic").stability_limit, "2.83 (theory 2.83, R(z))");
+  // Not run: the experiment ran the scene without rk4; '-': no table for that scene.
+  EXPECT_EQ(scene(card, "pendulum").observed_order, "not run");
+  EXPECT_EQ(scene(card, "pendulum").energy_class, "-");
+  EXPECT_EQ(scene(card, "kepler").observed_order, "-");
+  EXPECT_EQ(scene(card, "harmonic").energy_class, "-");
+
+  // Other values in the tables: another card.
+  const SolverCard changed = solver_card(find_solver("rk4"), small_tables("3.5", "LOSS"), {});
+  EXPECT_EQ(scene(changed, "harmonic").observed_order, "3.50");
+  EXPECT_EQ(scene(changed, "kepler").energy_class, "LOSS");
+  const std::string md = card_markdown(changed), html = card_html(changed, "");
+  EXPECT_NE(md.find("| harmonic | 3.50 | - | 2.83 (theory 2.83, R(z)) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| kepler | - | LOSS | - |"), std::string::npos) << md;
+  EXPECT_NE(html.find("<td>kepler</td><td>-</td><td>LOSS</td>"), std::string::npos) << html;
+  // euler's card reads euler's rows.
+  EXPECT_EQ(scene(solver_card(find_solver("euler"), small_tables("4.0196", "BOUNDED"), {}), "harmonic").observed_order,
+            "1.01");
+}
+
+// The opening comment of a source file, "// " removed: read here, independently of
+// cmake/solver_headers.cmake.
+std::string opening_comment(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, text;
+  while (std::getline(in, line) && line.rfind("//", 0) == 0) {
+    line.erase(0, line.rfind("// ", 0) == 0 ? 3 : 2);
+    text += line + "\n";
+  }
+  return text;
+}
+
+TEST(SolverCards, FormulaAndNotesAreTheSolversOwnHeader) {
+  for (const auto& entry : solver_registry()) {
+    if (entry.name.rfind("registered-", 0) == 0) continue;  // registered at run time by the tests
+    SCOPED_TRACE(entry.name);
+    const SolverCard card = solver_card(entry, {}, {});
+    ASSERT_FALSE(card.source_file.empty()) << "no source file's first line names " << entry.name;
+    const std::string header = opening_comment(std::string(SOLVERLAB_SOURCE_DIR) + "/" + card.source_file);
+    const std::string first = header.substr(0, header.find('\n') + 1);
+    EXPECT_NE(first.find(entry.name), std::string::npos) << first;
+    EXPECT_EQ(first.substr(first.size() - card.title.size() - 1), card.title + "\n");
+    EXPECT_EQ(header.substr(first.size()), card.formula + card.notes);
+    // A hand-written solver writes its update formula right under its name.
+    if (entry.family == "hand-written") {
+      EXPECT_FALSE(card.formula.empty()) << header;
+    }
+    const std::string md = card_markdown(card);
+    EXPECT_NE(md.find("```\n" + card.formula + "```"), std::string::npos);
+  }
+  // The formula is the indented block under the title, the rest are the notes.
+  const SourceHeader h = split_source_header("f.cpp", "x — a method.\n  s2 = s1\n  done\nOrder 1.\n  not formula\n");
+  EXPECT_EQ(h.title, "a method.");
+  EXPECT_EQ(h.formula, "  s2 = s1\n  done\n");
+  EXPECT_EQ(h.notes, "Order 1.\n  not formula\n");
+  EXPECT_EQ(header_solver_names("a, b-c -- several\n"), (std::vector<std::string>{"a", "b-c"}));
+}
+
+TEST(SolverCards, LinksEveryFigureThatShowsTheSolverAndNoOther) {
+  Tables tables = small_tables("4.0196", "BOUNDED");
+  const CsvRow grid = {"re", "im", "stable"};
+  // The stability-regions grids: rk4 is stable along the real axis to -2.7, odeint-rk4's
+  // grid is not rk4's although its name ends in "-rk4".
+  tables["stability-regions-rk4"] = table("stability-regions-rk4", grid,
+      {{"-3", "0", "0"}, {"-2.7", "0", "1"}, {"0", "0", "1"}, {"0", "1", "1"}, {"0", "2", "1"}, {"0", "3", "0"}});
+  tables["stability-regions-odeint-rk4"] = table("stability-regions-odeint-rk4", grid, {{"0", "0", "1"}});
+  auto figure = [](const std::string& name, const std::string& table, const std::string& script) {
+    Figure f;
+    f.name = name;
+    f.title = name + " title";
+    f.table = table;
+    f.script = script;
+    return CardFigure{"exp", f, true};
+  };
+  // "orders" selects and titles rk4's rows; "library" plots odeint-rk4's rows of the same
+  // table, which holds rk4 too: not rk4's figure.
+  const std::vector<CardFigure> figures = {
+      figure("orders", "convergence-harmonic", "plot data using (strcol(2) eq 'rk4' ? $5 : NaN):6 title 'rk4 (p = 4.02)'"),
+      figure("library", "convergence-harmonic", "plot data using (strcol(2) eq 'odeint-rk4' ? $5 : NaN):6"),
+      figure("euler-only", "convergence-pendulum", "plot data using 5:6 title 'euler'"),
+      figure("regions", "stability-regions-odeint-rk4", "plot 'stability-regions-rk4.csv' using 1:2"),
+      figure("other-regions", "stability-regions-odeint-rk4", "plot data")};
+  const SolverCard card = solver_card(find_solver("rk4"), tables, figures);
+  std::vector<std::string> linked, regions;
+  for (const auto& f : card.figures) linked.push_back(f.figure.name);
+  for (const auto& f : card.regions) regions.push_back(f.figure.name);
+  EXPECT_EQ(linked, (std::vector<std::string>{"orders", "regions"}));
+  EXPECT_EQ(regions, (std::vector<std::string>{"regions"}));
+  EXPECT_EQ(card.extents.real, "2.7 (grid step 0.3)");  // the grid's points on the axis: 0, -2.7, -3
+  EXPECT_EQ(card.extents.imaginary, "2 (grid step 1)");
+  EXPECT_EQ(card.extents.theory_real, "2.79");       // 1 + z + ... + z^4/24 = -1 at z = -2.785
+  EXPECT_EQ(card.extents.theory_imaginary, "2.83");  // 2 sqrt 2
+  const std::string html = card_html(card, "");
+  EXPECT_NE(html.find("<a href=\"../index.html#orders\">orders title</a>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<img class=\"region\" src=\"../exp/regions.png\""), std::string::npos) << html;
+  EXPECT_EQ(html.find("euler-only"), std::string::npos);
+  const SolverCard odeint = solver_card(find_solver("odeint-rk4"), tables, figures);
+  ASSERT_EQ(odeint.figures.size(), 3u);  // library; regions and other-regions read its grid
+  EXPECT_EQ(odeint.regions.size(), 2u);
+  // No grid, no figure: the card says so.
+  const SolverCard bare = solver_card(find_solver("rk4"), {}, {});
+  EXPECT_NE(card_html(bare, "").find("Stability-region figure: none."), std::string::npos);
+  EXPECT_EQ(bare.extents.real, "-");
+}
+
+TEST(SolverCards, EveryRegisteredSolverHasACardAndALink) {
+  static const SolverEntry& added = [] {
+    SolverEntry e;
+    e.name = "registered-card-test";
+    e.summary = "a solver registered by solver_cards_test";
+    e.make = [](const Parameters& p) { return find_solver("euler").make(p); };
+    return std::ref(register_solver(std::move(e)));
+  }();
+  const std::string out = testing::fresh_dir("solver_cards");
+  std::ostringstream html, md;
+  write_solver_cards(out, small_tables("4.0196", "BOUNDED"), {}, "", html, md);
+  ASSERT_NE(md.str().find("## Solver cards\n"), std::string::npos);
+  bool saw_added = false;
+  for (const auto& entry : solver_registry()) {
+    SCOPED_TRACE(entry.name);
+    saw_added |= entry.name == added.name;
+    const std::string page = testing::read_file(out + "/solvers/" + entry.name + ".html");
+    EXPECT_NE(page.find("<h1 id=\"top\">" + entry.name + "</h1>"), std::string::npos);
+    EXPECT_NE(html.str().find("<a href=\"solvers/" + entry.name + ".html\">"), std::string::npos);
+    EXPECT_NE(md.str().find("### " + entry.name + "\n"), std::string::npos);
+  }
+  EXPECT_TRUE(saw_added);
+}
+
+// The report of a suite run as a user runs it has the cards, linked from index.html.
+TEST(SuiteReport, HasASolverCardForEveryCompiledInSolver) {
+  const auto& r = testing::cached_suite("claims", "--quick --only claims");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string index = testing::read_file(r.dir + "/index.html");
+  const std::string md = testing::read_file(r.dir + "/report.md");
+  for (const auto& entry : solver_registry()) {
+    if (entry.name.rfind("registered-", 0) == 0) continue;  // registered in this test process only
+    SCOPED_TRACE(entry.name);
+    EXPECT_TRUE(fs::exists(r.dir + "/solvers/" + entry.name + ".html"));
+    EXPECT_NE(index.find("<a href=\"solvers/" + entry.name + ".html\">"), std::string::npos);
+    EXPECT_NE(md.find("### " + entry.name + "\n"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace solverlab
