@@ -133,9 +133,11 @@ SolverCard solver_card(const SolverEntry& entry, const Tables& tables, const std
                                            : std::to_string(solver->f_evals_per_step());
   if (const auto h = solver_source_header(entry.name)) {
     c.source_file = h->file;
-    c.title = h->title;
     c.formula = h->formula;
-    c.notes = h->notes;
+    // A header without formula lines (a library file, in prose): the whole of it, first line
+    // included, since that line's sentence runs on.
+    c.title = h->formula.empty() ? "" : h->title;
+    c.notes = h->formula.empty() ? h->text : h->notes;
   }
 
   // Per scene, in the tables' order: convergence-*, energy-*, stability-* (the summary's).

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "reports/markup.h"
 #include "reports/solver_cards.h"
 #include "solvers/registry.h"
 #include "solvers/source_headers.h"
@@ -22,11 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 CsvTable table(const std::string& name, CsvRow header, std::vector<CsvRow> rows) {
-  CsvTable t;
-  t.name = name;
-  t.header = std::move(header);
-  t.rows = std::move(rows);
-  return t;
+  return {name, std::move(header), std::move(rows)};
 }
 
 const CsvRow convergence_header = {"scene", "solver", "family", "declared_order", "dt", "error", "f_evals",
@@ -105,14 +102,20 @@ TEST(SolverCards, FormulaAndNotesAreTheSolversOwnHeader) {
     const std::string header = opening_comment(std::string(SOLVERLAB_SOURCE_DIR) + "/" + card.source_file);
     const std::string first = header.substr(0, header.find('\n') + 1);
     EXPECT_NE(first.find(entry.name), std::string::npos) << first;
-    EXPECT_EQ(first.substr(first.size() - card.title.size() - 1), card.title + "\n");
-    EXPECT_EQ(header.substr(first.size()), card.formula + card.notes);
+    if (card.formula.empty()) {  // prose only: the whole header
+      EXPECT_EQ(card.notes, header);
+    } else {
+      EXPECT_EQ(first.substr(first.size() - card.title.size() - 1), card.title + "\n");
+      EXPECT_EQ(header.substr(first.size()), card.formula + card.notes);
+    }
     // A hand-written solver writes its update formula right under its name.
     if (entry.family == "hand-written") {
       EXPECT_FALSE(card.formula.empty()) << header;
     }
-    const std::string md = card_markdown(card);
-    EXPECT_NE(md.find("```\n" + card.formula + "```"), std::string::npos);
+    // Shown as written: the formula (or, without one, the whole header) in a block of its own.
+    const std::string shown = card.formula.empty() ? card.notes : card.formula;
+    EXPECT_NE(card_markdown(card).find("```\n" + shown + "```"), std::string::npos);
+    EXPECT_NE(card_html(card, "").find(">" + html_escape(shown) + "</pre>"), std::string::npos);
   }
   // The formula is the indented block under the title, the rest are the notes.
   const SourceHeader h = split_source_header("f.cpp", "x — a method.\n  s2 = s1\n  done\nOrder 1.\n  not formula\n");
