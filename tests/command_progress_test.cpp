@@ -1,11 +1,15 @@
 // Progress of the single commands (issue 16, item 6): `run`, `converge`, `stability` and
 // `cheapest` draw a live line with an ETA on a terminal's stderr once their work has taken
 // over two seconds (command_progress_delay); through a pipe, or with --quiet, nothing.
-// The terminal is a pseudo-terminal (`script`, tests/cli_helpers.h). The long run takes
-// ~2.5 s on an idle core: long enough to pass the delay before it ends.
+// The terminal is a pseudo-terminal (`script`, tests/cli_helpers.h). The long run is sized
+// on this machine to outlast the delay (long_run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <regex>
+#include <string>
 #include <vector>
 
 #include "experiments/metrics/cheapest.h"
@@ -19,27 +23,38 @@ namespace {
 using testing::run_cli;
 using testing::run_cli_on_terminal;
 
-// 1e6 velocity-verlet steps of a 200-mass rope; the CSV, two rows, to a file.
-const std::string kLongRun =
-    "run rope-chain --set masses=200 --solver velocity-verlet --dt 1e-5 --t-end 10 "
-    "--every 100000000 --force --out ";
-const std::regex kLine(R"(run: \d+/1000000 \(\d+%\), [0-9.]+ s elapsed, ETA \d+)");
+// Velocity-verlet steps of a 200-mass rope (1e5 per unit of time), the CSV, two rows, to a
+// file. How many: enough for about 6 s on this machine, three times the delay before the line
+// is drawn, timed on a calibration run through a pipe. A fixed count (1e6 steps) finished
+// inside the delay on a fast or idle machine, and the test failed there.
+std::string long_run(const std::string& out) {
+  const std::string base = "run rope-chain --set masses=200 --solver velocity-verlet --dt 1e-5 "
+                           "--every 100000000 --force --out ";
+  static const double t_end = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    run_cli(base + "calibrate.csv --t-end 1");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::clamp(std::ceil(6 / std::max(seconds, 1e-3)), 3.0, 300.0);
+  }();
+  return base + out + " --t-end " + std::to_string(int(t_end));
+}
+const std::regex kLine(R"(run: \d+/\d+ \(\d+%\), [0-9.]+ s elapsed, ETA \d+)");
 
 TEST(CommandProgress, ALongRunOnATerminalShowsAnEta) {
-  const auto tty = run_cli_on_terminal(kLongRun + "tty.csv");
+  const auto tty = run_cli_on_terminal(long_run("tty.csv"));
   ASSERT_EQ(tty.exit_code, 0) << tty.out;
   EXPECT_TRUE(std::regex_search(tty.out, kLine)) << tty.out;
   EXPECT_NE(tty.out.find("(100%), "), std::string::npos) << "no final line: " << tty.out;
 }
 
 TEST(CommandProgress, APipeGetsNone) {
-  const auto piped = run_cli(kLongRun + "pipe.csv");
+  const auto piped = run_cli(long_run("pipe.csv"));
   ASSERT_EQ(piped.exit_code, 0) << piped.err;
   EXPECT_EQ(piped.err, "") << "progress through a pipe";
 }
 
 TEST(CommandProgress, QuietOnATerminalGetsNone) {
-  const auto quiet = run_cli_on_terminal(kLongRun + "quiet.csv --quiet");
+  const auto quiet = run_cli_on_terminal(long_run("quiet.csv") + " --quiet");
   ASSERT_EQ(quiet.exit_code, 0) << quiet.out;
   EXPECT_EQ(quiet.out.find("ETA"), std::string::npos) << quiet.out;
   EXPECT_EQ(quiet.out.find("run: "), std::string::npos) << quiet.out;
