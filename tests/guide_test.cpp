@@ -29,7 +29,8 @@ Tables with(const std::vector<CsvRow>& rows) {
   return {{t.name, t}};
 }
 
-const GuideChoice& choice_for(const std::vector<GuideChoice>& all, double bound) {
+// By value: callers pass a temporary list.
+GuideChoice choice_for(const std::vector<GuideChoice>& all, double bound) {
   for (const auto& c : all)
     if (c.target.kind == TargetKind::error && c.target.bound == bound) return c;
   throw std::runtime_error("no choice for error target " + std::to_string(bound));
