@@ -22,7 +22,6 @@ constexpr int panel_height = 320;               // pixels per row of panels
 constexpr double blow_up_energy_error = 1e6;    // a run stops there (RunOptions)
 const std::string grey = "lc rgb '#b0b0b0'";
 
-bool anchored(const Problem& p) { return p.name() == "rope-chain" || p.name() == "spring-pendulum"; }
 bool points_in_space(const Problem& p) { return p.position_count() >= 2 && p.position_count() % 2 == 0; }
 
 std::vector<std::string> settings_of(const Animation& a, const AnimationPanel& panel) {
@@ -89,7 +88,7 @@ std::string solver_names() {
 std::vector<std::pair<double, double>> configuration(const Problem& p, const State& s) {
   std::vector<std::pair<double, double>> points;
   if (points_in_space(p)) {
-    if (anchored(p)) points.emplace_back(0.0, 0.0);
+    if (p.anchored_at_origin()) points.emplace_back(0.0, 0.0);
     for (int i = 0; i + 1 < p.position_count(); i += 2) points.emplace_back(s[size_t(i)], s[size_t(i) + 1]);
   } else {
     points.emplace_back(s[0], s.size() > 1 ? s[1] : 0.0);
@@ -260,7 +259,7 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
                             y_label + " against " + x_label + ")";
   // No axis labels (in small panels they run into the neighbours): the title names the axes.
   std::string axes = window(t) + (in_space ? "set size ratio -1\n" : "") + "unset xlabel\nunset ylabel\nunset key\n";
-  if (problem->name() == "bouncing-ball") axes += "set xzeroaxis lt -1 lw 1\n";  // the floor
+  if (problem->has_floor()) axes += "set xzeroaxis lt -1 lw 1\n";  // the floor
   const std::string energy_words = problem->has_energy() ? "ΔE/|E0| = " : "";
   std::string script = "set encoding utf8\nset datafile columnheaders\n";
   for (int f = 0; f < a.frames; ++f) {

@@ -2,68 +2,59 @@
 // small panel per solver on the same axes and scale, in step, each panel printing the time
 // and its solver's relative energy error (experiments/animation.h: what is drawn, the
 // energy rule, gnuplot's `gif animate`). The same in the quick and the full suite:
-//   animation-kepler         e = 0.6, dt = 2π/200, 3 orbits, 51 frames: euler spirals out,
+// one animation-<scene> for every scene that declares an animation (problems/suite_use.h,
+// AnimationUse: its solvers, variants, step and span; 51 frames each). Today:
+//   animation-kepler         e = 0.6, dt = period/200, 3 orbits: euler spirals out,
 //                            implicit-euler falls in, midpoint drifts, rk4 and
 //                            velocity-verlet stay on the ellipse (the exact orbit in grey);
 //   animation-rope-chain     10 masses, dt = 0.002 s (w dt = 0.4 at the highest frequency),
-//                            2 s, 51 frames: euler blows up, symplectic-euler, velocity-verlet
-//                            and implicit-euler (which damps the fast modes) fall;
-//   animation-bouncing-ball  drag 0 (exact law in grey), dt = 0.02 s, 4 s, 51 frames, the
-//                            course's headline solvers (SolverProperties::showcase 1) each with
-//                            the course's contacts (repair after the step: the ball sinks below
+//                            2 s: euler blows up, symplectic-euler, velocity-verlet and
+//                            implicit-euler (which damps the fast modes) fall;
+//   animation-bouncing-ball  drag 0 (exact law in grey), dt = 0.02 s, 4 s, the course's
+//                            headline solvers (SolverProperties::showcase 1) each with the
+//                            course's contacts (repair after the step: the ball sinks below
 //                            the floor, bounces late) beside event contacts (bounce at the
 //                            crossing).
-// The kepler and rope solvers are the ones issue 15 names for the lecture, by name.
-#include <numbers>
-
 #include "experiments/animation.h"
 #include "experiments/case_helpers.h"
 #include "problems/registry.h"
+#include "support/names.h"
 
 namespace solverlab {
 namespace {
 
-std::vector<AnimationPanel> panels_of(const std::vector<std::string>& solvers) {
-  std::vector<AnimationPanel> panels;
-  for (const auto& s : solvers) panels.push_back({s, s});
-  return panels;
-}
-
+// One animation per scene that declares one (problems/suite_use.h, AnimationUse): its solvers
+// (the course's headline ones when it names none), each once per variant.
 std::vector<Animation> animations() {
-  const double orbit = 2 * std::numbers::pi;
   constexpr int frames = 51;  // 50 intervals: a whole number of steps (and samples) each
-  const Animation kepler{.name = "animation-kepler",
-                         .title = "Kepler orbit (e = 0.6), dt = 2π/200, 3 orbits",
-                         .problem = "kepler",
-                         .settings = {},
-                         .panels = panels_of({"euler", "midpoint", "rk4", "velocity-verlet", "implicit-euler"}),
-                         .dt = orbit / 200,
-                         .t_end = 3 * orbit,
-                         .frames = frames};
-  const Animation rope{.name = "animation-rope-chain",
-                       .title = "Rope chain (10 masses), dt = 0.002 s",
-                       .problem = "rope-chain",
-                       .settings = {"masses=10"},
-                       .panels = panels_of({"euler", "symplectic-euler", "velocity-verlet", "implicit-euler"}),
-                       .dt = 0.002,
-                       .t_end = 2,
-                       .frames = frames,
-                       .columns = 2};
-  // The course's headline solvers, each with the course's contacts and with event contacts.
-  std::vector<AnimationPanel> ball_panels;
-  for (const auto& solver : showcase_solvers(1))
-    for (const std::string contact : {"course", "event"})
-      ball_panels.push_back({solver + " (" + contact + " contacts)", solver, {"contact=" + contact}});
-  const Animation ball{.name = "animation-bouncing-ball",
-                       .title = "Bouncing ball (e = 0.8), dt = 0.02 s",
-                       .problem = "bouncing-ball",
-                       .settings = {"drag=0"},
-                       .panels = ball_panels,
-                       .dt = 0.02,
-                       .t_end = 4,
-                       .frames = frames,
-                       .columns = 2};
-  return {kepler, rope, ball};
+  std::vector<Animation> all;
+  for (const auto& d : declared_scenes(&SuiteUse::animation)) {
+    const AnimationUse& use = d.use;
+    std::vector<std::string> settings = d.scene.settings;
+    settings.insert(settings.end(), use.settings.begin(), use.settings.end());
+    const auto problem = make_problem(d.scene.problem, settings);
+    const auto solvers = use.solvers.empty() ? showcase_solvers(1) : use.solvers;
+    std::vector<AnimationPanel> panels;
+    for (const auto& solver : solvers) {
+      if (use.variants.empty()) panels.push_back({solver, solver});
+      for (const auto& variant : use.variants) {
+        std::string values;  // "contact=event" -> "event"
+        for (const auto& kv : variant) values += (values.empty() ? "" : ", ") + kv.substr(kv.find('=') + 1);
+        panels.push_back({solver + " (" + values + ")", solver, variant});
+      }
+    }
+    const std::string label = Scene{d.scene.problem, settings}.label();
+    all.push_back({.name = "animation-" + d.scene.table_name(),
+                   .title = label + ", dt = " + use.dt.text(*problem) + ", " + use.span.text(*problem),
+                   .problem = d.scene.problem,
+                   .settings = settings,
+                   .panels = panels,
+                   .dt = use.dt.in_time(*problem),
+                   .t_end = use.span.in_time(*problem),
+                   .frames = frames,
+                   .columns = use.columns});
+  }
+  return all;
 }
 
 std::vector<Case> cases(const SuiteConfig&) {
@@ -93,9 +84,13 @@ std::vector<Figure> figures(const Tables& tables) {
 Experiment animations_experiment() {
   return {"animations", "Animations: the lecture's scenes in motion, one panel per solver",
           "Animated GIFs drawn by gnuplot's gif terminal, one frame per instant, one panel per solver on the same "
-          "axes and scale, each printing the time and the solver's relative energy error: kepler (e = 0.6, "
-          "dt = 2π/200, 3 orbits), the rope chain (10 masses, dt = 0.002 s, 2 s) and the bouncing ball with the "
-          "course's contacts against event contacts (dt = 0.02 s, 4 s).",
+          "axes and scale, each printing the time and the solver's relative energy error: " +
+              [] {
+                std::string text;
+                for (const auto& a : animations()) text += (text.empty() ? "" : "; ") + a.title;
+                return text;
+              }() +
+              ".",
           cases, figures};
 }
 

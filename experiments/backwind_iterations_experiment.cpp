@@ -48,9 +48,12 @@ struct ErrorScene {
   std::vector<double> dts;
 };
 
+// Every scene that declares an iteration study (problems/suite_use.h, IterationStudy).
 std::vector<ErrorScene> scenes() {
-  return {{{"harmonic", {}}, 10, {0.1, 0.03, 0.01}},
-          {{"kepler", {}}, 2 * M_PI, {0.01, 0.003, 0.001}}};
+  std::vector<ErrorScene> all;
+  for (const auto& d : declared_scenes(&SuiteUse::iterations))
+    all.push_back({d.scene, d.use.horizon.in_time(*make_scene(d.scene)), d.use.dts});
+  return all;
 }
 
 std::string spec(const std::string& method, int k) {
@@ -99,7 +102,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
     for (const auto& method : methods()) {
       Case c;
       c.id = "backwind-iterations/" + s.scene.id() + "/" + method;
-      c.table = "backwind-iterations-error-" + s.scene.problem;
+      c.table = "backwind-iterations-error-" + s.scene.table_name();
       c.header = error_header;
       c.run = [s, method, ks] {
         // Rows grouped by dt (then k), so that each figure curve is one contiguous run.
@@ -142,7 +145,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& s : scenes()) {
-    auto it = tables.find("backwind-iterations-error-" + s.scene.problem);
+    auto it = tables.find("backwind-iterations-error-" + s.scene.table_name());
     if (it == tables.end()) continue;
     const CsvTable& t = it->second;
     Figure f;
@@ -232,7 +235,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                      {"scene", "solver", "dt", "best k", "error at best k", "error at k=1", "error at k=20"},
                      {}};
   for (const auto& s : scenes()) {
-    auto it = tables.find("backwind-iterations-error-" + s.scene.problem);
+    auto it = tables.find("backwind-iterations-error-" + s.scene.table_name());
     if (it == tables.end()) continue;
     for (const auto& method : methods()) {
       for (const auto& dt : distinct(it->second, "dt")) {
@@ -281,9 +284,13 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
 Experiment backwind_iterations_experiment() {
   return {"backwind-iterations", "Backwind methods: how many iterations?",
           join_words(methods()) + " with k = 0..20 corrections: global error at T "
-          "against k on harmonic (T=10) and kepler (one orbit) at three step sizes, and the "
+          "against k on " + declared_text(declared_scenes(&SuiteUse::iterations), [](const auto& d) {
+            std::vector<std::string> dts;
+            for (double dt : d.use.dts) dts.push_back(format_number(dt));
+            return "T = " + d.use.horizon.text(*make_scene(d.scene)) + ", dt = " + join_words(dts);
+          }) + ", and the "
           "stability interval along the negative real and imaginary axes against k, measured from "
-          "one step on dahlquist, with the fixed-point iteration's contraction limit.",
+          "one step on the test equation y' = lambda y, with the fixed-point iteration's contraction limit.",
           cases, figures, {}, report_tables};
 }
 

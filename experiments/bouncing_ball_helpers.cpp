@@ -53,4 +53,19 @@ BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first) {
   return r;
 }
 
+std::vector<Apex> apex_heights(const BallLaw& law, const Track& track) {
+  std::vector<double> impacts;
+  for (const auto& c : track.run.contacts)
+    if (c.kind == "floor") impacts.push_back(c.t);
+  std::vector<Apex> out;
+  size_t i = 0;
+  for (size_t k = 1; k < impacts.size(); ++k) {
+    double top = -INFINITY;
+    for (; i < track.t.size() && track.t[i] <= impacts[k]; ++i)
+      if (track.t[i] >= impacts[k - 1]) top = std::max(top, track.s[i][1]);
+    if (std::isfinite(top)) out.push_back({int(k), top, law.height * law.energy_ratio(int(k))});
+  }
+  return out;
+}
+
 }  // namespace solverlab

@@ -47,4 +47,15 @@ struct BounceErrors {
 };
 BounceErrors bounce_errors(const std::vector<Bounce>& bounces, int first = scored_impacts);
 
+// The highest point of the flight after impact k (k = 1, 2, ...), up to impact k + 1, read off
+// a run's sampled states (y = s[1]) against the exact apex h e^(2k) (the vertical energy after
+// the impact, E_k = g apex_k). Sampled every dt, a parabola's top is missed by at most
+// g dt^2 / 8. Flights with no sample inside, and the last one (cut by the horizon or by
+// rest), are left out.
+struct Apex {
+  int k;
+  double height, height_exact;
+};
+std::vector<Apex> apex_heights(const BallLaw& law, const Track& track);
+
 }  // namespace solverlab

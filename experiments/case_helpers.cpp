@@ -28,6 +28,23 @@ std::vector<std::string> showcase_solvers(int level) {
   return names;
 }
 
+std::vector<std::string> trajectory_panel_solvers() {
+  std::vector<std::string> names;
+  for (const auto& e : solver_registry())
+    if (e.properties.trajectory_panel) names.push_back(e.name);
+  return names;
+}
+
+std::string first_explicit_one_step(const Problem& problem, int order, bool symplectic) {
+  for (const auto& name : solvers_for(problem, SolverKind::fixed_step)) {
+    const SolverEntry& e = find_solver(name);
+    if (e.properties.implicit || e.properties.symplectic != symplectic) continue;
+    const auto s = make_solver(name);
+    if (s->is_one_step() && s->order() == order) return name;
+  }
+  return "";
+}
+
 std::string solver_family(const std::string& spec) {
   return find_solver(spec.substr(0, spec.find(':'))).family;
 }

@@ -21,6 +21,11 @@ std::string solver_family(const std::string& spec);  // "hand-written", "odeint"
 // velocity Verlet; 2 with AB2 and position Verlet; 3 with symplectic Euler and implicit
 // midpoint), in registry order: how a crowded figure is thinned for the lecture.
 std::vector<std::string> showcase_solvers(int level);
+// The trajectory figures' panels (SolverProperties::trajectory_panel), in registry order.
+std::vector<std::string> trajectory_panel_solvers();
+// The first registered explicit one-step fixed-step solver of `order` that runs on the problem
+// and is (or is not) symplectic: a pair of the same order that differ in that alone. Empty: none.
+std::string first_explicit_one_step(const Problem& problem, int order, bool symplectic);
 
 // A problem with settings, as the experiments name it: "kepler" or "rope-chain n=10".
 struct Scene {

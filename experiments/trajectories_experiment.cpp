@@ -7,11 +7,16 @@
 //                           step, over its horizon (quick and full);
 //   snapshots-<problem>     every scene that declares chain snapshots: the chain at a few
 //                           instants;
-//   phase-error-kepler      the along-track (phase) error against time, log-log, for
-//                           velocity-verlet and midpoint at dt = 2π/2000 (order 2) and
-//                           odeint-mclachlan4 and rk4 at dt = 2π/400 (order 4), symplectic
-//                           against not, 10^4 orbits (quick 10^3), with fitted slopes
-//                           (experiments/metrics/phase_error.h: theory predicts 1 and 2).
+//   trajectory-<problem>    every scene that declares bounces: the apex of each flight
+//                           against the exact law h e^(2k), course and event contacts;
+//   phase-error-<problem>   every scene that declares a phase-error study (kepler): the
+//                           along-track (phase) error against time, log-log, for a symplectic
+//                           and a non-symplectic explicit one-step method of each declared
+//                           order (velocity-verlet and midpoint at 2000 steps an orbit,
+//                           odeint-mclachlan4 and rk4 at 400), 10^4 orbits (quick 10^3),
+//                           with fitted slopes (experiments/metrics/phase_error.h: theory
+//                           predicts 1 and 2).
+// The panels are the solvers that declare SolverProperties::trajectory_panel.
 // The step sizes are chosen so that the differences are visible in a panel: at 200 steps an
 // orbit the explicit and implicit Euler orbits leave the ellipse within a few orbits while
 // the symplectic ones precess about it. odeint-dopri5 is adaptive: rtol = atol = 1e-6, its
@@ -19,9 +24,11 @@
 // energy error above 1e6, a failed step): its curve ends at a black dot and the panel's
 // title says when. Every number a caption states is computed from the table.
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <numbers>
 
+#include "experiments/bouncing_ball_helpers.h"
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/phase_error.h"
@@ -35,10 +42,6 @@
 namespace solverlab {
 namespace {
 
-// The solvers, hand-written first, then the library's adaptive Runge-Kutta.
-const std::vector<std::string> panel_solvers = {"euler", "midpoint", "rk4", "ab2", "backwind-euler",
-                                                "velocity-verlet", "symplectic-euler", "implicit-euler",
-                                                "implicit-midpoint", "odeint-dopri5"};
 constexpr double adaptive_tol = 1e-6;
 constexpr long max_rows_per_run = 1200;  // ~100 points an orbit: smooth, and quick to draw
 const std::string grey = "lc rgb '#bbbbbb'";
@@ -82,7 +85,19 @@ std::string spec_of(const std::string& solver) {
              : solver;
 }
 std::string reference_spec() {
-  return "odeint-rkf78:rtol=" + format_number(truth_tolerance) + ",atol=" + format_number(truth_tolerance);
+  return truth_solver(TruthRole::reference) + ":rtol=" + format_number(truth_tolerance) +
+         ",atol=" + format_number(truth_tolerance);
+}
+// "odeint-rkf78 at rtol = atol = 1e-13": the tight reference, as captions name it.
+std::string reference_words() {
+  return truth_solver(TruthRole::reference) + " at rtol = atol = " + format_number(truth_tolerance);
+}
+// "; odeint-dopri5 adaptive at rtol = atol = 1e-06": the panels' adaptive solvers, for captions.
+std::string adaptive_words() {
+  std::vector<std::string> adaptive;
+  for (const auto& s : trajectory_panel_solvers())
+    if (make_solver(s)->is_adaptive()) adaptive.push_back(s);
+  return adaptive.empty() ? "" : "; " + join_words(adaptive) + " adaptive at rtol = atol = " + format_number(adaptive_tol);
 }
 
 CsvRow phase_header(const PhaseScene& s) {
@@ -119,21 +134,34 @@ std::vector<CsvRow> phase_rows(const PhaseScene& s, const std::string& solver, b
   return rows;
 }
 
-// Phase error: the order-2 pair at one dt, the order-4 pair at another (steps per orbit).
+// Phase error (a scene that declares it, problems/suite_use.h): per declared order, a
+// symplectic and a non-symplectic explicit one-step solver of that order, chosen from their
+// properties (velocity-verlet and midpoint, odeint-mclachlan4 and rk4), at its steps a period.
 struct PhaseErrorRun {
+  Scene scene;
+  std::string table;  // "phase-error-<scene>"
+  PhaseErrorStudy study;
   std::string solver;
-  int steps_per_orbit;
+  int order, steps_per_orbit;
+  bool symplectic;
 };
-const std::vector<PhaseErrorRun> phase_error_runs = {
-    {"velocity-verlet", 2000}, {"midpoint", 2000}, {"odeint-mclachlan4", 400}, {"rk4", 400}};
-constexpr long phase_error_orbits_full = 10000, phase_error_orbits_quick = 1000;
-constexpr int phase_error_samples = 120;
+std::vector<PhaseErrorRun> phase_error_runs() {
+  std::vector<PhaseErrorRun> all;
+  for (const auto& d : declared_scenes(&SuiteUse::phase_error)) {
+    const auto p = make_scene(d.scene);
+    for (const auto& [order, steps] : d.use.order_steps)
+      for (bool symplectic : {true, false})
+        if (auto s = first_explicit_one_step(*p, order, symplectic); !s.empty())
+          all.push_back({d.scene, "phase-error-" + d.scene.table_name(), d.use, s, order, steps, symplectic});
+  }
+  return all;
+}
 const CsvRow phase_error_header = {"solver", "steps_per_orbit", "dt", "orbit", "t", "phase_error", "failure"};
 
 std::vector<CsvRow> phase_error_rows(const PhaseErrorRun& r, bool quick) {
-  auto kepler = make_problem("kepler", {});
-  const long orbits = quick ? phase_error_orbits_quick : phase_error_orbits_full;
-  const PhaseTrace tr = kepler_phase_error(*kepler, r.solver, r.steps_per_orbit, orbits, phase_error_samples);
+  auto kepler = make_scene(r.scene);
+  const long orbits = quick ? r.study.periods_quick : r.study.periods_full;
+  const PhaseTrace tr = kepler_phase_error(*kepler, r.solver, r.steps_per_orbit, orbits, r.study.samples);
   std::vector<CsvRow> rows;
   const double dt = kepler->period()->value / r.steps_per_orbit;
   for (size_t i = 0; i < tr.points.size(); ++i)
@@ -182,9 +210,53 @@ std::vector<CsvRow> snapshot_rows(const ChainScene& c, const std::string& solver
 std::vector<std::string> series_for(const Scene& scene, const std::string& grey_curve) {
   const auto fits = solvers_for(*make_scene(scene), SolverKind::any);
   std::vector<std::string> series = {grey_curve};
-  for (const auto& s : panel_solvers)
+  for (const auto& s : trajectory_panel_solvers())
     if (std::find(fits.begin(), fits.end(), s) != fits.end()) series.push_back(s);
   return series;
+}
+
+// Apex heights (a scene that declares bounces): per panel solver and contact rule, the highest
+// point of each flight against the exact law h e^(2k), at the study's coarse step. An adaptive
+// solver locates every crossing whatever the contact rule says: it runs once, with events.
+using BounceScene = Declared<BounceStudy>;
+std::vector<BounceScene> bounce_scenes() { return declared_scenes(&SuiteUse::bounces); }
+const CsvRow apex_header = {"solver", "contact", "dt", "k", "apex", "apex_exact", "failure"};
+const std::vector<std::string> contact_rules = {"course", "event"};
+
+std::vector<std::string> contacts_of(const std::string& solver) {
+  return make_solver(solver)->is_adaptive() ? std::vector<std::string>{"event"} : contact_rules;
+}
+// The scene with the study's settings: "bouncing-ball vx0=0 drag=0".
+Scene study_scene(const BounceScene& b) {
+  Scene s = b.scene;
+  s.settings.insert(s.settings.end(), b.use.settings.begin(), b.use.settings.end());
+  return s;
+}
+std::unique_ptr<Problem> ball_of(const BounceScene& b, const std::string& contact) {
+  std::vector<std::string> settings = study_scene(b).settings;
+  settings.push_back("contact=" + contact);
+  return make_problem(b.scene.problem, settings);
+}
+std::vector<std::string> apex_solvers(const BounceScene& b) {
+  const auto fits = solvers_for(*ball_of(b, "course"), SolverKind::any);
+  std::vector<std::string> out;
+  for (const auto& s : trajectory_panel_solvers())
+    if (std::find(fits.begin(), fits.end(), s) != fits.end()) out.push_back(s);
+  return out;
+}
+
+// A run's apexes; a run with none is one row with k = 0 (a point, not a gap).
+std::vector<CsvRow> apex_rows(const BounceScene& b, const std::string& solver, const std::string& contact) {
+  const auto ball = ball_of(b, contact);
+  const double dt = b.use.dts.front();
+  const Track tr = track(*ball, spec_of(solver), dt, b.use.horizon.in_time(*ball), 1);
+  std::vector<CsvRow> rows;
+  for (const Apex& a : apex_heights(ball_law(*ball), tr))
+    rows.push_back({solver, contact, csv_number(dt), std::to_string(a.k), csv_number(a.height),
+                    csv_number(a.height_exact), ""});
+  if (rows.empty()) rows.push_back({solver, contact, csv_number(dt), "0", missing_value, missing_value, ""});
+  rows.back().back() = tr.run.failure;
+  return rows;
 }
 
 std::vector<Case> cases(const SuiteConfig& config) {
@@ -200,9 +272,16 @@ std::vector<Case> cases(const SuiteConfig& config) {
       all.push_back({"trajectories/" + name + "/" + solver, name, snapshot_header,
                      [c, solver] { return snapshot_rows(c, solver); }});
   }
-  for (const auto& r : phase_error_runs)
-    all.push_back({"trajectories/phase-error-kepler/" + r.solver, "phase-error-kepler", phase_error_header,
+  for (const auto& r : phase_error_runs())
+    all.push_back({"trajectories/" + r.table + "/" + r.solver, r.table, phase_error_header,
                    [r, quick] { return phase_error_rows(r, quick); }});
+  for (const auto& b : bounce_scenes()) {
+    const std::string name = "trajectory-" + b.scene.table_name();
+    for (const auto& solver : apex_solvers(b))
+      for (const auto& contact : contacts_of(solver))
+        all.push_back({"trajectories/" + name + "/" + solver + "/" + contact, name, apex_header,
+                       [b, solver, contact] { return apex_rows(b, solver, contact); }});
+  }
   return all;
 }
 
@@ -300,9 +379,9 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
   f.table = s.name;
   f.title = g.title;
   f.caption = "Each panel: one solver's (" + s.a + ", " + s.b + ") in its colour over the " +
-              (s.exact ? "exact solution" : "reference (odeint-rkf78 at rtol = atol = 1e-13)") +
+              (s.exact ? "exact solution" : "reference (" + reference_words() + ")") +
               " in thick grey, on the same axes and scale in every panel. Fixed-step solvers at dt = " + s.dt_label +
-              "; odeint-dopri5 adaptive at rtol = atol = " + format_number(adaptive_tol) + ", sampled every dt." +
+              adaptive_words() + ", sampled every dt." +
               stop_sentence(last, format_significant(t_end, 4)) +
               " Distance from the grey curve's point at the same time, in the drawn coordinates, at the last "
               "drawn time: " + distances + "." + coincidence_sentence(solver_curves(t, s));
@@ -361,10 +440,9 @@ Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
   f.table = t.name;
   f.title = g.title;
   f.caption = "Each panel: one solver's chain (the anchor at the origin and the " + masses + " masses) at each instant in the "
-              "instant's colour, over the reference's chains (odeint-rkf78 at rtol = atol = 1e-13) in thick grey, "
+              "instant's colour, over the reference's chains (" + reference_words() + ") in thick grey, "
               "on the same axes and scale in every panel. "
-              "Fixed-step solvers at dt = " + dt + "; odeint-dopri5 adaptive at rtol = atol = " +
-              format_number(adaptive_tol) + ". A run that stopped has no chain after it." +
+              "Fixed-step solvers at dt = " + dt + adaptive_words() + ". A run that stopped has no chain after it." +
               stop_sentence(last, instants.empty() ? "?" : instants.back());
   f.script = panel_grid_script(g);
   f.height = panel_grid_height(g);
@@ -373,7 +451,15 @@ Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
 
 std::string slope_text(double slope) { return std::isfinite(slope) ? format_significant(slope, 3) : "n/a"; }
 
-Figure phase_error_figure(const CsvTable& t) {
+// "velocity-verlet and odeint-mclachlan4": the runs' solvers that are (or are not) symplectic.
+std::string solvers_where(const std::vector<PhaseErrorRun>& runs, bool symplectic) {
+  std::vector<std::string> names;
+  for (const auto& r : runs)
+    if (r.symplectic == symplectic) names.push_back(r.solver);
+  return join_words(names);
+}
+
+Figure phase_error_figure(const std::vector<PhaseErrorRun>& runs, const CsvTable& t) {
   double orbits = 0;
   for (const auto& r : t.records()) orbits = std::max(orbits, r.number("orbit"));
   const double fit_from = orbits / 10;
@@ -399,20 +485,101 @@ Figure phase_error_figure(const CsvTable& t) {
             solver_style(solver) + " title " + gnuplot_quote(title);
   }
   Figure f;
-  f.name = "phase-error-kepler";
-  f.table = "phase-error-kepler";
-  f.title = "Kepler (e = 0.6): phase error against time, symplectic against non-symplectic";
+  std::string per_order;
+  for (const auto& [order, steps] : runs.front().study.order_steps) {
+    std::vector<std::string> names;
+    for (const auto& r : runs)
+      if (r.order == order) names.push_back(r.solver);
+    per_order += (per_order.empty() ? "" : ", ") + std::string("order ") + std::to_string(order) + " (" +
+                 join_words(names) + ") at " + std::to_string(steps) + " steps an orbit";
+  }
+  f.name = t.name;
+  f.table = t.name;
+  f.title = "Phase error against time on " + runs.front().scene.label() + ", symplectic against non-symplectic";
   f.caption = "|Δλ|: the numerical moon's mean longitude (argument of pericentre plus mean anomaly, from "
-              "its position and velocity) minus the exact one, n t, both unwrapped, at whole orbits; log-log. Order 2 (velocity-verlet, midpoint) at "
-              "2000 steps an orbit, order 4 (odeint-mclachlan4, rk4) at 400. Least-squares slopes of log |Δλ| "
+              "its position and velocity) minus the exact one, n t, both unwrapped, at whole orbits; log-log. " +
+              per_order + ". Least-squares slopes of log |Δλ| "
               "against log t over the last decade (orbit >= " + format_significant(fit_from, 3) + "): " + slopes +
               ". Geometric integration (Hairer, Lubich & Wanner, I.2 and X.3) predicts 1 (linear growth) for the "
-              "symplectic velocity-verlet and odeint-mclachlan4 and 2 (quadratic) for midpoint and rk4." +
+              "symplectic " + solvers_where(runs, true) + " and 2 (quadratic) for " + solvers_where(runs, false) + "." +
               (sign_changes.empty() ? std::string(" No curve changes sign.")
                                     : " Δλ changes sign (|Δλ| dips towards 0) for " + sign_changes + ".") +
               stop_sentence(last_row_per(t, "solver"), format_significant(orbits, 3) + " orbits");
   f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset xlabel 't (orbits)'\n"
              "set ylabel '|phase error Δλ| (rad)'\nset key inside top left box opaque font ',10'\n" + plot;
+  return f;
+}
+
+// Per solver and contact rule, from the figure's rows: the flights it made before the horizon
+// and the largest relative apex error over the scored impacts (as the bounce table scores them).
+std::string apex_sentence(const CsvTable& t) {
+  std::string text;
+  for (const auto& solver : distinct(t, "solver")) {
+    std::string parts;
+    for (const auto& contact : contact_rules) {
+      int flights = 0;
+      double worst = 0;
+      for (const auto& r : t.records()) {
+        if (r.text("solver") != solver || r.text("contact") != contact || r.text("k") == "0") continue;
+        ++flights;
+        if (r.number("k") <= scored_impacts)
+          worst = std::max(worst, std::abs(r.number("apex") / r.number("apex_exact") - 1));
+      }
+      bool ran = false;
+      for (const auto& r : t.records()) ran = ran || (r.text("solver") == solver && r.text("contact") == contact);
+      if (!ran) continue;
+      parts += (parts.empty() ? "" : ", ") + contact + " " + std::to_string(flights) + " flights, " +
+               (flights ? format_significant(100 * worst, 2) + " %" : std::string("no apex"));
+    }
+    text += (text.empty() ? "" : "; ") + solver + " (" + parts + ")";
+  }
+  return text;
+}
+
+Figure apex_figure(const BounceScene& b, const CsvTable& t) {
+  const auto ball = ball_of(b, "course");
+  const BallLaw law = ball_law(*ball);
+  const int drawn = std::max(2, law.impacts_until_rest() - 1);  // the exact law's flights before rest
+  const double dt = b.use.dts.front(), lowest = law.height * law.energy_ratio(drawn);
+  const std::string K = gnuplot_column(t, "k"), A = gnuplot_column(t, "apex"), C = gnuplot_column(t, "contact");
+  PanelGrid g;
+  g.columns = 3;
+  g.panel_height = 280;
+  g.title = "Apex heights on " + study_scene(b).label() + ", dt = " + format_number(dt) +
+            " s: one panel per solver";
+  g.axes = "set logscale y\nset format y '10^{%L}'\nset xrange [0.5:" + std::to_string(drawn) + ".5]\nset yrange [" +
+           format_significant(lowest / 4, 2) + ":" + format_significant(3 * law.height, 2) +
+           "]\nset xlabel 'impact k' offset 0,0.5\nset ylabel 'apex after impact k (m)' offset 1,0\n"
+           "set key inside top right nobox noopaque font ',9' samplen 2 spacing 0.9\n";
+  const std::string exact = format_number(law.height) + "*" + format_number(law.restitution) + "**(2*x)";
+  for (const auto& solver : distinct(t, "solver")) {
+    const LineStyle line = solver_line(solver);
+    const std::string colour = std::string("lc rgb '") + line.colour + "'";
+    Panel p;
+    p.title = solver;
+    p.plot = "plot " + exact + " with lines lw 5 " + grey + " title 'exact h e^{2k}'";
+    for (const auto& contact : contacts_of(solver))
+      p.plot += ", \\\n     data using " + K + ":(strcol(1) eq " + gnuplot_quote(solver) + " && strcol(" + C + ") eq " +
+                gnuplot_quote(contact) + " ? $" + A + " : NaN) with linespoints lw 1.5 " + colour +
+                (contact == "course" ? " pt 7 ps 0.6 dt 1" : " pt 6 ps 0.8 dt 2") + " title " +
+                gnuplot_quote(contact + " contacts");
+    g.panels.push_back(p);
+  }
+  Figure f;
+  f.name = t.name;
+  f.table = t.name;
+  f.title = g.title;
+  f.caption = "Each panel: one solver's highest point of each flight (after impact k, up to impact k + 1), read off "
+              "its state every step, over the exact law h e^{2k} (thick grey, h = " + format_number(law.height) +
+              " m, e = " + format_number(law.restitution) + "), on the same axes in every panel; log scale. Solid: "
+              "the course's contacts (the state repaired after the step that crossed the floor); dashed: event "
+              "contacts (the crossing located inside the step). An adaptive solver locates every crossing whatever "
+              "the rule, so it runs once. Sampling every dt misses a top by at most g dt^2/8 = " +
+              format_significant(law.gravity * dt * dt / 8, 2) + " m. Flights before T = " +
+              b.use.horizon.text(*ball) + " and the largest relative apex error over impacts 1.." +
+              std::to_string(scored_impacts) + ": " + apex_sentence(t) + ".";
+  f.script = panel_grid_script(g);
+  f.height = panel_grid_height(g);
   return f;
 }
 
@@ -422,7 +589,13 @@ std::vector<Figure> figures(const Tables& tables) {
     if (auto it = tables.find(s.name); it != tables.end()) all.push_back(phase_figure(s, it->second));
   for (const auto& c : chain_scenes())
     if (auto it = tables.find("snapshots-" + c.scene.table_name()); it != tables.end()) all.push_back(snapshots_figure(c, it->second));
-  if (auto it = tables.find("phase-error-kepler"); it != tables.end()) all.push_back(phase_error_figure(it->second));
+  std::map<std::string, std::vector<PhaseErrorRun>> by_table;
+  for (const auto& r : phase_error_runs()) by_table[r.table].push_back(r);
+  for (const auto& [name, runs] : by_table)
+    if (auto it = tables.find(name); it != tables.end()) all.push_back(phase_error_figure(runs, it->second));
+  for (const auto& b : bounce_scenes())
+    if (auto it = tables.find("trajectory-" + b.scene.table_name()); it != tables.end())
+      all.push_back(apex_figure(b, it->second));
   return all;
 }
 
@@ -440,8 +613,13 @@ Experiment trajectories_experiment() {
               "; the chains of " + declared_text(chain_scenes(), [](const auto& c) {
                 return "dt = " + c.use.dt.text(*make_scene(c.scene)) + ", " + std::to_string(c.use.instants) + " instants";
               }) +
-              "; and kepler's phase error against time for symplectic and non-symplectic methods of orders 2 and 4 "
-          "(10^4 orbits; quick 10^3) with fitted log-log slopes.",
+              "; the apex heights of " + declared_text(bounce_scenes(), [](const auto& b) {
+                return "dt = " + format_number(b.use.dts.front()) + ", " + b.use.horizon.text(*make_scene(b.scene)) +
+                       ", course and event contacts";
+              }) +
+              "; and the phase error against time of " + declared_text(declared_scenes(&SuiteUse::phase_error), [](const auto& d) {
+                return std::to_string(d.use.periods_full) + " periods, quick " + std::to_string(d.use.periods_quick);
+              }) + " for symplectic and non-symplectic methods of the same orders, with fitted log-log slopes.",
           cases, figures};
 }
 

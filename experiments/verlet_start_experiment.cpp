@@ -31,10 +31,21 @@
 namespace solverlab {
 
 std::vector<StartScene> start_scenes() {
-  const double orbit = 2 * M_PI;
-  return {{{"harmonic", {"v0=0"}}, "harmonic-rest", 0.02, 50, "0.02", 10, 1e-3, 0.1},
-          {{"harmonic", {"v0=1"}}, "harmonic-moving", 0.02, 50, "0.02", 10, 1e-3, 0.1},
-          {{"kepler", {}}, "kepler", orbit / 400, 10 * orbit, "2π/400", orbit, 2e-4, 0.02}};
+  std::vector<StartScene> all;
+  for (const auto& d : declared_scenes(&SuiteUse::verlet_start)) {
+    const StartStudy& u = d.use;
+    auto variants = u.variants;
+    if (variants.empty()) variants.push_back({"", {}});
+    for (const auto& [suffix, settings] : variants) {
+      Scene scene = d.scene;
+      scene.settings.insert(scene.settings.end(), settings.begin(), settings.end());
+      const auto p = make_scene(scene);
+      all.push_back({scene, scene.table_name() + (suffix.empty() ? "" : "-" + suffix), u.dt.in_time(*p),
+                     u.trace.in_time(*p), u.dt.text(*p), u.converge.in_time(*p), u.dt_min, u.dt_max,
+                     u.converge.text(*p)});
+    }
+  }
+  return all;
 }
 
 std::vector<std::string> start_solvers() {
@@ -197,7 +208,7 @@ std::string plot_starts(const std::string& x, const std::string& y, const std::s
 
 Figure trace_figure(const std::string& name, const CsvTable& table) {
   const StartScene& s = scene_of(name);
-  const bool kepler = s.scene.problem == "kepler";
+  const auto period = make_scene(s.scene)->period();
   Figure f;
   f.name = name;
   f.table = name;
@@ -212,8 +223,10 @@ Figure trace_figure(const std::string& name, const CsvTable& table) {
   f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' noenhanced margins 0.09,0.68,0.09,0.91 "
              "spacing 0,0.08\nunset title\nset logscale y\nset format y '10^{%L}'\n"
              "set key outside right top box opaque font ',10'\nset ylabel 'state error, max norm'\nunset xlabel\n" +
-             plot_starts("5", "$6", "lines", {}) + "\nset ylabel '|E - E_0| / E_{scale}'\nset xlabel 't (time units; " +
-             (kepler ? "one orbit" : "period") + " = 2π)'\nunset key\n" + plot_starts("5", "abs($8)", "lines", {}) +
+             plot_starts("5", "$6", "lines", {}) + "\nset ylabel '|E - E_0| / E_{scale}'\nset xlabel " +
+             gnuplot_quote("t (time units" + (period ? "; period = " + period->formula + " = " +
+                                                           format_significant(period->value, 4) : std::string()) + ")") +
+             "\nunset key\n" + plot_starts("5", "abs($8)", "lines", {}) +
              "\nunset multiplot";
   return f;
 }
@@ -239,7 +252,7 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
   f.name = name;
   f.table = name;
   f.title = "Convergence of each start on " + s.scene.label() + ", final error at T = " +
-            (s.scene.problem == "kepler" ? std::string("one orbit") : csv_number(s.t_converge));
+            s.t_converge_text;
   f.caption = "Final error against the exact solution at the horizon, against dt, log-log; the legend gives "
               "the order fitted over errors below 1e-1 ('none' when no error is that small; points missing "
               "where a run blew up). Grey: slopes 1 and 2." +
@@ -301,8 +314,13 @@ Experiment verlet_start_experiment() {
     if (!is_reference(spec)) starts.push_back(spec);
   Experiment e{"verlet-start", start_names(false) + ": how the start sets the order",
                start_names(false) + " with each start (" + join_words(starts) + "), " +
-                   start_names(true) + " as the reference: error and energy error against time against the exact solution (harmonic from "
-               "rest and with v0=1, kepler e=0.6), and the final error against dt with the fitted order.",
+                   start_names(true) + " as the reference: error and energy error against time against the exact solution (" +
+                   [] {
+                     std::vector<std::string> scenes;
+                     for (const auto& s : start_scenes()) scenes.push_back(s.scene.label());
+                     return join_words(scenes);
+                   }() +
+                   "), and the final error against dt with the fitted order.",
                cases, figures};
   e.report_tables = report_tables;
   return e;

@@ -18,9 +18,11 @@ struct StartScene {
   std::string dt_label;      // dt for titles
   double t_converge;         // the convergence horizon
   double dt_min, dt_max;     // the convergence sweep
+  std::string t_converge_text;  // "10 time units", "1 period"
 };
 
-// harmonic (x0 = 1, v0 = 0), harmonic v0 = 1, kepler (e = 0.6); every one has an exact solution.
+// Every scene that declares a verlet-start study (problems/suite_use.h, StartStudy), once per
+// variant: harmonic (x0 = 1, v0 = 0), harmonic v0 = 1, kepler (e = 0.6); each has an exact solution.
 std::vector<StartScene> start_scenes();
 // For each multistep solver that declares a one-step twin (SolverProperties::one_step_twin)
 // and has a `start` option: the twin (the reference line), then the solver with each start

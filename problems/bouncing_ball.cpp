@@ -81,6 +81,7 @@ class BouncingBall final : public Problem {
   }
 
   bool has_constraints() const override { return true; }
+  bool has_floor() const override { return true; }
   bool event_contacts() const override { return event_; }
   bool do_constraints(double t, State& s, std::vector<ContactEvent>* events) const override {
     bool changed = false;
@@ -207,7 +208,15 @@ ProblemEntry bouncing_ball_problem() {
           [](const Parameters& p) { return std::make_unique<BouncingBall>(p); },
           {{.scene_class = SceneClass::contacts,
             .purpose = "The bouncing ball: the course's contact repair against located contacts, and "
-                       "apex heights against the exact law."}}};
+                       "apex heights against the exact law.",
+            // The headline solvers, each with the course's repair (the ball sinks below the floor,
+            // bounces late) beside the crossing located in the step.
+            .animation = AnimationUse{.variants = {{"contact=course"}, {"contact=event"}}, .settings = {"drag=0"},
+                                      .dt = {.time = 0.02}, .span = {.time = 4}, .columns = 2},
+            // Dropped from rest with no drag, the exact law holds (experiments/bouncing_ball_helpers.h):
+            // t_inf = 4.06 s, so 5 s sees it come to rest.
+            .bounces = BounceStudy{.settings = {"vx0=0", "drag=0"}, .horizon = {.time = 5}, .trajectory = {.time = 2},
+                                   .dts = {1e-2, 1e-3}}}}};
 }
 
 }  // namespace solverlab

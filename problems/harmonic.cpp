@@ -81,7 +81,13 @@ ProblemEntry harmonic_problem() {
             .portrait = Portrait{.a = "x", .b = "v", .a_label = "position x", .b_label = "velocity v",
                                  .dt = {.per_period = 20}, .quick = {.periods = 4}, .full = {.periods = 4},
                                  .equal_scale = true, .points = true},
-            .stability = StabilitySweep{.full = {{}}}}}};
+            .stability = StabilitySweep{.full = {{}}},
+            // From rest position Verlet's motionless start costs an order; moving, all of it. At
+            // dt = 0.02 over T = 50 the start's h/2 offset is 12x the phase error both starts share.
+            .verlet_start = StartStudy{.variants = {{"rest", {"v0=0"}}, {"moving", {"v0=1"}}},
+                                       .dt = {.time = 0.02}, .trace = {.time = 50}, .converge = {.time = 10},
+                                       .dt_min = 1e-3, .dt_max = 0.1},
+            .iterations = IterationStudy{.horizon = {.time = 10}, .dts = {0.1, 0.03, 0.01}}}}};
 }
 
 }  // namespace solverlab

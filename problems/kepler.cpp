@@ -146,7 +146,18 @@ ProblemEntry kepler_problem() {
             // 200 steps an orbit: Euler's and implicit Euler's orbits leave the ellipse within a
             // few orbits while the symplectic ones precess about it.
             .portrait = Portrait{.a = "x", .b = "y", .a_label = "x", .b_label = "y", .dt = {.per_period = 200},
-                                 .quick = {.periods = 10}, .full = {.periods = 20}, .equal_scale = true, .in_space = true}}}};
+                                 .quick = {.periods = 10}, .full = {.periods = 20}, .equal_scale = true, .in_space = true},
+            // 200 steps an orbit, 3 orbits: euler spirals out, implicit-euler falls in, midpoint
+            // drifts, rk4 and velocity-verlet stay on the ellipse.
+            .animation = AnimationUse{.solvers = {"euler", "midpoint", "rk4", "velocity-verlet", "implicit-euler"},
+                                      .dt = {.per_period = 200}, .span = {.periods = 3}},
+            // It starts at pericentre with |v| = 2: from rest the moon would fall into the centre.
+            .verlet_start = StartStudy{.dt = {.per_period = 400}, .trace = {.periods = 10}, .converge = {.periods = 1},
+                                       .dt_min = 2e-4, .dt_max = 0.02},
+            .iterations = IterationStudy{.horizon = {.periods = 1}, .dts = {0.01, 0.003, 0.001}},
+            // Orders 2 and 4 at steps where the errors stay well above round-off over 10^4 orbits.
+            .phase_error = PhaseErrorStudy{.order_steps = {{2, 2000}, {4, 400}}, .periods_quick = 1000,
+                                           .periods_full = 10000, .samples = 120}}}};
 }
 
 }  // namespace solverlab

@@ -52,6 +52,10 @@ class Problem {
   // An external, time-dependent force (forced-oscillator): f depends on t, so the energy
   // is not conserved and a solver must pass every stage its own time.
   virtual bool forces_depend_on_time() const { return false; }
+  // How a picture of the scene is drawn (experiments/animation.h): its points hang from a
+  // fixed anchor at the origin (a pendulum, a pinned chain), or it moves above a floor at y = 0.
+  virtual bool anchored_at_origin() const { return false; }
+  virtual bool has_floor() const { return false; }
 
   // Energy (the CSV column) and further invariants, by name.
   virtual bool has_energy() const { return false; }

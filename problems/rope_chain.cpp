@@ -46,6 +46,7 @@ class RopeChain final : public Problem {
         k_(n_ * K_),
         c_(n_ * p.get("damping")) {}
 
+  bool anchored_at_origin() const override { return anchored_; }
   std::string name() const override { return "rope-chain"; }
   std::vector<std::string> component_names() const override {
     std::vector<std::string> names(size_t(4) * n_);
@@ -262,7 +263,11 @@ ProblemEntry rope_chain_problem() {
             // errors grow); omega dt = 0.2 at 199 rad/s, 10x inside velocity Verlet's limit.
             .energy = LongRun{.dt = {.time = 1e-3}, .quick = {.time = 20}, .full = {.time = 50}},
             // At dt = 0.002 (omega dt = 0.4) euler blows up before the last instant.
-            .snapshots = Snapshots{.dt = {.time = 0.002}, .spacing = 0.4, .instants = 6}},
+            .snapshots = Snapshots{.dt = {.time = 0.002}, .spacing = 0.4, .instants = 6},
+            // omega dt = 0.4 at the highest frequency: euler blows up, implicit-euler damps the
+            // fast modes, the symplectic ones swing.
+            .animation = AnimationUse{.solvers = {"euler", "symplectic-euler", "velocity-verlet", "implicit-euler"},
+                                      .dt = {.time = 0.002}, .span = {.time = 2}, .columns = 2}},
            // The stiff preset (issue 15's guide): K = 1e4, highest frequency ~1990 rad/s, so an explicit
            // solver needs dt below ~1.4e-3 (RK4) whatever accuracy is asked, while an implicit one is
            // limited by accuracy alone. The chain is then nearly inextensible: a swinging rope.

@@ -38,6 +38,7 @@ class SpringPendulum final : public Problem {
   }
 
   int position_count() const override { return 2; }
+  bool anchored_at_origin() const override { return true; }
   bool forces_depend_on_velocity() const override { return c_ > 0; }
   void acceleration(double, ConstVector q, ConstVector v, Vector a) const override {
     const double r = std::hypot(q[0], q[1]);

@@ -64,6 +64,7 @@ std::vector<std::string> missing_declarations(const SuiteUse& use) {
       need(use.stability.has_value(), "stability");
       break;
     case SceneClass::contacts:
+      need(use.bounces.has_value(), "bounces");
       break;
   }
   return missing;

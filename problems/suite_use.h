@@ -91,6 +91,56 @@ struct StabilitySweep {
   std::vector<std::vector<std::string>> quick = {};  // empty: the full list
 };
 
+// ---- The course demonstrations: experiments about a method (or a contact rule), run on every
+// scene that declares them. Names of solvers here are the ones a lecture contrasts on the scene.
+
+// An animation (experiments/animation.h): the scene under several solvers, one panel each.
+struct AnimationUse {
+  std::vector<std::string> solvers = {};  // one panel each; empty: the course's headline ones (showcase 1)
+  // Each solver once per variant (extra "k=v" settings, e.g. {"contact=course"}, {"contact=event"}),
+  // the variant's value in its panel's title; empty: once.
+  std::vector<std::vector<std::string>> variants = {};
+  std::vector<std::string> settings = {};  // over the use's
+  Step dt = {};
+  Span span = {};
+  int columns = 3;
+};
+
+// verlet-start: position Verlet's start (solvers/position_verlet.cpp) on a scene with an exact
+// solution: its error against time over `trace` at `dt`, and its convergence over `converge`.
+struct StartStudy {
+  // The configurations run, each a table suffix and settings over the use's ("rest", {"v0=0"});
+  // empty: the use itself, its table name alone.
+  std::vector<std::pair<std::string, std::vector<std::string>>> variants = {};
+  Step dt = {};
+  Span trace = {}, converge = {};
+  double dt_min = 0, dt_max = 0;  // the convergence sweep
+};
+
+// backwind-iterations: the global error at `horizon` against the number of corrections, at
+// each of `dts` (decreasing).
+struct IterationStudy {
+  Span horizon = {};
+  std::vector<double> dts = {};
+};
+
+// The along-track (phase) error of an orbit against time (experiments/metrics/phase_error.h):
+// for each order, a symplectic and a non-symplectic one-step solver of that order (chosen from
+// their declared properties) at `steps_per_period` steps a period.
+struct PhaseErrorStudy {
+  std::vector<std::pair<int, int>> order_steps = {};  // (order, steps per period)
+  long periods_quick = 0, periods_full = 0;
+  int samples = 0;  // points a curve
+};
+
+// The bounce experiments (experiments/bounces_experiment.cpp, the trajectories' apex
+// panels): impacts against the exact law of a ball dropped from rest.
+struct BounceStudy {
+  std::vector<std::string> settings = {};  // over the use's (e.g. no drag, no sideways speed)
+  Span horizon = {}, trajectory = {};
+  std::vector<double> dts = {};  // the fixed steps, coarse first
+};
+
 struct SuiteUse {
   std::vector<std::string> settings = {};  // "k=v" over the defaults
   // A second use of the same problem needs a name for its tables and figures
@@ -103,6 +153,11 @@ struct SuiteUse {
   std::optional<Portrait> portrait = {};
   std::optional<Snapshots> snapshots = {};
   std::optional<StabilitySweep> stability = {};
+  std::optional<AnimationUse> animation = {};
+  std::optional<StartStudy> verlet_start = {};
+  std::optional<IterationStudy> iterations = {};
+  std::optional<PhaseErrorStudy> phase_error = {};
+  std::optional<BounceStudy> bounces = {};
 };
 
 // What a class requires a scene to declare; empty when it has all of it, else what is missing.

@@ -10,7 +10,7 @@
 #      with its default relative output; fails unless it exits 0, every figure script
 #      (.gp) has its PNG and SVG (an animation's: its GIF) and index.html says no figure was
 #      "not drawn"
-#   3. asan: a Debug build with -D_GLIBCXX_ASSERTIONS (bounds-checked standard containers)
+#   3. asan: a Debug build (solverlab and its tests; the benchmarks are the release build's) with -D_GLIBCXX_ASSERTIONS (bounds-checked standard containers)
 #      and ASan + UBSan (preset asan), the unit tests and `suite --quick`, which must finish
 #      with no sanitizer report or assertion (any halts the process: exit != 0)
 #   4. fuzz: clang libFuzzer build (preset fuzz), each target for FUZZ_SECONDS (30) from

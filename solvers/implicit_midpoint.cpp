@@ -16,7 +16,8 @@ SolverProperties properties() {
           .time_reversible = true,
           .a_stable = true,
           .stability_function = [](const Parameters&) { return RationalFunction{{{1.0, 0.5}}, {{1.0, -0.5}}}; },
-          .showcase = 3};
+          .showcase = 3,
+          .trajectory_panel = true};
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ namespace {
 SolverProperties properties() {
   return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
           .showcase = 1,
+          .trajectory_panel = true,
           .state_passes = 23};  // 4 f 8 + 3 stages x 3 + (s2 = s1 + h/6 (k1 + 2 k2 + 2 k3 + k4)) 6
 }
 

@@ -121,6 +121,10 @@ struct SolverProperties {
   // contrasts them with (AB2, position Verlet); 3 adds the other symplectic ones
   // (symplectic Euler, implicit midpoint). 0: not a headline method.
   int showcase = 0;
+  // A panel of the trajectory figures (issue 15): the family the course contrasts on a moving
+  // scene, one of each kind: explicit Runge-Kutta, multistep, backwind, symplectic, implicit,
+  // and a library adaptive one. false: not drawn there.
+  bool trajectory_panel = false;
   // State-sized array passes per step (reads + writes) of the hand-written update: the
   // memory-bandwidth floor of docs/performance.md. 0: not modelled.
   double state_passes = 0;

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "experiments/bouncing_ball_helpers.h"
+#include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 
@@ -77,6 +78,33 @@ TEST(BounceErrors, NoImpactIsNoError) {
   EXPECT_FALSE(e.time_error);
   EXPECT_FALSE(e.rest_impact);
   EXPECT_EQ(e.impacts, 0);
+}
+
+// Apexes: flight k runs from impact k to k + 1, its top at their midpoint, 1.5, 2.25 and 2.625 s,
+// all on the 1e-3 grid, at h e^(2k) = 4.905 / 4^k m. rk4 is exact on a parabola and event contacts
+// bounce at the crossing, so the sampled tops are the exact ones; the fourth impact rests the
+// ball, so there are three flights.
+TEST(ApexHeights, EventContactsReachTheExactApexOfEveryFlight) {
+  auto p = ball("event");
+  const BallLaw law = ball_law(*p);
+  const auto apexes = apex_heights(law, track(*p, "rk4", 1e-3, 4, 1));
+  ASSERT_EQ(apexes.size(), 3u);
+  for (int k = 1; k <= 3; ++k) {
+    EXPECT_EQ(apexes[k - 1].k, k);
+    EXPECT_NEAR(apexes[k - 1].height_exact, 4.905 / std::pow(4.0, k), 1e-12) << k;
+    EXPECT_NEAR(apexes[k - 1].height, 4.905 / std::pow(4.0, k), 1e-9) << k;
+  }
+}
+
+// The flip: the course's repair after a step of 0.03 s (which does not divide the impact
+// times) reflects the overshoot, and the first apex is off by more than 1 %; sampled every
+// 0.03 s an exact flight's top would be missed by at most g dt^2/8 = 1.1e-3 m (0.09 %).
+TEST(ApexHeights, CourseContactsAtACoarseStepMissTheLaw) {
+  auto p = ball("course");
+  const BallLaw law = ball_law(*p);
+  const auto apexes = apex_heights(law, track(*p, "rk4", 0.03, 3, 1));
+  ASSERT_FALSE(apexes.empty());
+  EXPECT_GT(std::abs(apexes[0].height / apexes[0].height_exact - 1), 0.01);
 }
 
 }  // namespace

@@ -95,20 +95,12 @@ TEST(SceneDeclarations, SpansAndStepsCountTheScenesPeriods) {
 TEST(SceneDeclarations, NoSceneNameIsAStringLiteralOfTheExperimentsOrReports) {
   std::vector<std::string> names;
   for (const auto& e : problem_registry()) names.push_back(e.name);
-  // Listed so that they cannot grow unseen. These reproduce the course's own demonstrations on
-  // the course's named scenes, as the claims do: the bouncing-ball experiment (the ball's
-  // apex law and its contact modes), verlet-start (position Verlet started from rest on the
-  // oscillator, and on the orbit), backwind-iterations (the course's harmonic and kepler
-  // examples), the trajectories experiment's phase-error-kepler (the along-track error is an
-  // orbit's), the stability-region measurement, which is defined on Dahlquist's test
-  // equation, and the animations issue 15 names by scene (animation-kepler.gif, ...), whose
-  // drawing picks a chain or a floor by the scene's name (to be declared: open work).
-  const std::string found = names_in_experiments_and_reports(
-      names, {"experiments/bouncing_ball_experiment.cpp", "experiments/bouncing_ball_helpers.cpp",
-              "experiments/bouncing_ball_helpers.h", "experiments/verlet_start_experiment.cpp",
-              "experiments/verlet_start_experiment.h", "experiments/backwind_iterations_experiment.cpp",
-              "experiments/trajectories_experiment.cpp", "experiments/metrics/stability_functions.cpp",
-              "experiments/animations_experiment.cpp", "experiments/animation.cpp"});
+  // One exception, listed so that it cannot grow unseen: the stability-region measurement,
+  // which is defined on Dahlquist's test equation (one step on y' = z y, z = h lambda, set
+  // through its parameters). The course demonstrations (bounces, verlet-start, backwind
+  // iterations, phase error, animations) take their scenes from declarations
+  // (problems/suite_use.h), and a picture finds an anchor or a floor through the Problem.
+  const std::string found = names_in_experiments_and_reports(names, {"experiments/metrics/stability_functions.cpp"});
   EXPECT_EQ(found, "") << "scene names in experiments/ or reports/ (declare it in the scene instead):" << found;
 }
 
@@ -121,7 +113,7 @@ TEST(SceneDeclarations, ARegisteredSceneReachesEveryExperimentItsDeclarationsFit
     if (listed.item.id.find("planar-pendulum") != std::string::npos) ++cases[listed.experiment->name];
   for (const char* fits : {"convergence", "work-precision", "energy", "trajectories"})
     EXPECT_GT(cases[fits], 5) << fits;
-  for (const char* does_not : {"stability", "bouncing-ball"}) EXPECT_EQ(cases[does_not], 0) << does_not;
+  for (const char* does_not : {"stability", "bounces"}) EXPECT_EQ(cases[does_not], 0) << does_not;
 }
 
 // What the pendulum's runs show is physics, not the declarations: velocity Verlet keeps the

@@ -317,13 +317,10 @@ TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
   std::vector<std::string> names;  // the compiled-in solvers (tests register others)
   for (const auto& e : solver_registry())
     if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
-  // Still naming its solvers, knowingly: the trajectories experiment draws the lecture's
-  // panels issue 15 lists by name (the kepler orbit's ten solvers, the phase-error pairs).
-  // The animations experiment likewise: issue 15 item 2 names the kepler and rope solvers
-  // of the lecture's animations (its ball panels come from SolverProperties::showcase).
-  // They are the exceptions, listed here so that they cannot grow unseen.
-  const std::string found = names_in_experiments_and_reports(
-      names, {"experiments/trajectories_experiment.cpp", "experiments/animations_experiment.cpp"});
+  // No exception: the trajectories' panels are SolverProperties::trajectory_panel, the
+  // phase-error pairs are chosen by symplectic and order, and the solvers an animation
+  // contrasts are its scene's declaration (problems/, AnimationUse).
+  const std::string found = names_in_experiments_and_reports(names, {});
   EXPECT_EQ(found, "") << "solver names in experiments/ or reports/ (declare a property instead):" << found;
 }
 

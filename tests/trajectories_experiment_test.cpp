@@ -200,3 +200,40 @@ TEST(TrajectoriesExperiment, RopeSnapshotsStopAtTheBlowUpAndStartStraight) {
 
 }  // namespace
 }  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// Apex heights (trajectory-bouncing-ball): with event contacts rk4 (exact on a parabola) bounces
+// at the crossing, so each flight's sampled top is the exact apex h e^(2k) less at most what
+// sampling every dt misses, g dt^2 / 8. The caption's per-solver numbers are the table's.
+TEST(TrajectoriesExperiment, ApexHeightsFollowTheLawWithEventContactsAndTheCaptionSaysSo) {
+  const CsvTable t = run_table("trajectory-bouncing-ball");
+  ASSERT_FALSE(t.rows.empty());
+  const double g = 9.81;
+  int checked = 0;
+  for (const auto& r : t.records()) {
+    if (r.text("solver") != "rk4" || r.text("contact") != "event" || r.number("k") > 5) continue;
+    const double dt = r.number("dt");
+    EXPECT_LE(r.number("apex"), r.number("apex_exact") + 1e-9) << r.text("k");
+    EXPECT_GE(r.number("apex"), r.number("apex_exact") - g * dt * dt / 8 - 1e-9) << r.text("k");
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+  const auto figures = figures_of(t);
+  ASSERT_EQ(figures.size(), 1u);
+  for (const std::string contact : {"course", "event"}) {
+    int flights = 0;
+    double worst = 0;
+    for (const auto& r : t.records())
+      if (r.text("solver") == "rk4" && r.text("contact") == contact && r.text("k") != "0") {
+        ++flights;
+        if (r.number("k") <= 5) worst = std::max(worst, std::abs(r.number("apex") / r.number("apex_exact") - 1));
+      }
+    const std::string said = contact + " " + std::to_string(flights) + " flights, " + format_significant(100 * worst, 2) + " %";
+    EXPECT_NE(figures[0].caption.find(said), std::string::npos) << said << " not in: " << figures[0].caption;
+  }
+}
+
+}  // namespace
+}  // namespace solverlab

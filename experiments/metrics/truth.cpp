@@ -11,15 +11,13 @@
 
 namespace solverlab {
 
-namespace {
-
-// The registered solver that declares the role (SolverProperties::truth); the first in
-// registry order, so that a later registration cannot displace it.
 std::string truth_solver(TruthRole role) {
   for (const auto& e : solver_registry())
     if (e.properties.truth == role) return e.name;
   throw std::logic_error("no registered solver declares the truth role it needs");
 }
+
+namespace {
 
 // One tight adaptive reference run to t_end; on failure `note` says why.
 State reference_state(const Problem& problem, const std::string& name, double t_end,

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "problems/problem.h"
+#include "solvers/solver.h"
 
 namespace solverlab {
 
@@ -29,5 +30,8 @@ inline constexpr double truth_max_relative_bar = 1e-9;
 const Truth& truth_at(const Problem& problem, double t_end);
 // "odeint-rkf78/gsl-rk8pd": the reference and its cross-check, as captions name them.
 std::string truth_label();
+// The registered solver that declares the role (SolverProperties::truth); the first in
+// registry order, so that a later registration cannot displace it.
+std::string truth_solver(TruthRole role);
 
 }  // namespace solverlab

@@ -1,8 +1,9 @@
-// bouncing-ball — how each solver's bounces follow the exact law (drag 0, vx0 = 0,
-// height 1 m, e = 0.8, rest_speed 0.05 m/s; experiments/bouncing_ball_helpers.h):
+// bounces — how each solver's bounces follow the exact law, on every scene that declares
+// bounces (problems/suite_use.h, BounceStudy; the bouncing ball: drag 0, vx0 = 0, height 1 m,
+// e = 0.8, rest_speed 0.05 m/s; experiments/bouncing_ball_helpers.h):
 //   impact times t_k = t0 (1 + e - 2 e^k)/(1 - e), t0 = sqrt(2 h/g), and vertical energy
 //   after impact k, E_k/(g h) = e^(2k); the ball rests at impact 21 (e^k g t0 < rest_speed).
-// Per hand-written fixed-step solver, dt = 1e-2 and 1e-3, T = 5 s (t_inf = 4.06 s), with
+// Per hand-written fixed-step solver, at the declared steps (dt = 1e-2 and 1e-3) to T = 5 s (t_inf = 4.06 s), with
 // contact=course (the course's doConstraints repairs s2 after the step: the impact is
 // recorded at the step's end, so t_k is late by up to dt) against contact=event (the loop
 // bisects the step for the crossing). The adaptive references always locate the crossing
@@ -26,9 +27,13 @@
 namespace solverlab {
 namespace {
 
-const std::vector<std::string> ball_settings = {"vx0=0", "drag=0"};
-constexpr double horizon = 5, trajectory_horizon = 2, reference_tol = 1e-10;
-const std::vector<double> dts = {1e-2, 1e-3};
+constexpr double reference_tol = 1e-10;
+
+// The scenes that declare bounces (problems/suite_use.h, BounceStudy: the ball dropped from
+// rest with no drag), each with its tables' and figures' stem ("bouncing-ball").
+using BounceScene = Declared<BounceStudy>;
+std::vector<BounceScene> bounce_scenes() { return declared_scenes(&SuiteUse::bounces); }
+std::string stem(const BounceScene& b) { return b.scene.table_name(); }
 // The course's headline one- and two-step methods (SolverProperties::showcase <= 2): what
 // position-verlet and ab2 do at a bounce beside the one-step ones.
 std::vector<std::string> trajectory_solvers() { return showcase_solvers(2); }
@@ -38,20 +43,21 @@ const CsvRow bounce_header = {"solver", "family", "contact", "dt", "tol", "k", "
                               "rested", "failure", "f_evals"};
 const CsvRow trajectory_header = {"solver", "t", "y", "y_exact"};
 
-std::vector<std::string> with_contact(const std::string& contact) {
-  std::vector<std::string> s = ball_settings;
+std::unique_ptr<Problem> ball_with(const BounceScene& b, const std::string& contact) {
+  std::vector<std::string> s = b.scene.settings;
+  s.insert(s.end(), b.use.settings.begin(), b.use.settings.end());
   s.push_back("contact=" + contact);
-  return s;
+  return make_problem(b.scene.problem, s);
 }
 
 // One run's impacts as rows; a run with none is one row with k = 0 (a point, not a gap).
-std::vector<CsvRow> bounce_rows(const std::string& solver, const std::string& contact,
+std::vector<CsvRow> bounce_rows(const BounceScene& b, const std::string& solver, const std::string& contact,
                                 std::optional<double> dt, std::optional<double> tol) {
-  auto ball = make_problem("bouncing-ball", with_contact(contact));
+  auto ball = ball_with(b, contact);
   auto s = make_solver(tol ? solver + ":rtol=" + format_number(*tol) + ",atol=" + format_number(*tol) : solver);
   RunOptions options;
   options.dt = dt.value_or(0);
-  options.t_end = horizon;
+  options.t_end = b.use.horizon.in_time(*ball);
   const RunResult run = simulate(*ball, *s, options);
   const BallLaw law = ball_law(*ball);
   const CsvRow head = {solver, solver_family(solver), contact, dt ? csv_number(*dt) : missing_value,
@@ -77,30 +83,33 @@ std::vector<CsvRow> bounce_rows(const std::string& solver, const std::string& co
 
 std::vector<Case> cases(const SuiteConfig&) {
   std::vector<Case> all;
-  auto ball = make_problem("bouncing-ball", with_contact("course"));
-  for (const auto& solver : solvers_for(*ball, SolverKind::fixed_step)) {
-    if (solver_family(solver) != "hand-written") continue;
-    for (const std::string contact : {"course", "event"})
-      for (double dt : dts)
-        all.push_back({"bouncing-ball/" + solver + "/" + contact + "/dt=" + format_number(dt),
-                       "bouncing-ball-bounces", bounce_header,
-                       [solver, contact, dt] { return bounce_rows(solver, contact, dt, std::nullopt); }});
+  for (const auto& b : bounce_scenes()) {
+    const auto ball = ball_with(b, "course");
+    const std::string bounces = stem(b) + "-bounces", trajectory = stem(b) + "-trajectory";
+    for (const auto& solver : solvers_for(*ball, SolverKind::fixed_step)) {
+      if (solver_family(solver) != "hand-written") continue;
+      for (const std::string contact : {"course", "event"})
+        for (double dt : b.use.dts)
+          all.push_back({stem(b) + "/" + solver + "/" + contact + "/dt=" + format_number(dt), bounces, bounce_header,
+                         [b, solver, contact, dt] { return bounce_rows(b, solver, contact, dt, std::nullopt); }});
+    }
+    for (const auto& solver : solvers_for(*ball, SolverKind::adaptive))
+      all.push_back({stem(b) + "/" + solver, bounces, bounce_header,
+                     [b, solver] { return bounce_rows(b, solver, "event", std::nullopt, reference_tol); }});
+    for (const auto& solver : trajectory_solvers())
+      all.push_back({trajectory + "/" + solver, trajectory, trajectory_header, [b, solver] {
+                       auto ball = ball_with(b, "course");
+                       auto s = make_solver(solver);
+                       std::vector<CsvRow> rows;
+                       State exact;
+                       const RunOptions options{b.use.dts.front(), b.use.trajectory.in_time(*ball)};
+                       simulate(*ball, *s, options, [&](long, double t, const State& x) {
+                         ball->exact(t, exact);
+                         rows.push_back({solver, csv_number(t), csv_number(x[1]), csv_number(exact[1])});
+                       });
+                       return rows;
+                     }});
   }
-  for (const auto& solver : solvers_for(*ball, SolverKind::adaptive))
-    all.push_back({"bouncing-ball/" + solver, "bouncing-ball-bounces", bounce_header,
-                   [solver] { return bounce_rows(solver, "event", std::nullopt, reference_tol); }});
-  for (const auto& solver : trajectory_solvers())
-    all.push_back({"bouncing-ball-trajectory/" + solver, "bouncing-ball-trajectory", trajectory_header, [solver] {
-                     auto ball = make_problem("bouncing-ball", with_contact("course"));
-                     auto s = make_solver(solver);
-                     std::vector<CsvRow> rows;
-                     State exact;
-                     simulate(*ball, *s, RunOptions{dts[0], trajectory_horizon}, [&](long, double t, const State& x) {
-                       ball->exact(t, exact);
-                       rows.push_back({solver, csv_number(t), csv_number(x[1]), csv_number(exact[1])});
-                     });
-                     return rows;
-                   }});
   return all;
 }
 
@@ -148,7 +157,7 @@ std::vector<Curve> bounce_curves(const CsvTable& t, const std::vector<std::strin
 // Per solver, from the figure's rows: impacts before the horizon, the largest relative
 // departure of E_k from the law e^{2k} and its sign, and which runs came to rest.
 std::string impact_sentence(const CsvTable& t, const std::vector<std::string>& solvers,
-                            const std::string& contact, double dt) {
+                            const std::string& contact, double dt, const std::string& horizon) {
   std::string text;
   std::vector<std::string> rested;
   for (const auto& solver : solvers) {
@@ -168,7 +177,7 @@ std::string impact_sentence(const CsvTable& t, const std::vector<std::string>& s
     text += (text.empty() ? "" : "; ") + solver + " " + std::to_string(impacts) + " impacts, " +
             (std::abs(worst) <= 0.01 ? "within 1 % of the law" : format_significant(100 * worst, 2) + " %");
   }
-  return " Per solver, impacts before T = " + format_number(horizon) + " s and E_k's largest departure from "
+  return " Per solver, impacts before T = " + horizon + " and E_k's largest departure from "
          "the law over the drawn k <= " + std::to_string(kDrawnImpacts) + " (+ gained, - lost): " + text + ". " +
          (rested.empty() ? std::string("No run came to rest: every curve ends at the horizon.")
                          : "Came to rest before the horizon: " + join_words(rested) + ".");
@@ -199,74 +208,83 @@ std::string rebound_sentence(const CsvTable& t) {
 }
 
 // The impact-time error figure's curves, named as its legend names them ("rk4, event").
-std::vector<Curve> time_error_curves(const CsvTable& t) {
+std::vector<Curve> time_error_curves(const CsvTable& t, double dt) {
   std::vector<Curve> all;
   for (const std::string contact : {"course", "event"})
-    for (auto& c : bounce_curves(t, time_error_solvers(), contact, 1e-3, "t_error")) {
+    for (auto& c : bounce_curves(t, time_error_solvers(), contact, dt, "t_error")) {
       c.name += ", " + contact;
       all.push_back(std::move(c));
     }
   return all;
 }
 
-std::vector<Figure> figures(const Tables& tables) {
+// One scene's figures: the energy after each impact at the coarse step, the impact times at the
+// fine one (coarse and fine: the study's first and last dt).
+std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
   std::vector<Figure> all;
-  if (!tables.count("bouncing-ball-bounces")) return all;
-  const CsvTable& bounces = tables.at("bouncing-ball-bounces");
+  const std::string table = stem(b) + "-bounces";
+  if (!tables.count(table)) return all;
+  const CsvTable& bounces = tables.at(table);
+  const auto ball = ball_with(b, "course");
+  const BallLaw law = ball_law(*ball);
+  const double coarse = b.use.dts.front(), fine = b.use.dts.back();
+  const std::string horizon = b.use.horizon.text(*ball), law_text = "e = " + format_number(law.restitution) +
+                                                                       ", h = " + format_number(law.height) + " m";
   const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:" + std::to_string(kDrawnImpacts) + ".5]\nset key outside right top box opaque font ',10'\n";
   for (const std::string contact : {"course", "event"}) {
     std::vector<std::string> curves;
-    for (const auto& s : figure_solvers()) curves.push_back(curve(s, contact, 1e-2, "$10", s));
+    for (const auto& s : figure_solvers()) curves.push_back(curve(s, contact, coarse, "$10", s));
     // Thick grey under the curves, as the exact parabolas are: no solver's colour.
-    curves.insert(curves.begin(), "0.8**(2*x) with lines lw 6 lc rgb '#bbbbbb' title 'exact e^{2k}'");
-    all.push_back({"bouncing-ball-energy-" + contact,
-                   "Vertical energy after each impact, contact=" + contact + ", dt = 1e-2",
-                   "E_k/(g h) after impact k against the exact e^{2k} (thick grey), e = 0.8, h = 1 m. " +
+    curves.insert(curves.begin(), format_number(law.restitution) + "**(2*x) with lines lw 6 lc rgb '#bbbbbb' title 'exact e^{2k}'");
+    all.push_back({stem(b) + "-energy-" + contact,
+                   "Vertical energy after each impact, contact=" + contact + ", dt = " + format_number(coarse),
+                   "E_k/(g h) after impact k against the exact e^{2k} (thick grey), " + law_text + ". " +
                        std::string(contact == "course"
                                        ? "The course's repair after the step reflects the overshoot."
                                        : "The crossing is located inside the step, so E_k is set by the "
                                          "solver's error in flight alone.") +
-                       impact_sentence(bounces, figure_solvers(), contact, 1e-2) +
-                       coincidence_sentence(bounce_curves(bounces, figure_solvers(), contact, 1e-2, "energy_ratio")),
-                   "bouncing-ball-bounces",
+                       impact_sentence(bounces, figure_solvers(), contact, coarse, horizon) +
+                       coincidence_sentence(bounce_curves(bounces, figure_solvers(), contact, coarse, "energy_ratio")),
+                   table,
                    "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
   }
   {
     std::vector<std::string> curves;
     for (const auto& s : time_error_solvers())
       for (const std::string contact : {"course", "event"})
-        curves.push_back(curve(s, contact, 1e-3, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
-    all.push_back({"bouncing-ball-time-error", "Impact-time error |t_k - t_k exact|, dt = 1e-3",
+        curves.push_back(curve(s, contact, fine, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
+    all.push_back({stem(b) + "-time-error", "Impact-time error |t_k - t_k exact|, dt = " + format_number(fine),
                    "Each solver's own line: contact=course (the impact is recorded at the end of the "
                    "step that crossed the floor, up to dt late); the same colour dash-dotted: "
                    "contact=event (bisected crossing). Errors of exactly 0 are drawn at 1e-17." +
-                       range_sentence(time_error_curves(bounces), true) +
-                       coincidence_sentence(time_error_curves(bounces)),
-                   "bouncing-ball-bounces",
+                       range_sentence(time_error_curves(bounces, fine), true) +
+                       coincidence_sentence(time_error_curves(bounces, fine)),
+                   table,
                    "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
                        join(curves)});
   }
   {
     std::vector<std::string> curves;
-    for (const auto& s : distinct(tables.at("bouncing-ball-bounces"), "solver"))
+    for (const auto& s : distinct(bounces, "solver"))
       if (make_solver(s)->is_adaptive())
         curves.push_back(curve(s, "event", std::nullopt, "($9 > 0 ? $9 : 1e-17)", s));
-    all.push_back({"bouncing-ball-time-error-references",
+    all.push_back({stem(b) + "-time-error-references",
                    "Impact-time error of the adaptive references, rtol = atol = 1e-10",
                    "Every reference locates each crossing by bisection on its dense output or by "
                    "re-integration, then restarts; their impact times follow t_k to about the tolerance. "
                    "Errors of exactly 0 are drawn at 1e-17.",
-                   "bouncing-ball-bounces",
+                   table,
                    "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
                        join(curves)});
   }
-  if (tables.count("bouncing-ball-trajectory")) {
-    const CsvTable& t = tables.at("bouncing-ball-trajectory");
-    all.push_back({"bouncing-ball-trajectory", "Height y(t) over the first impacts, dt = 1e-2, contact=course",
+  if (auto it = tables.find(stem(b) + "-trajectory"); it != tables.end()) {
+    const CsvTable& t = it->second;
+    all.push_back({t.name, "Height y(t) over the first impacts, dt = " + format_number(coarse) + ", contact=course",
                    "Each solver's height against the exact parabolas (thick grey)." + rebound_sentence(t) +
                        coincidence_sentence(curves_of(t, "solver", "t", "y")),
-                   "bouncing-ball-trajectory",
-                   "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [-0.05:1.05]\n"
+                   t.name,
+                   "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [" + format_number(-0.05 * law.height) +
+                       ":" + format_number(1.05 * law.height) + "]\n"
                    "set key outside right top box opaque font ',10'\n"
                    // The exact parabolas once, from the first run's rows (every run has them).
                    "plot data using 2:(strcol(1) eq " + gnuplot_quote(t.rows.empty() ? std::string() : t.row(0).text("solver")) +
@@ -276,10 +294,18 @@ std::vector<Figure> figures(const Tables& tables) {
   return all;
 }
 
-std::vector<ReportTable> report_tables(const Tables& tables) {
-  if (!tables.count("bouncing-ball-bounces")) return {};
-  const CsvTable& table = tables.at("bouncing-ball-bounces");
-  auto ball = make_problem("bouncing-ball", with_contact("course"));
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& b : bounce_scenes())
+    for (auto& f : figures_of(b, tables)) all.push_back(std::move(f));
+  return all;
+}
+
+std::optional<ReportTable> report_table(const BounceScene& b, const Tables& tables) {
+  const auto found = tables.find(stem(b) + "-bounces");
+  if (found == tables.end()) return std::nullopt;
+  const CsvTable& table = found->second;
+  auto ball = ball_with(b, "course");
   const int exact_rest = ball_law(*ball).impacts_until_rest();
   // Rebuild each run's bounces from its rows, then the same summary the tests check.
   auto summary = [&](const std::string& solver, const std::string& contact, const std::string& dt) {
@@ -299,8 +325,8 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                                 : failure.empty() ? "not at rest (" + std::to_string(e.impacts) + " impacts)"
                                                   : failure};
   };
-  ReportTable t{"Bouncing ball: impacts against the exact law",
-                "Over impacts 1..5: max |t_k - t_k exact| (s) and max relative error of E_k/(g h) "
+  ReportTable t{b.scene.label() + ": impacts against the exact law",
+                "Over impacts 1.." + std::to_string(scored_impacts) + ": max |t_k - t_k exact| (s) and max relative error of E_k/(g h) "
                 "against e^(2k); and the impact at which the ball came to rest (exact: " +
                     std::to_string(exact_rest) + "). Course contacts repair the state after the "
                     "step; event contacts bisect for the crossing. The references always locate it.",
@@ -309,7 +335,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
                 {}};
   for (const auto& solver : distinct(table, "solver")) {
     const bool adaptive = make_solver(solver)->is_adaptive();
-    for (double dt : dts) {
+    for (double dt : b.use.dts) {
       const std::string d = adaptive ? missing_value : csv_number(dt);
       CsvRow row = {solver, adaptive ? "tol " + format_number(reference_tol) : d};
       const CsvRow course = adaptive ? CsvRow{"(located)", "", ""} : summary(solver, "course", d);
@@ -320,17 +346,36 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
       if (adaptive) break;
     }
   }
-  return {t};
+  return t;
+}
+
+std::vector<ReportTable> report_tables(const Tables& tables) {
+  std::vector<ReportTable> all;
+  for (const auto& b : bounce_scenes())
+    if (auto t = report_table(b, tables)) all.push_back(std::move(*t));
+  return all;
 }
 
 }  // namespace
 
-Experiment bouncing_ball_experiment() {
-  return {"bouncing-ball", "Bouncing ball: impacts against the exact law",
-          "A ball dropped from 1 m (e = 0.8, no drag): impact times against t_k = t0 (1 + e - 2 e^k)/(1 - e) "
-          "and vertical energy after each impact against e^(2k) g h, per hand-written solver with the "
-          "course's after-the-step repair (contact=course) and with the crossing located in the step "
-          "(contact=event), dt = 1e-2 and 1e-3; the adaptive references locate every crossing.",
+Experiment bounces_experiment() {
+  std::string scenes;
+  for (const auto& b : bounce_scenes()) {
+    const auto ball = ball_with(b, "course");
+    const BallLaw law = ball_law(*ball);
+    std::vector<std::string> steps;
+    for (double dt : b.use.dts) steps.push_back(format_number(dt));
+    Scene study = b.scene;
+    study.settings.insert(study.settings.end(), b.use.settings.begin(), b.use.settings.end());
+    scenes += (scenes.empty() ? "" : "; ") + study.label() + " (dropped from " +
+              format_number(law.height) + " m, e = " + format_number(law.restitution) + "), dt = " +
+              join_words(steps) + ", T = " + b.use.horizon.text(*ball);
+  }
+  return {"bounces", "Bounces: impacts against the exact law",
+          "A ball dropped from rest: impact times against t_k = t0 (1 + e - 2 e^k)/(1 - e) and vertical energy "
+          "after each impact against e^(2k) g h, per hand-written solver with the course's after-the-step repair "
+          "(contact=course) and with the crossing located in the step (contact=event); the adaptive references "
+          "locate every crossing. Scenes (those that declare bounces): " + scenes + ".",
           cases, figures, {}, report_tables};
 }
 
