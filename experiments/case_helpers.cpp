@@ -1,5 +1,7 @@
 #include "experiments/case_helpers.h"
 
+#include <sstream>
+
 #include "solvers/registry.h"
 #include "support/errors.h"
 
@@ -47,6 +49,14 @@ std::string first_explicit_one_step(const Problem& problem, int order, bool symp
 
 std::string solver_family(const std::string& spec) {
   return find_solver(spec.substr(0, spec.find(':'))).family;
+}
+
+Scene Scene::from_label(const std::string& label) {
+  std::istringstream words(label);
+  Scene scene;
+  words >> scene.problem;
+  for (std::string kv; words >> kv;) scene.settings.push_back(kv);
+  return scene;
 }
 
 std::string Scene::label() const {

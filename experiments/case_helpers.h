@@ -33,6 +33,8 @@ struct Scene {
   std::vector<std::string> settings;
   std::string preset = {};    // SuiteUse::preset
   std::string label() const;  // problem and settings, for titles and ids
+  // A label back as a scene (a table's scene column): "rope-chain masses=16 stiffness=1e4".
+  static Scene from_label(const std::string& label);
   std::string id() const;     // label with spaces as '_'
   // What its tables are named after: "rope-chain", or "rope-chain-stiff" for a preset.
   std::string table_name() const { return preset.empty() ? problem : problem + "-" + preset; }

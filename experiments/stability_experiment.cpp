@@ -77,17 +77,8 @@ std::string lambda_text(const Scene& scene) {
   return "λ = " + text;
 }
 
-// A table's scene column back as a scene: "dahlquist lambda_re=-1 lambda_im=0".
-Scene scene_of_label(const std::string& label) {
-  std::istringstream words(label);
-  Scene scene;
-  words >> scene.problem;
-  for (std::string kv; words >> kv;) scene.settings.push_back(kv);
-  return scene;
-}
-
 bool is_linear(const CsvTable& t) {
-  return !t.rows.empty() && make_scene(scene_of_label(t.row(0).text("scene")))->test_eigenvalue().has_value();
+  return !t.rows.empty() && make_scene(Scene::from_label(t.row(0).text("scene")))->test_eigenvalue().has_value();
 }
 
 long solver_index(const std::string& solver) {
@@ -232,14 +223,14 @@ Figure linear_figure(const CsvTable& t) {
   const double width = 0.72 / double(configs.size());
   std::string plot, rays;
   for (size_t i = 0; i < configs.size(); ++i) {
-    const std::string ray = lambda_text(scene_of_label(configs[i]));
+    const std::string ray = lambda_text(Scene::from_label(configs[i]));
     const double offset = (double(i) - double(configs.size() - 1) / 2) * width;
     const std::string shift = offset == 0 ? "" : (offset < 0 ? "- " : "+ ") + format_number(std::abs(offset));
     plot += (i ? ", \\\n     " : "") +
             bars(t, configs[i], shift, configs.size() > 1 ? ray : "", palette_style(i).colour, width);
     rays += (i ? ", " : "") + ray + (configs.size() > 1 ? std::string(i ? " (right bars)" : " (left bars)") : "");
   }
-  const std::string problem = scene_of_label(configs[0]).problem;
+  const std::string problem = Scene::from_label(configs[0]).problem;
   Figure f;
   f.name = t.name;
   f.table = t.name;
@@ -267,7 +258,7 @@ std::vector<Figure> figures(const Tables& tables) {
       Figure f;
       f.name = name + "-" + family;
       f.table = part.name;
-      f.title = "Largest stable step against the highest frequency of " + scene_of_label(part.row(0).text("scene")).problem +
+      f.title = "Largest stable step against the highest frequency of " + Scene::from_label(part.row(0).text("scene")).problem +
                 std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
       f.caption = "Largest stable dt on " + join_words(distinct(part, "scene")) +
                   " against its highest frequency omega_max, log-log. The dashed line dt = 2 / omega_max "
@@ -352,7 +343,7 @@ std::vector<ReportTable> report_tables(const Tables& tables) {
               "first-order scene). " + criterion_text(*columns[0].first);
   r.header = {"solver"};
   for (const auto& [t, scene] : columns) {
-    const Scene s = scene_of_label(scene);
+    const Scene s = Scene::from_label(scene);
     r.header.push_back(s.problem + ", " + lambda_text(s));
     r.header.push_back("from theory");
   }

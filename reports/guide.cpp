@@ -15,7 +15,7 @@ namespace solverlab {
 namespace {
 
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
-std::string problem_of(const std::string& scene) { return scene.substr(0, scene.find(' ')); }
+std::string problem_of(const std::string& scene) { return Scene::from_label(scene).problem; }
 std::optional<double> number_in(const CsvRecord& r, const std::string& column) {
   return parse_number(r.text(column));
 }
