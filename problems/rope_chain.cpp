@@ -285,7 +285,12 @@ ProblemEntry rope_chain_problem() {
                          {"masses=32", "stiffness=1e2"}, {"masses=4", "stiffness=1e4"}, {"masses=8", "stiffness=1e4"},
                          {"masses=16", "stiffness=1e4"}, {"masses=32", "stiffness=1e4"}},
                 .quick = {{"masses=4", "stiffness=1e2"}, {"masses=16", "stiffness=1e2"},
-                          {"masses=4", "stiffness=1e4"}, {"masses=16", "stiffness=1e4"}}}}}};
+                          {"masses=4", "stiffness=1e4"}, {"masses=16", "stiffness=1e4"}}},
+            // Four decades of K: omega_max ~ 2 n sqrt(K/M) runs from ~200 to ~20000 rad/s, so an explicit
+            // solver's stable step shrinks 100x while an implicit one's is set by the 1e-3 accuracy.
+            .stiffness = StiffnessSweep{.parameter = "stiffness", .full = {1e2, 1e3, 1e4, 1e5, 1e6},
+                                        .quick = {1e2, 1e4, 1e6}, .horizon = {.time = 0.5}, .target_error = 1e-3,
+                                        .max_steps_full = 200000, .max_steps_quick = 8000}}}};
 }
 
 }  // namespace solverlab

@@ -141,6 +141,17 @@ struct BounceStudy {
   std::vector<double> dts = {};  // the fixed steps, coarse first
 };
 
+// The stiffness experiment (experiments/stiffness_experiment.cpp): one parameter swept over
+// decades and, at each value, every solver's cheapest run to `target_error` at `horizon`
+// (experiments/metrics/cheapest.h), searched within a step budget.
+struct StiffnessSweep {
+  std::string parameter = {};  // the swept setting ("stiffness")
+  std::vector<double> full = {}, quick = {};
+  Span horizon = {};
+  double target_error = 0;
+  long max_steps_full = 0, max_steps_quick = 0;
+};
+
 struct SuiteUse {
   std::vector<std::string> settings = {};  // "k=v" over the defaults
   // A second use of the same problem needs a name for its tables and figures
@@ -158,6 +169,7 @@ struct SuiteUse {
   std::optional<IterationStudy> iterations = {};
   std::optional<PhaseErrorStudy> phase_error = {};
   std::optional<BounceStudy> bounces = {};
+  std::optional<StiffnessSweep> stiffness = {};
 };
 
 // What a class requires a scene to declare; empty when it has all of it, else what is missing.

@@ -7,6 +7,7 @@
 
 #include "experiments/metrics/order_note.h"
 #include "experiments/metrics/work_precision.h"
+#include "experiments/stiffness_experiment.h"
 #include "support/format.h"
 
 namespace solverlab {
@@ -136,6 +137,28 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
     }
     t.caption = "Per solver: " + described + ". '-' where the experiment did not run it.";
     out.push_back(t);
+  }
+  // The stiffness experiment, per swept scene: where the cheapest implicit run becomes cheaper
+  // than the cheapest explicit one (experiments/stiffness_experiment.h).
+  for (const auto& [name, t] : tables) {
+    if (name.rfind("stiffness-", 0) != 0 || t.rows.empty()) continue;
+    const std::string parameter = t.row(0).text("parameter");
+    ReportTable c{"Summary: stiffness crossover on " + name.substr(std::string("stiffness-").size()),
+                  "Where the cheapest implicit run to the target error (" + t.row(0).text("target") +
+                      ") becomes cheaper than the cheapest explicit one as " + parameter +
+                      " grows, interpolated in log-log between the swept values, by each cost.",
+                  {"cost", "crossover", "cheapest explicit / implicit at the largest " + parameter},
+                  {}};
+    for (const auto& [cost, words] : {std::pair<std::string, std::string>{"rhs_evals", "f-evaluations"},
+                                      {"wall_seconds_median", "wall time"}}) {
+      const auto sides = side_costs(t, cost);
+      std::string last = "-";
+      if (!sides.empty())
+        last = (sides.back().explicit_cost ? sides.back().explicit_solver : std::string("none met it")) + " / " +
+               (sides.back().implicit_cost ? sides.back().implicit_solver : std::string("none met it"));
+      c.rows.push_back({words, crossover_text(sides, parameter), last});
+    }
+    out.push_back(c);
   }
   return out;
 }

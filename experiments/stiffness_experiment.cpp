@@ -1,0 +1,227 @@
+// stiffness — what stiffness costs each solver (issue 16, item 5). On every scene that declares
+// a stiffness sweep (problems/suite_use.h, StiffnessSweep; the stiff rope: K = 1e2 .. 1e6,
+// 10 masses, T = 0.5 s), at each value of the swept parameter, each solver's cheapest run
+// that meets the final error target (experiments/metrics/cheapest.h: the largest dt, a whole
+// number of steps of T, or the loosest tolerance, checked against its neighbour), within the
+// declared step budget. Drawn as cost against the parameter, log-log, two panels: f-evaluations
+// (Jacobian evaluations not added) and wall time (median of 3 timed repeats of the answer).
+// Theory: an explicit solver's stable step scales as 1/omega_max ~ K^(-1/2), so once stability
+// and not accuracy sets its step its cost grows as sqrt(K); an A-stable implicit solver's step
+// is set by accuracy alone. The crossover, where the cheapest implicit run becomes cheaper than
+// the cheapest explicit one, is interpolated between the swept values (stiffness_experiment.h)
+// and is in the summary. Quick: three values, and only the course's headline solvers
+// (SolverProperties::showcase 1) with the implicit hand-written ones; full: every solver that fits.
+#include "experiments/stiffness_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "experiments/case_helpers.h"
+#include "experiments/metrics/cheapest.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
+#include "support/format.h"
+#include "support/names.h"
+
+namespace solverlab {
+
+std::vector<SideCosts> side_costs(const CsvTable& table, const std::string& cost) {
+  std::vector<SideCosts> out;
+  for (const auto& r : table.records()) {
+    if (r.text("met") != "1" || r.text(cost) == missing_value) continue;
+    const double value = r.number("value"), c = r.number(cost);
+    auto it = std::find_if(out.begin(), out.end(), [&](const SideCosts& s) { return s.value == value; });
+    if (it == out.end()) it = out.insert(out.end(), SideCosts{value, {}, {}, "", ""});
+    const bool implicit = r.text("implicit") == "1";
+    auto& best = implicit ? it->implicit_cost : it->explicit_cost;
+    if (!best || c < *best) {
+      best = c;
+      (implicit ? it->implicit_solver : it->explicit_solver) = r.text("solver");
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const SideCosts& a, const SideCosts& b) { return a.value < b.value; });
+  return out;
+}
+
+namespace {
+
+// implicit/explicit at a value; an unmet explicit side counts as infinitely expensive.
+std::optional<double> ratio_of(const SideCosts& s) {
+  if (!s.implicit_cost) return std::nullopt;
+  if (!s.explicit_cost) return 0.0;
+  return *s.implicit_cost / *s.explicit_cost;
+}
+
+}  // namespace
+
+Crossover crossover(const std::vector<SideCosts>& sides) {
+  std::optional<std::pair<double, double>> previous;  // (value, ratio) where implicit cost more
+  bool first = true;
+  for (const auto& s : sides) {
+    const auto r = ratio_of(s);
+    if (!r) continue;
+    if (*r < 1) {
+      if (first) return {std::nullopt, true};
+      if (!previous) continue;
+      if (*r == 0) return {s.value, false};  // the explicit side stopped meeting the target here
+      const double x0 = std::log(previous->first), y0 = std::log(previous->second);
+      const double x1 = std::log(s.value), y1 = std::log(*r);
+      return {std::exp(x0 + (0 - y0) * (x1 - x0) / (y1 - y0)), false};
+    }
+    previous = {s.value, *r};
+    first = false;
+  }
+  return {};
+}
+
+std::string crossover_text(const std::vector<SideCosts>& sides, const std::string& parameter) {
+  const Crossover c = crossover(sides);
+  if (sides.empty()) return "no run met the target";
+  if (c.from_start) return "implicit cheaper from " + parameter + " = " + format_number(sides.front().value) + " on";
+  if (!c.value) return "none up to " + parameter + " = " + format_number(sides.back().value);
+  double below = sides.front().value, above = sides.back().value;
+  for (const auto& s : sides) {
+    if (s.value <= *c.value) below = s.value;
+    if (s.value >= *c.value) {
+      above = s.value;
+      break;
+    }
+  }
+  return parameter + " = " + format_significant(*c.value, 2) + " (between " + format_number(below) + " and " +
+         format_number(above) + ")";
+}
+
+namespace {
+
+using StiffScene = Declared<StiffnessSweep>;
+std::vector<StiffScene> scenes() { return declared_scenes(&SuiteUse::stiffness); }
+std::string table_of(const StiffScene& s) { return "stiffness-" + s.scene.table_name(); }
+
+const CsvRow header = {"scene", "value", "solver", "family", "implicit", "met", "dt", "tol", "steps",
+                       "rhs_evals", "jac_evals", "wall_seconds_median", "error", "target", "minimal", "parameter"};
+
+std::vector<std::string> solvers_of(const Problem& p, bool quick) {
+  std::vector<std::string> out;
+  for (const auto& name : solvers_for(p, SolverKind::any)) {
+    const SolverEntry& e = find_solver(name);
+    if (!quick || e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written"))
+      out.push_back(name);
+  }
+  return out;
+}
+
+std::string optional_text(const std::optional<double>& v) { return v ? csv_number(*v) : missing_value; }
+
+// The scene's settings without the swept one: "rope-chain masses=10".
+Scene unswept(const StiffScene& s) {
+  Scene scene{s.scene.problem, s.scene.settings};
+  std::erase_if(scene.settings, [&](const std::string& kv) { return kv.rfind(s.use.parameter + "=", 0) == 0; });
+  return scene;
+}
+
+std::vector<CsvRow> rows_of(const StiffScene& s, double value, const std::string& solver, bool quick) {
+  std::vector<std::string> settings = unswept(s).settings;
+  settings.push_back(s.use.parameter + "=" + format_number(value));
+  const auto p = make_problem(s.scene.problem, settings);
+  CheapestRequest rq{s.scene.problem, settings, solver, s.use.horizon.in_time(*p), s.use.target_error};
+  rq.max_steps = quick ? s.use.max_steps_quick : s.use.max_steps_full;
+  // Extrapolation methods take ~100 f-evaluations a step and gsl-bsimp stalls on the rope (steps
+  // of ~1e-9 from t = 0): the same small budget as in work-precision keeps that failure cheap.
+  if (find_solver(solver).properties.extrapolation) rq.max_steps = std::min(rq.max_steps, 500L);
+  const Cheapest c = cheapest(rq);
+  return {{Scene{s.scene.problem, settings}.label(), csv_number(value), solver, solver_family(solver),
+           find_solver(solver).properties.implicit ? "1" : "0", c.met ? "1" : "0", optional_text(c.dt),
+           optional_text(c.tol), std::to_string(c.steps), std::to_string(c.rhs_evals), std::to_string(c.jac_evals),
+           csv_number(c.wall_seconds_median), optional_text(c.error), csv_number(c.target), c.minimal ? "1" : "0",
+           s.use.parameter}};
+}
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const auto& s : scenes()) {
+    const auto p = make_scene(s.scene);
+    // Solver-major, so that each solver's rows are consecutive and its points join into a line.
+    for (const auto& solver : solvers_of(*p, config.quick))
+      for (double value : config.quick ? s.use.quick : s.use.full)
+        all.push_back({"stiffness/" + s.scene.table_name() + "/" + format_number(value) + "/" + solver, table_of(s),
+                       header, [s, value, solver, quick = config.quick] { return rows_of(s, value, solver, quick); }});
+  }
+  return all;
+}
+
+std::string cost_sentence(const CsvTable& t, const std::string& parameter) {
+  std::string text;
+  for (const auto& side : side_costs(t, "rhs_evals"))
+    text += (text.empty() ? "" : "; ") + parameter + " = " + format_number(side.value) + ": explicit " +
+            (side.explicit_cost ? side.explicit_solver + " " + format_significant(*side.explicit_cost, 3) : "none met it") +
+            ", implicit " +
+            (side.implicit_cost ? side.implicit_solver + " " + format_significant(*side.implicit_cost, 3) : "none met it");
+  return text;
+}
+
+Figure figure_of(const StiffScene& s, const CsvTable& t) {
+  const std::string& k = s.use.parameter;
+  std::string fevals, wall;
+  for (const auto& solver : distinct(t, "solver")) {
+    bool met = false;  // a solver with no point is left out of the plot and named in the caption
+    for (const auto& r : t.records()) met = met || (r.text("solver") == solver && r.text("met") == "1");
+    if (!met) continue;
+    const std::string select = "strcol(3) eq " + gnuplot_quote(solver) + " && strcol(6) eq '1'";
+    const std::string style = " with linespoints lw 2 ps 1.3 " + solver_style(solver) + " title " + gnuplot_quote(solver);
+    fevals += std::string(fevals.empty() ? "plot " : ", \\\n     ") + "data using 2:(" + select + " ? $10 : NaN)" + style;
+    wall += std::string(wall.empty() ? "plot " : ", \\\n     ") + "data using 2:(" + select + " ? $12 : NaN)" + style;
+  }
+  if (fevals.empty()) fevals = wall = "plot NaN notitle";  // no solver met the target anywhere
+  std::vector<std::string> unmet;
+  for (const auto& r : t.records())
+    if (r.text("met") != "1") unmet.push_back(r.text("solver") + " at " + k + " = " + format_number(r.number("value")));
+  Figure f;
+  f.name = t.name;
+  f.table = t.name;
+  f.title = "Cost of the cheapest run to error " + format_number(s.use.target_error) + " against " + k + ", " +
+            unswept(s).label() + ", T = " + s.use.horizon.text(*make_scene(s.scene));
+  f.caption = "Per solver, its cheapest run (largest dt or loosest tolerance, checked against its neighbour) whose "
+              "final error is at most " + format_number(s.use.target_error) + ", against " + k + ", log-log. Top: "
+              "f-evaluations (Jacobian evaluations not added); bottom: wall time, the median of 3 timed repeats. The "
+              "cheapest explicit and implicit runs by f-evaluations: " + cost_sentence(t, k) +
+              ". Crossover (implicit cheaper than explicit), by f-evaluations: " +
+              crossover_text(side_costs(t, "rhs_evals"), k) + "; by wall time: " +
+              crossover_text(side_costs(t, "wall_seconds_median"), k) + "." +
+              (unmet.empty() ? std::string(" Every solver met the target.")
+                             : " Missed the target within the step budget (no point there): " + join_words(unmet) + ".");
+  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) +
+             " font ',13' noenhanced margins 0.09,0.72,0.08,0.92 spacing 0,0.08\nunset title\nset logscale xy\n"
+             "set format x '10^{%L}'\nset format y '10^{%L}'\nset key outside right top box opaque font ',9'\n"
+             "set ylabel 'f-evaluations'\nunset xlabel\n" + fevals + "\nunset key\nset xlabel " +
+             gnuplot_quote(k) + "\nset ylabel 'wall time (s)'\n" + wall + "\nunset multiplot";
+  f.height = 900;
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& s : scenes())
+    if (auto it = tables.find(table_of(s)); it != tables.end()) all.push_back(figure_of(s, it->second));
+  return all;
+}
+
+}  // namespace
+
+Experiment stiffness_experiment() {
+  Experiment e{"stiffness", "Stiffness: what it costs each solver",
+               "Each solver's cheapest run to a final error target as the stiffness grows, and where the cheapest "
+               "implicit solver overtakes the cheapest explicit one: " +
+                   declared_text(scenes(), [](const StiffScene& s) {
+                     std::vector<std::string> values;
+                     for (double v : s.use.full) values.push_back(format_number(v));
+                     return s.use.parameter + " = " + join_words(values) + ", error " + format_number(s.use.target_error) +
+                            " at T = " + s.use.horizon.text(*make_scene(s.scene));
+                   }) +
+                   " (quick: fewer values and solvers).",
+               cases, figures};
+  for (const auto& s : scenes()) e.timing_tables.push_back(table_of(s));
+  return e;
+}
+
+}  // namespace solverlab
