@@ -9,8 +9,8 @@
 // and not accuracy sets its step its cost grows as sqrt(K); an A-stable implicit solver's step
 // is set by accuracy alone. The crossover, where the cheapest implicit run becomes cheaper than
 // the cheapest explicit one, is interpolated between the swept values (stiffness_experiment.h)
-// and is in the summary. Quick: three values, and only the course's headline solvers
-// (SolverProperties::showcase 1) with the implicit hand-written ones; full: every solver that fits.
+// and is in the summary. Solvers: the course's headline ones (SolverProperties::showcase 1) and
+// the implicit hand-written ones; quick: three values of the parameter, a smaller step budget.
 #include "experiments/stiffness_experiment.h"
 
 #include <algorithm>
@@ -101,12 +101,14 @@ std::string table_of(const StiffScene& s) { return "stiffness-" + s.scene.table_
 const CsvRow header = {"scene", "value", "solver", "family", "implicit", "met", "dt", "tol", "steps",
                        "rhs_evals", "jac_evals", "wall_seconds_median", "error", "target", "minimal", "parameter"};
 
-std::vector<std::string> solvers_of(const Problem& p, bool quick) {
+// The course's headline solvers and the implicit hand-written ones, quick and full alike: with
+// every solver that fits, the full run did not finish in 10 minutes here (2026-12-17: gsl-bsimp
+// and the CVODE solvers still running), so the library's are left out until each is measured.
+std::vector<std::string> solvers_of(const Problem& p) {
   std::vector<std::string> out;
   for (const auto& name : solvers_for(p, SolverKind::any)) {
     const SolverEntry& e = find_solver(name);
-    if (!quick || e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written"))
-      out.push_back(name);
+    if (e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written")) out.push_back(name);
   }
   return out;
 }
@@ -142,7 +144,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
   for (const auto& s : scenes()) {
     const auto p = make_scene(s.scene);
     // Solver-major, so that each solver's rows are consecutive and its points join into a line.
-    for (const auto& solver : solvers_of(*p, config.quick))
+    for (const auto& solver : solvers_of(*p))
       for (double value : config.quick ? s.use.quick : s.use.full)
         all.push_back({"stiffness/" + s.scene.table_name() + "/" + format_number(value) + "/" + solver, table_of(s),
                        header, [s, value, solver, quick = config.quick] { return rows_of(s, value, solver, quick); }});
