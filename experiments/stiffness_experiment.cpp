@@ -56,20 +56,22 @@ std::optional<double> ratio_of(const SideCosts& s) {
 }  // namespace
 
 Crossover crossover(const std::vector<SideCosts>& sides) {
-  std::optional<std::pair<double, double>> previous;  // (value, ratio) where implicit cost more
+  // (value, ratio) where implicit cost more; nullopt after a value where no implicit run met
+  // the target, which counts as implicit dearer by an unknown amount.
+  std::optional<std::pair<double, double>> previous;
   bool first = true;
   for (const auto& s : sides) {
     const auto r = ratio_of(s);
-    if (!r) continue;
-    if (*r < 1) {
+    if (r && *r < 1) {
       if (first) return {std::nullopt, true};
-      if (!previous) continue;
-      if (*r == 0) return {s.value, false};  // the explicit side stopped meeting the target here
+      // Nothing to interpolate from (the implicit side missed the target just before) or the
+      // explicit side stopped meeting it here: the crossing is placed at this value.
+      if (!previous || *r == 0) return {s.value, false};
       const double x0 = std::log(previous->first), y0 = std::log(previous->second);
       const double x1 = std::log(s.value), y1 = std::log(*r);
       return {std::exp(x0 + (0 - y0) * (x1 - x0) / (y1 - y0)), false};
     }
-    previous = {s.value, *r};
+    previous = r ? std::optional<std::pair<double, double>>{{s.value, *r}} : std::nullopt;
     first = false;
   }
   return {};
@@ -82,7 +84,7 @@ std::string crossover_text(const std::vector<SideCosts>& sides, const std::strin
   if (!c.value) return "none up to " + parameter + " = " + format_number(sides.back().value);
   double below = sides.front().value, above = sides.back().value;
   for (const auto& s : sides) {
-    if (s.value <= *c.value) below = s.value;
+    if (s.value < *c.value) below = s.value;
     if (s.value >= *c.value) {
       above = s.value;
       break;

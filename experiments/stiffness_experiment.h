@@ -24,7 +24,9 @@ std::vector<SideCosts> side_costs(const CsvTable& table, const std::string& cost
 
 // Where the cheapest implicit solver overtakes the cheapest explicit one: the first pair of
 // neighbouring values where implicit/explicit goes from >= 1 to < 1, the crossing of that
-// ratio with 1 interpolated linearly in log(value) and log(ratio). nullopt: it never does
+// ratio with 1 interpolated linearly in log(value) and log(ratio). A value where no implicit
+// run met the target counts as implicit dearer; when implicit wins just after one (or where
+// the explicit side stops meeting the target) the crossing is that value. nullopt: it never does
 // (or is cheaper from the first value on: then `from_start` is set).
 struct Crossover {
   std::optional<double> value;

@@ -87,7 +87,12 @@ ProblemEntry harmonic_problem() {
             .verlet_start = StartStudy{.variants = {{"rest", {"v0=0"}}, {"moving", {"v0=1"}}},
                                        .dt = {.time = 0.02}, .trace = {.time = 50}, .converge = {.time = 10},
                                        .dt_min = 1e-3, .dt_max = 0.1},
-            .iterations = IterationStudy{.horizon = {.time = 10}, .dts = {0.1, 0.03, 0.01}}}}};
+            .iterations = IterationStudy{.horizon = {.time = 10}, .dts = {0.1, 0.03, 0.01}},
+            // rk4's truncation T dt^4/120 meets the random walk of rounding eps sqrt(T/dt) near
+            // dt ~ 5e-4 (experiments/metrics/round_off.h), rk3's T dt^3/24 near 4e-5; order-2
+            // solvers' near 1e-6 would need 1e9 steps to show the rise.
+            .round_off = RoundOffStudy{.solvers = {"rk4", "rk3"}, .horizon = {.periods = 1},
+                                       .dt_max = 0.3, .dt_min = 1e-7, .dt_min_quick = 1e-6}}}};
 }
 
 }  // namespace solverlab

@@ -157,7 +157,24 @@ ProblemEntry kepler_problem() {
             .iterations = IterationStudy{.horizon = {.periods = 1}, .dts = {0.01, 0.003, 0.001}},
             // Orders 2 and 4 at steps where the errors stay well above round-off over 10^4 orbits.
             .phase_error = PhaseErrorStudy{.order_steps = {{2, 2000}, {4, 400}}, .periods_quick = 1000,
-                                           .periods_full = 10000, .samples = 120}}}};
+                                           .periods_full = 10000, .samples = 120}},
+           // The extremes (issue 16): closer pericentre passes, fixed steps against adaptive ones.
+           // Pericentre at 1 - e, where highest_frequency() is 44 (e = 0.9) and 1400 (e = 0.99):
+           // a fixed step must resolve that pass all orbit long, an adaptive one only there.
+           // The steps run from omega dt ~ 0.4 at pericentre down 2.5 to 3 decades; Newton-based solvers
+           // stop 1 decade short (their steps cost ~50x an f-evaluation).
+           {.settings = {"eccentricity=0.9"},
+            .preset = "e0.9",
+            .scene_class = SceneClass::extreme,
+            .purpose = "The orbiting moon at e = 0.9: a pericentre pass 10x closer than at e = 0.6; fixed "
+                       "steps must resolve it all orbit long.",
+            .work_precision = StepSweep{.horizon = {.periods = 3}, .dt_min = 1e-5, .dt_max = 0.01, .newton_dt_min = 1e-4}},
+           {.settings = {"eccentricity=0.99"},
+            .preset = "e0.99",
+            .scene_class = SceneClass::extreme,
+            .purpose = "The orbiting moon at e = 0.99: the pericentre pass is 2000x faster in angle than "
+                       "the apocentre; where adaptive steps pay off.",
+            .work_precision = StepSweep{.horizon = {.periods = 3}, .dt_min = 1e-6, .dt_max = 3e-4, .newton_dt_min = 1e-5}}}};
 }
 
 }  // namespace solverlab

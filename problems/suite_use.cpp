@@ -12,6 +12,7 @@ const char* scene_class_name(SceneClass c) {
     case SceneClass::conservative: return "long-horizon conservative";
     case SceneClass::stiff: return "stiff";
     case SceneClass::contacts: return "contacts";
+    case SceneClass::extreme: return "extreme setting";
   }
   return "?";
 }
@@ -65,6 +66,9 @@ std::vector<std::string> missing_declarations(const SuiteUse& use) {
       break;
     case SceneClass::contacts:
       need(use.bounces.has_value(), "bounces");
+      break;
+    case SceneClass::extreme:
+      need(use.work_precision.has_value(), "work_precision");
       break;
   }
   return missing;

@@ -22,8 +22,10 @@ enum class SceneClass {
   conservative,   // long-horizon conservative: also energy over many periods
   stiff,          // also stability against the stiffness
   contacts,       // bounces: the contact experiments
+  extreme,        // a scene pushed to the edge of its range (an eccentric orbit): work-precision only
 };
-// "smooth and short", "long-horizon conservative", "stiff", "contacts", "test equation".
+// "smooth and short", "long-horizon conservative", "stiff", "contacts", "test equation",
+// "extreme setting".
 const char* scene_class_name(SceneClass c);
 
 // A length of time: a count of the scene's natural periods (Problem::period()) or, for a
@@ -152,6 +154,17 @@ struct StiffnessSweep {
   long max_steps_full = 0, max_steps_quick = 0;
 };
 
+// The round-off experiment (experiments/round_off_experiment.cpp): a fixed-step sweep carried
+// on past the truncation error's fall, down to steps so small that each step's rounding adds
+// up to more than the truncation error (the V of the total error against dt).
+struct RoundOffStudy {
+  std::vector<std::string> solvers = {};  // the full run's; quick: the first
+  Span horizon = {};
+  double dt_max = 0, dt_min = 0;
+  double dt_min_quick = 0;  // quick: a shorter sweep (0: dt_min)
+  int points_per_decade = 4;
+};
+
 struct SuiteUse {
   std::vector<std::string> settings = {};  // "k=v" over the defaults
   // A second use of the same problem needs a name for its tables and figures
@@ -170,6 +183,7 @@ struct SuiteUse {
   std::optional<PhaseErrorStudy> phase_error = {};
   std::optional<BounceStudy> bounces = {};
   std::optional<StiffnessSweep> stiffness = {};
+  std::optional<RoundOffStudy> round_off = {};
 };
 
 // What a class requires a scene to declare; empty when it has all of it, else what is missing.

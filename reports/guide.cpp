@@ -304,7 +304,8 @@ std::string GuideTarget::text() const {
 std::vector<GuideTarget> guide_targets(SceneClass c) {
   using K = TargetKind;
   switch (c) {
-    case SceneClass::smooth: return {{K::error, 1e-3}, {K::error, 1e-6}};
+    case SceneClass::smooth:
+    case SceneClass::extreme: return {{K::error, 1e-3}, {K::error, 1e-6}};
     case SceneClass::conservative: return {{K::error, 1e-6}, {K::energy, 1e-2}, {K::energy, 1e-5}};
     // omega_max dt >= 4: past every explicit method's interval on the oscillatory axis (RK4's
     // imaginary extent is 2.83, 3.25 measured on the chains): a step only an implicit method

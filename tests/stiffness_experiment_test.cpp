@@ -59,6 +59,24 @@ TEST(StiffnessCrossover, NoneWhenImplicitStaysDearerAndFromTheStartWhenItIsCheap
   EXPECT_EQ(*handed.value, 1e6);
 }
 
+// The flip of from_start: an implicit side that misses the target at the smallest K (its step
+// budget is spent) is dearer there, not absent, so a win at the next K is a crossing at that K.
+TEST(StiffnessCrossover, AnImplicitSideThatMissesTheTargetFirstCrossesWhereItFirstWins) {
+  std::vector<CsvRow> rows;
+  for (double k : {1e2, 1e4, 1e6}) {
+    rows.push_back(run(k, "rk4", false, 10 * std::sqrt(k)));
+    rows.push_back(run(k, "implicit-euler", true, 1, k > 1e2));  // not met at 1e2
+  }
+  const auto sides = side_costs(table(rows), "rhs_evals");
+  ASSERT_EQ(sides.size(), 3u);
+  const Crossover c = crossover(sides);
+  EXPECT_FALSE(c.from_start);
+  ASSERT_TRUE(c.value);
+  EXPECT_EQ(*c.value, 1e4);
+  EXPECT_EQ(crossover_text(sides, "K"),
+            "K = " + format_significant(1e4, 2) + " (between " + format_number(1e2) + " and " + format_number(1e4) + ")");
+}
+
 // A run that missed the target is never a side's cheapest, however cheap.
 TEST(StiffnessCrossover, AnUnmetRunIsNeverTheCheapest) {
   const auto sides = side_costs(table({run(1e2, "euler", false, 1, false), run(1e2, "rk4", false, 500),

@@ -139,6 +139,7 @@ Convergence converge(const ConvergenceRequest& rq, const ProgressReport& progres
     progress(total, total, "");
   }
   const double scale = truth.state.lpNorm<Eigen::Infinity>();
+  c.state_scale = scale;
   const OrderWindow w = order_window({c.dts, c.errors, c.declared_order, c.reference_error_bar,
                                       rq.t_end, scale});
   c.order = w.order;

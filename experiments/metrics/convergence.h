@@ -45,6 +45,7 @@ struct Convergence {
   bool truth_sufficient = true;
   std::optional<double> horizon_periods;  // T in the problem's natural periods, when it has one
   std::optional<double> tolerance_slope;  // adaptive: d log(error) / d log(tol) over the window
+  double state_scale = 1;  // |truth at T|_inf: the size each step's rounding is relative to
 };
 
 void validate(const ConvergenceRequest& request);

@@ -1,0 +1,164 @@
+// round-off — the total error at T against dt, carried on past the truncation error's fall
+// to steps so small that the rounding of each step adds up to more: the V (issue 16, the
+// extremes). Per solver the sweep runs from dt_max down to dt_min, `points_per_decade`
+// log-spaced steps a decade, each a whole number of steps of T, on a scene with an exact
+// solution (so that the truth adds no floor). The figure draws beside the errors the two
+// lines whose sum makes the V (experiments/metrics/round_off.h): the truncation C dt^p, C
+// fitted on the coarse arm, and the random walk of rounding eps |s| sqrt(T/dt); and the worst
+// case, rounding added up linearly, eps |s| T/dt (experiments/metrics/order_window.h).
+// Scenes: those that declare `round_off` (problems/suite_use.h); quick: the first solver,
+// down to dt_min_quick.
+#include <cmath>
+
+#include "experiments/case_helpers.h"
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/order_window.h"
+#include "experiments/metrics/round_off.h"
+#include "problems/registry.h"
+#include "support/format.h"
+#include "support/names.h"
+
+namespace solverlab {
+namespace {
+
+using RoundOffScene = Declared<RoundOffStudy>;
+std::vector<RoundOffScene> scenes() { return declared_scenes(&SuiteUse::round_off); }
+std::string table_of(const RoundOffScene& s) { return "round-off-" + s.scene.table_name(); }
+
+const CsvRow header = {"scene", "solver", "declared_order", "dt", "steps", "error", "f_evals",
+                       "rounding_bound", "rounding_walk", "truncation_line", "least", "t_end", "state_scale"};
+
+std::vector<double> steps_of(const RoundOffStudy& use, bool quick) {
+  const double dt_min = quick && use.dt_min_quick > 0 ? use.dt_min_quick : use.dt_min;
+  const int n = int(std::round(std::log10(use.dt_max / dt_min) * use.points_per_decade)) + 1;
+  std::vector<double> dts;
+  for (int i = 0; i < n; ++i) dts.push_back(use.dt_max * std::pow(dt_min / use.dt_max, double(i) / (n - 1)));
+  return dts;
+}
+
+std::vector<CsvRow> rows_of(const RoundOffScene& s, const std::string& solver, bool quick) {
+  const double t_end = s.use.horizon.in_time(*make_scene(s.scene));
+  const Convergence c = converge({s.scene.problem, s.scene.settings, solver, steps_of(s.use, quick), t_end});
+  const VShape v = v_shape(c.dts, c.errors, c.declared_order);
+  std::vector<CsvRow> rows;
+  for (size_t i = 0; i < c.dts.size(); ++i) {
+    const double truncation =
+        v.truncation_constant ? *v.truncation_constant * std::pow(c.dts[i], c.declared_order) : NAN;
+    rows.push_back({s.scene.label(), solver, std::to_string(c.declared_order), csv_number(c.dts[i]),
+                    std::to_string(c.steps[i]), csv_number(c.errors[i]), std::to_string(c.f_evals[i]),
+                    csv_number(roundoff_floor_estimate(c.dts[i], t_end, c.state_scale)),
+                    csv_number(rounding_walk(c.dts[i], t_end, c.state_scale)), csv_number(truncation),
+                    v.least == i ? "1" : "0", csv_number(t_end), csv_number(c.state_scale)});
+  }
+  return rows;
+}
+
+std::vector<Case> cases(const SuiteConfig& config) {
+  std::vector<Case> all;
+  for (const auto& s : scenes())
+    for (size_t k = 0; k < (config.quick ? 1 : s.use.solvers.size()); ++k) {
+      const std::string solver = s.use.solvers[k];
+      all.push_back({"round-off/" + s.scene.id() + "/" + solver, table_of(s), header,
+                     [s, solver, quick = config.quick] { return rows_of(s, solver, quick); }});
+    }
+  return all;
+}
+
+std::string signed_slope(const std::optional<double>& slope) {
+  return slope ? format_significant(*slope, 2) : std::string("n/a");
+}
+
+// Per solver, from the table's own numbers: where the error is least, the slopes of both arms
+// and the least dt the two lines predict.
+std::string v_sentence(const CsvTable& t) {
+  std::string text;
+  for (const auto& solver : distinct(t, "solver")) {
+    std::vector<double> dts, errors;
+    int order = 0;
+    double t_end = 0, scale = 1;
+    for (const auto& r : t.records()) {
+      if (r.text("solver") != solver) continue;
+      dts.push_back(r.number("dt"));
+      errors.push_back(r.text("error") == missing_value ? NAN : r.number("error"));
+      order = int(r.number("declared_order"));
+      t_end = r.number("t_end");
+      scale = r.number("state_scale");
+    }
+    const VShape v = v_shape(dts, errors, order);
+    text += (text.empty() ? "" : "; ") + solver + ": ";
+    if (!v.least) {
+      text += "no run finished";
+      continue;
+    }
+    text += "least error " + format_significant(v.least_error, 2) + " at dt = " + format_significant(v.least_dt, 2);
+    if (v.truncation_constant)
+      text += " (predicted " + format_significant(predicted_least_dt(*v.truncation_constant, order, t_end, scale), 2) + ")";
+    text += ", slope " + signed_slope(v.truncation_slope) + " above it";
+    text += v.is_v ? " and " + signed_slope(v.rounding_slope) + " below it, where the error has risen " +
+                         format_significant(errors.back() / v.least_error, 2) + "x by dt = " + format_significant(dts.back(), 2)
+                   : ", no rise of a decade below it down to dt = " + format_significant(dts.back(), 2);
+  }
+  return text;
+}
+
+Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
+  const auto solvers = distinct(t, "solver");
+  CsvTable fitted = t;  // the solvers with a truncation line: a legend entry needs points
+  std::erase_if(fitted.rows, [&](const CsvRow& r) { return fitted.record(r).text("truncation_line") == missing_value; });
+  std::vector<std::string> truncation_titles, dashed;
+  for (const auto& solver : distinct(fitted, "solver")) {
+    truncation_titles.push_back(solver + ": C dt^p");
+    LineStyle look = solver_line(solver);
+    look.dash = 2;
+    dashed.push_back(gnuplot_style(look));
+  }
+  const std::string first = gnuplot_column_is(2, solvers.front());
+  Figure f;
+  f.name = t.name;
+  f.table = t.name;
+  f.title = "Round-off: total error against dt on " + s.scene.label() + ", T = " +
+            s.use.horizon.text(*make_scene(s.scene));
+  f.caption = "Error at T against the exact solution, log-log, as the step shrinks (" +
+              std::to_string(s.use.points_per_decade) + " steps a decade, each a whole number of steps of T). "
+              "Dashed: each solver's truncation error C dt^p (its declared order p, C fitted on the falling arm); "
+              "thick grey: rounding of machine epsilon of the state once a step, added up as a random walk, "
+              "eps |s| sqrt(T/dt); thin grey dashed: added up in the worst case, eps |s| T/dt. Truncation and "
+              "walk are least together at dt* = (eps |s| sqrt(T)/(2 p C))^(1/(p+1/2)), the predicted least dt. " +
+              v_sentence(t) + ".";
+  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
+             make_scene(s.scene)->time_unit() + ")'\nset ylabel 'error at T, max norm'\n"
+             "set key outside right top box opaque font ',10' spacing 0.9 noenhanced\n" +
+             plot_per_value(t, "solver", "4", "$6", "linespoints ps 1.2") +
+             (fitted.rows.empty() ? std::string()
+                                  : ", \\\n     " + plot_per_value(fitted, "solver", "4", "$10", "lines", truncation_titles,
+                                                                   dashed).substr(std::string("plot ").size())) +
+             ", \\\n     data using 4:(" + first + " ? $9 : NaN) with lines lw 4 lc rgb '#999999' title "
+             "'rounding, random walk eps |s| sqrt(T/dt)'" +
+             ", \\\n     data using 4:(" + first + " ? $8 : NaN) with lines lw 1.5 dt 2 lc rgb '#777777' title "
+             "'rounding, worst case eps |s| T/dt'";
+  return f;
+}
+
+std::vector<Figure> figures(const Tables& tables) {
+  std::vector<Figure> all;
+  for (const auto& s : scenes())
+    if (auto it = tables.find(table_of(s)); it != tables.end()) all.push_back(figure_of(s, it->second));
+  return all;
+}
+
+}  // namespace
+
+Experiment round_off_experiment() {
+  return {"round-off", "Round-off: the V of the total error against dt",
+          "The error at a fixed horizon as the step shrinks past where the truncation error stops "
+          "falling: below some dt the rounding of each step adds up to more, and the error rises again. "
+          "Scenes and solvers: " +
+              declared_text(scenes(), [](const RoundOffScene& s) {
+                return join_words(s.use.solvers) + ", dt " + format_number(s.use.dt_max) + " down to " +
+                       format_number(s.use.dt_min) + ", T = " + s.use.horizon.text(*make_scene(s.scene));
+              }) +
+              " (quick: the first solver, down to a larger dt).",
+          cases, figures};
+}
+
+}  // namespace solverlab

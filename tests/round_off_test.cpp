@@ -1,0 +1,91 @@
+// The V of total error against dt (experiments/metrics/round_off.h), on errors made from the
+// model it reads: e(dt) = C dt^p + eps s sqrt(T/dt). Its least point is where the derivative
+// vanishes, found here by a brute-force search on a fine grid (not by the formula under test);
+// the arms' slopes are p and -1/2. The flip: a pure power law, with no rounding, has no V.
+// And the real thing: rk4 on the harmonic oscillator over one period, whose truncation
+// constant is known in closed form (rk4's stability function R(z) differs from e^z by
+// z^5/120 + O(z^6), so over T = 2 pi at omega = 1 the error is ~ T dt^4/120).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "experiments/metrics/convergence.h"
+#include "experiments/metrics/round_off.h"
+
+namespace solverlab {
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+std::vector<double> log_spaced(double hi, double lo, int n) {
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back(hi * std::pow(lo / hi, double(i) / (n - 1)));
+  return out;
+}
+
+TEST(RoundOff, TheModelsLeastPointSlopesAndConstantAreFound) {
+  const double C = 0.05, T = 2 * std::numbers::pi;
+  const int p = 4;
+  const auto dts = log_spaced(0.3, 1e-7, 60);
+  std::vector<double> errors;
+  for (double dt : dts) errors.push_back(C * std::pow(dt, p) + eps * std::sqrt(T / dt));
+  const VShape v = v_shape(dts, errors, p);
+  ASSERT_TRUE(v.least);
+  EXPECT_TRUE(v.is_v);
+  // Brute force: the minimum of the model on a grid 1000x finer than the sweep's.
+  double best_dt = 0, best = INFINITY;
+  for (double dt : log_spaced(0.3, 1e-7, 60000)) {
+    const double e = C * std::pow(dt, p) + eps * std::sqrt(T / dt);
+    if (e < best) best = e, best_dt = dt;
+  }
+  const double spacing = std::pow(0.3 / 1e-7, 1.0 / 59);  // one step of the sweep
+  EXPECT_LE(std::max(v.least_dt / best_dt, best_dt / v.least_dt), spacing);
+  ASSERT_TRUE(v.truncation_constant);
+  EXPECT_NEAR(*v.truncation_constant / C, 1, 0.05);  // the coarse arm is clear of the rounding
+  EXPECT_NEAR(predicted_least_dt(C, p, T, 1) / best_dt, 1, 1e-3);
+  ASSERT_TRUE(v.truncation_slope && v.rounding_slope);
+  EXPECT_NEAR(*v.truncation_slope, p, 0.15);
+  EXPECT_NEAR(*v.rounding_slope, -0.5, 0.1);
+}
+
+TEST(RoundOff, APowerLawWithoutRoundingHasNoV) {
+  const auto dts = log_spaced(0.3, 1e-7, 30);
+  std::vector<double> errors;
+  for (double dt : dts) errors.push_back(0.05 * std::pow(dt, 4));
+  const VShape v = v_shape(dts, errors, 4);
+  ASSERT_TRUE(v.least);
+  EXPECT_FALSE(v.is_v);
+  EXPECT_EQ(*v.least, dts.size() - 1);  // least at the finest step
+  // A rise of less than a decade is not a V either.
+  errors.back() = 5 * errors[errors.size() - 2];
+  EXPECT_FALSE(v_shape(dts, errors, 4).is_v);
+  errors.back() = 20 * errors[errors.size() - 2];
+  EXPECT_TRUE(v_shape(dts, errors, 4).is_v);
+}
+
+TEST(RoundOff, Rk4OnTheOscillatorBottomsOutWhereTheoryPutsIt) {
+  const double T = 2 * std::numbers::pi;
+  const auto dts = log_spaced(0.3, 1e-6, 23);
+  const Convergence c = converge({"harmonic", {}, "rk4", dts, T});
+  const VShape v = v_shape(c.dts, c.errors, 4);
+  ASSERT_TRUE(v.least);
+  EXPECT_TRUE(v.is_v) << "least " << v.least_error << " at " << v.least_dt << ", finest " << c.errors.back();
+  ASSERT_TRUE(v.truncation_constant);
+  EXPECT_NEAR(*v.truncation_constant / (T / 120), 1, 0.1);
+  // The bottom is within a decade of the random walk's least dt (single runs scatter about
+  // the walk's mean by a few times: the least measured point is a lucky one).
+  const double theory = predicted_least_dt(T / 120, 4, T, 1);
+  EXPECT_LT(std::max(v.least_dt / theory, theory / v.least_dt), 10) << v.least_dt << " vs " << theory;
+  // Below it rounding, not truncation, makes the error: every error well past the bottom is
+  // 10x the truncation line or more, and under the worst case (linear) bound eps s T/dt.
+  for (size_t i = 0; i < c.dts.size(); ++i) {
+    if (c.dts[i] > theory / 10) continue;
+    EXPECT_GE(c.errors[i], 10 * (T / 120) * std::pow(c.dts[i], 4)) << c.dts[i];
+    EXPECT_LE(c.errors[i], eps * std::round(T / c.dts[i])) << c.dts[i];
+  }
+}
+
+}  // namespace
+}  // namespace solverlab
