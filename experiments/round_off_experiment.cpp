@@ -8,9 +8,11 @@
 // case, rounding added up linearly, eps |s| T/dt (experiments/metrics/order_window.h).
 // Scenes: those that declare `round_off` (problems/suite_use.h); quick: the first solver,
 // down to dt_min_quick.
+#include <algorithm>
 #include <cmath>
 
 #include "experiments/case_helpers.h"
+#include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/order_window.h"
 #include "experiments/metrics/round_off.h"
@@ -95,7 +97,8 @@ std::string v_sentence(const CsvTable& t) {
       text += " (predicted " + format_significant(predicted_least_dt(*v.truncation_constant, order, t_end, scale), 2) + ")";
     text += ", slope " + signed_slope(v.truncation_slope) + " above it";
     text += v.is_v ? " and " + signed_slope(v.rounding_slope) + " below it, where the error has risen " +
-                         format_significant(errors.back() / v.least_error, 2) + "x by dt = " + format_significant(dts.back(), 2)
+                         std::to_string(std::lround(errors.back() / v.least_error)) + "x by dt = " +
+                         format_significant(dts.back(), 2)
                    : ", no rise of a decade below it down to dt = " + format_significant(dts.back(), 2);
   }
   return text;
@@ -113,6 +116,14 @@ Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
     dashed.push_back(gnuplot_style(look));
   }
   const std::string first = gnuplot_column_is(2, solvers.front());
+  // The y range of the errors: the truncation lines run on far below the bottom of the V.
+  double lowest = INFINITY, highest = 0;
+  for (const auto& r : t.records())
+    if (r.text("error") != missing_value && r.number("error") > 0)
+      lowest = std::min(lowest, r.number("error")), highest = std::max(highest, r.number("error"));
+  const std::string yrange = std::isfinite(lowest) ? "set yrange [" + format_number(lowest / 30) + ":" +
+                                                         format_number(highest * 10) + "]\n"
+                                                   : std::string();
   Figure f;
   f.name = t.name;
   f.table = t.name;
@@ -124,10 +135,10 @@ Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
               "thick grey: rounding of machine epsilon of the state once a step, added up as a random walk, "
               "eps |s| sqrt(T/dt); thin grey dashed: added up in the worst case, eps |s| T/dt. Truncation and "
               "walk are least together at dt* = (eps |s| sqrt(T)/(2 p C))^(1/(p+1/2)), the predicted least dt. " +
-              v_sentence(t) + ".";
+              v_sentence(t) + "." + coincidence_sentence(curves_of(t, "solver", "dt", "error"));
   f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
              make_scene(s.scene)->time_unit() + ")'\nset ylabel 'error at T, max norm'\n"
-             "set key outside right top box opaque font ',10' spacing 0.9 noenhanced\n" +
+             "set key outside right top box opaque font ',10' spacing 0.9 noenhanced\n" + yrange +
              plot_per_value(t, "solver", "4", "$6", "linespoints ps 1.2") +
              (fitted.rows.empty() ? std::string()
                                   : ", \\\n     " + plot_per_value(fitted, "solver", "4", "$10", "lines", truncation_titles,

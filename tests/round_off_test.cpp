@@ -10,9 +10,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string>
 
+#include "experiments/experiment.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/round_off.h"
+#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -85,6 +88,33 @@ TEST(RoundOff, Rk4OnTheOscillatorBottomsOutWhereTheoryPutsIt) {
     EXPECT_GE(c.errors[i], 10 * (T / 120) * std::pow(c.dts[i], 4)) << c.dts[i];
     EXPECT_LE(c.errors[i], eps * std::round(T / c.dts[i])) << c.dts[i];
   }
+}
+
+// The caption's numbers are the table's: the quick run's least error and its dt, read off the
+// rows here by a plain scan, are in it, and so is the predicted dt for rk4 on the oscillator.
+TEST(RoundOff, TheFiguresCaptionStatesTheTablesLeastError) {
+  const Experiment& e = find_experiment("round-off");
+  CsvTable t;
+  t.name = "round-off-harmonic";
+  for (const auto& c : e.cases(SuiteConfig{true}))
+    if (c.table == t.name) {
+      t.header = c.header;
+      for (auto& row : c.run()) t.rows.push_back(std::move(row));
+    }
+  ASSERT_FALSE(t.rows.empty());
+  double least = INFINITY, least_dt = 0;
+  for (const auto& r : t.records())
+    if (r.text("solver") == "rk4" && r.number("error") < least) least = r.number("error"), least_dt = r.number("dt");
+  const auto figures = e.figures(Tables{{t.name, t}});
+  ASSERT_EQ(figures.size(), 1u);
+  const std::string& caption = figures[0].caption;
+  const std::string expected = "rk4: least error " + format_significant(least, 2) + " at dt = " + format_significant(least_dt, 2);
+  EXPECT_NE(caption.find(expected), std::string::npos) << expected << "\n" << caption;
+  const double T = 2 * std::numbers::pi;
+  const size_t at = caption.find("(predicted ");
+  ASSERT_NE(at, std::string::npos) << caption;
+  const double predicted = std::stod(caption.substr(at + std::string("(predicted ").size()));
+  EXPECT_NEAR(predicted / predicted_least_dt(T / 120, 4, T, 1), 1, 0.05) << caption;
 }
 
 }  // namespace
