@@ -9,8 +9,9 @@
 // and not accuracy sets its step its cost grows as sqrt(K); an A-stable implicit solver's step
 // is set by accuracy alone. The crossover, where the cheapest implicit run becomes cheaper than
 // the cheapest explicit one, is interpolated between the swept values (stiffness_experiment.h)
-// and is in the summary. Solvers: the course's headline ones (SolverProperties::showcase 1) and
-// the implicit hand-written ones; quick: three values of the parameter, a smaller step budget.
+// and is in the summary. Solvers: every one that fits but the implicit extrapolation methods
+// (solvers_of below); quick: the course's headline ones (SolverProperties::showcase 1) and the
+// implicit hand-written ones, three values of the parameter, a smaller step budget.
 #include "experiments/stiffness_experiment.h"
 
 #include <algorithm>
@@ -103,14 +104,18 @@ std::string table_of(const StiffScene& s) { return "stiffness-" + s.scene.table_
 const CsvRow header = {"scene", "value", "solver", "family", "implicit", "met", "dt", "tol", "steps",
                        "rhs_evals", "jac_evals", "wall_seconds_median", "error", "target", "minimal", "parameter"};
 
-// The course's headline solvers and the implicit hand-written ones, quick and full alike: with
-// every solver that fits, the full run did not finish in 10 minutes here (2026-12-17: gsl-bsimp
-// and the CVODE solvers still running), so the library's are left out until each is measured.
-std::vector<std::string> solvers_of(const Problem& p) {
+// Quick (the CI size): the course's headline solvers and the implicit hand-written ones. Full:
+// every solver that fits but the implicit extrapolation methods: one cheapest search of
+// gsl-bsimp on the rope did not finish in 200 s here even with a 500-step budget (2026-12-17,
+// K = 1e2 and 1e6; its steps stall near 1e-9), while every other library solver's took under
+// 8 s at K = 1e6 with the full budget.
+std::vector<std::string> solvers_of(const Problem& p, bool quick) {
   std::vector<std::string> out;
   for (const auto& name : solvers_for(p, SolverKind::any)) {
     const SolverEntry& e = find_solver(name);
-    if (e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written")) out.push_back(name);
+    const bool headline = e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written");
+    const bool stalls = e.properties.implicit && e.properties.extrapolation;
+    if (quick ? headline : !stalls) out.push_back(name);
   }
   return out;
 }
@@ -146,7 +151,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
   for (const auto& s : scenes()) {
     const auto p = make_scene(s.scene);
     // Solver-major, so that each solver's rows are consecutive and its points join into a line.
-    for (const auto& solver : solvers_of(*p))
+    for (const auto& solver : solvers_of(*p, config.quick))
       for (double value : config.quick ? s.use.quick : s.use.full)
         all.push_back({"stiffness/" + s.scene.table_name() + "/" + format_number(value) + "/" + solver, table_of(s),
                        header, [s, value, solver, quick = config.quick] { return rows_of(s, value, solver, quick); }});
@@ -195,11 +200,12 @@ Figure figure_of(const StiffScene& s, const CsvTable& t) {
               (unmet.empty() ? std::string(" Every solver met the target.")
                              : " Missed the target within the step budget (no point there): " + join_words(unmet) + ".");
   f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) +
-             " font ',13' noenhanced margins 0.09,0.72,0.08,0.92 spacing 0,0.08\nunset title\nset logscale xy\n"
-             "set format x '10^{%L}'\nset format y '10^{%L}'\nset key outside right top box opaque font ',9'\n"
+             " font ',13' noenhanced margins 0.07,0.62,0.08,0.92 spacing 0,0.08\nunset title\nset logscale xy\n"
+             "set format x '10^{%L}'\nset format y '10^{%L}'\nset key at screen 0.99,0.92 right top box opaque font ',9' maxrows 15\n"
              "set ylabel 'f-evaluations'\nunset xlabel\n" + fevals + "\nunset key\nset xlabel " +
              gnuplot_quote(k) + "\nset ylabel 'wall time (s)'\n" + wall + "\nunset multiplot";
   f.height = 900;
+  f.width = 1300;  // room for the key of every solver, in two columns
   return f;
 }
 
@@ -222,7 +228,7 @@ Experiment stiffness_experiment() {
                      return s.use.parameter + " = " + join_words(values) + ", error " + format_number(s.use.target_error) +
                             " at T = " + s.use.horizon.text(*make_scene(s.scene));
                    }) +
-                   " (quick: fewer values and solvers).",
+                   " (quick: fewer values; the headline and the implicit hand-written solvers only).",
                cases, figures};
   for (const auto& s : scenes()) e.timing_tables.push_back(table_of(s));
   return e;

@@ -161,8 +161,9 @@ ProblemEntry kepler_problem() {
            // The extremes (issue 16): closer pericentre passes, fixed steps against adaptive ones.
            // Pericentre at 1 - e, where highest_frequency() is 44 (e = 0.9) and 1400 (e = 0.99):
            // a fixed step must resolve that pass all orbit long, an adaptive one only there.
-           // The steps run from omega dt ~ 0.4 at pericentre down 2.5 to 3 decades; Newton-based solvers
-           // stop 1 decade short (their steps cost ~50x an f-evaluation).
+           // The steps run from omega dt ~ 0.4 at pericentre down 2 to 3 decades; Newton-based solvers
+           // stop 1 decade short (their steps cost ~50x an f-evaluation). At e = 0.99, one orbit: its
+           // full sweep over 3 took 228 s of CPU here (2026-12-17), most of the work-precision run.
            {.settings = {"eccentricity=0.9"},
             .preset = "e0.9",
             .scene_class = SceneClass::extreme,
@@ -174,7 +175,7 @@ ProblemEntry kepler_problem() {
             .scene_class = SceneClass::extreme,
             .purpose = "The orbiting moon at e = 0.99: the pericentre pass is 2000x faster in angle than "
                        "the apocentre; where adaptive steps pay off.",
-            .work_precision = StepSweep{.horizon = {.periods = 3}, .dt_min = 1e-6, .dt_max = 3e-4, .newton_dt_min = 1e-5}}}};
+            .work_precision = StepSweep{.horizon = {.periods = 1}, .dt_min = 3e-6, .dt_max = 3e-4, .newton_dt_min = 1e-5}}}};
 }
 
 }  // namespace solverlab
