@@ -73,10 +73,7 @@ std::vector<Case> cases(const SuiteConfig&) {
 }
 
 std::vector<Figure> figures(const Tables& tables) {
-  std::vector<Figure> all;
-  for (const auto& a : animations())
-    if (auto it = tables.find(a.name); it != tables.end()) all.push_back(animation_figure(a, it->second));
-  return all;
+  return figure_per_table(animations(), tables, [](const auto& a) { return a.name; }, animation_figure);
 }
 
 }  // namespace

@@ -90,6 +90,16 @@ std::vector<Case> cases_per_scene_and_solver(const std::string& experiment, cons
   return all;
 }
 
+// One figure per item whose table is present: draw(item, tables.at(table_of(item))), in the
+// items' order (a table a shard did not produce draws nothing).
+template <class Item, class TableOf, class Draw>
+std::vector<Figure> figure_per_table(const std::vector<Item>& items, const Tables& tables, TableOf table_of, Draw draw) {
+  std::vector<Figure> all;
+  for (const auto& item : items)
+    if (auto it = tables.find(table_of(item)); it != tables.end()) all.push_back(draw(item, it->second));
+  return all;
+}
+
 // gnuplot's number of a column (counting from 1); throws MissingColumn when absent.
 std::string gnuplot_column(const CsvTable& table, const std::string& name);
 // The last row of each value of `series` (its run's end: failure, where it stopped), in

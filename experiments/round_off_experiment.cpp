@@ -11,11 +11,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "experiments/round_off_experiment.h"
+
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/order_window.h"
-#include "experiments/metrics/round_off.h"
 #include "problems/registry.h"
 #include "support/format.h"
 #include "support/names.h"
@@ -70,36 +71,47 @@ std::string signed_slope(const std::optional<double>& slope) {
   return slope ? format_significant(*slope, 2) : std::string("n/a");
 }
 
+}  // namespace
+
+std::vector<SolverV> solver_vs(const CsvTable& t) {
+  std::vector<SolverV> out;
+  for (const auto& solver : distinct(t, "solver")) {
+    SolverV s{.solver = solver};
+    for (const auto& r : t.records()) {
+      if (r.text("solver") != solver) continue;
+      s.dts.push_back(r.number("dt"));
+      s.errors.push_back(r.text("error") == missing_value ? NAN : r.number("error"));
+      s.order = int(r.number("declared_order"));
+      s.t_end = r.number("t_end");
+      s.state_scale = r.number("state_scale");
+    }
+    s.v = v_shape(s.dts, s.errors, s.order);
+    if (s.v.truncation_constant) s.predicted_dt = predicted_least_dt(*s.v.truncation_constant, s.order, s.t_end, s.state_scale);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+namespace {
+
 // Per solver, from the table's own numbers: where the error is least, the slopes of both arms
 // and the least dt the two lines predict.
 std::string v_sentence(const CsvTable& t) {
   std::string text;
-  for (const auto& solver : distinct(t, "solver")) {
-    std::vector<double> dts, errors;
-    int order = 0;
-    double t_end = 0, scale = 1;
-    for (const auto& r : t.records()) {
-      if (r.text("solver") != solver) continue;
-      dts.push_back(r.number("dt"));
-      errors.push_back(r.text("error") == missing_value ? NAN : r.number("error"));
-      order = int(r.number("declared_order"));
-      t_end = r.number("t_end");
-      scale = r.number("state_scale");
-    }
-    const VShape v = v_shape(dts, errors, order);
-    text += (text.empty() ? "" : "; ") + solver + ": ";
+  for (const auto& s : solver_vs(t)) {
+    const VShape& v = s.v;
+    text += (text.empty() ? "" : "; ") + s.solver + ": ";
     if (!v.least) {
       text += "no run finished";
       continue;
     }
     text += "least error " + format_significant(v.least_error, 2) + " at dt = " + format_significant(v.least_dt, 2);
-    if (v.truncation_constant)
-      text += " (predicted " + format_significant(predicted_least_dt(*v.truncation_constant, order, t_end, scale), 2) + ")";
+    if (s.predicted_dt) text += " (predicted " + format_significant(*s.predicted_dt, 2) + ")";
     text += ", slope " + signed_slope(v.truncation_slope) + " above it";
     text += v.is_v ? " and " + signed_slope(v.rounding_slope) + " below it, where the error has risen " +
-                         std::to_string(std::lround(errors.back() / v.least_error)) + "x by dt = " +
-                         format_significant(dts.back(), 2)
-                   : ", no rise of a decade below it down to dt = " + format_significant(dts.back(), 2);
+                         std::to_string(std::lround(s.errors.back() / v.least_error)) + "x by dt = " +
+                         format_significant(s.dts.back(), 2)
+                   : ", no rise of a decade below it down to dt = " + format_significant(s.dts.back(), 2);
   }
   return text;
 }
@@ -150,12 +162,7 @@ Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
   return f;
 }
 
-std::vector<Figure> figures(const Tables& tables) {
-  std::vector<Figure> all;
-  for (const auto& s : scenes())
-    if (auto it = tables.find(table_of(s)); it != tables.end()) all.push_back(figure_of(s, it->second));
-  return all;
-}
+std::vector<Figure> figures(const Tables& tables) { return figure_per_table(scenes(), tables, table_of, figure_of); }
 
 }  // namespace
 

@@ -209,12 +209,7 @@ Figure figure_of(const StiffScene& s, const CsvTable& t) {
   return f;
 }
 
-std::vector<Figure> figures(const Tables& tables) {
-  std::vector<Figure> all;
-  for (const auto& s : scenes())
-    if (auto it = tables.find(table_of(s)); it != tables.end()) all.push_back(figure_of(s, it->second));
-  return all;
-}
+std::vector<Figure> figures(const Tables& tables) { return figure_per_table(scenes(), tables, table_of, figure_of); }
 
 }  // namespace
 

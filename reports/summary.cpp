@@ -7,6 +7,7 @@
 
 #include "experiments/metrics/order_note.h"
 #include "experiments/metrics/work_precision.h"
+#include "experiments/round_off_experiment.h"
 #include "experiments/stiffness_experiment.h"
 #include "support/format.h"
 
@@ -157,6 +158,24 @@ std::vector<ReportTable> summary_tables(const Tables& tables) {
         last = (sides.back().explicit_cost ? sides.back().explicit_solver : std::string("none met it")) + " / " +
                (sides.back().implicit_cost ? sides.back().implicit_solver : std::string("none met it"));
       c.rows.push_back({words, crossover_text(sides, parameter), last});
+    }
+    out.push_back(c);
+  }
+  // The round-off experiment, per scene: the bottom of each solver's V
+  // (experiments/round_off_experiment.h), as the figure's caption states it.
+  for (const auto& [name, t] : tables) {
+    if (name.rfind("round-off-", 0) != 0 || t.rows.empty()) continue;
+    ReportTable c{"Summary: round-off on " + name.substr(std::string("round-off-").size()),
+                  "Where each solver's error at T is least as dt shrinks, against the least dt predicted from its "
+                  "fitted truncation error and the random walk of rounding, and how far the error rose again by "
+                  "the finest step.",
+                  {"solver", "least error", "at dt", "predicted dt", "finest dt", "error there / least"},
+                  {}};
+    for (const auto& s : solver_vs(t)) {
+      if (!s.v.least) continue;
+      c.rows.push_back({s.solver, format_significant(s.v.least_error, 2), format_significant(s.v.least_dt, 2),
+                        s.predicted_dt ? format_significant(*s.predicted_dt, 2) : "-",
+                        format_significant(s.dts.back(), 2), format_significant(s.errors.back() / s.v.least_error, 2)});
     }
     out.push_back(c);
   }

@@ -15,6 +15,7 @@
 #include "experiments/experiment.h"
 #include "experiments/metrics/convergence.h"
 #include "experiments/metrics/round_off.h"
+#include "reports/summary.h"
 #include "support/format.h"
 
 namespace solverlab {
@@ -115,6 +116,16 @@ TEST(RoundOff, TheFiguresCaptionStatesTheTablesLeastError) {
   ASSERT_NE(at, std::string::npos) << caption;
   const double predicted = std::stod(caption.substr(at + std::string("(predicted ").size()));
   EXPECT_NEAR(predicted / predicted_least_dt(T / 120, 4, T, 1), 1, 0.05) << caption;
+  // The summary's row for rk4 says the same.
+  bool found = false;
+  for (const auto& table : summary_tables(Tables{{t.name, t}}))
+    for (const auto& row : table.rows)
+      if (table.title == "Summary: round-off on harmonic" && row[0] == "rk4") {
+        found = true;
+        EXPECT_EQ(row[1], format_significant(least, 2));
+        EXPECT_EQ(row[2], format_significant(least_dt, 2));
+      }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace
