@@ -13,12 +13,12 @@ namespace solverlab {
 
 // One solver's sweep of a round-off table and its V (experiments/metrics/round_off.h).
 struct SolverV {
-  std::string solver;
+  std::string solver = {};
   int order = 0;
   double t_end = 0, state_scale = 1;
-  std::vector<double> dts, errors;  // dts decreasing; NaN where the run failed
-  VShape v;
-  std::optional<double> predicted_dt;  // dt* from the fitted truncation constant, when there is one
+  std::vector<double> dts = {}, errors = {};  // dts decreasing; NaN where the run failed
+  VShape v = {};
+  std::optional<double> predicted_dt = {};  // dt* from the fitted truncation constant, when there is one
 };
 
 // Per solver, in the table's order.
