@@ -29,6 +29,9 @@ void Problem::sparse_jacobian(double t, const State& s, Eigen::SparseMatrix<doub
   jacobian(t, s, dense);
   J = dense.sparseView();
 }
+void Problem::add_acceleration_jacobian(double, const State&, double, double, BandMatrix&) const {
+  throw std::logic_error(name() + " has no band acceleration Jacobian");
+}
 bool Problem::do_constraints(double, State&, std::vector<ContactEvent>*) const { return false; }
 double Problem::boundary_distance(const State&) const {
   return std::numeric_limits<double>::infinity();

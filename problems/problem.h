@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "problems/suite_use.h"
+#include "support/band_matrix.h"
 #include "support/parameters.h"
 
 namespace solverlab {
@@ -75,6 +76,12 @@ class Problem {
   virtual void jacobian(double t, const State& s, Eigen::MatrixXd& J) const;
   virtual bool jacobian_is_sparse() const { return false; }
   virtual void sparse_jacobian(double t, const State& s, Eigen::SparseMatrix<double>& J) const;
+  // A mechanical scene's acceleration Jacobian in band form, for the implicit solvers'
+  // velocity-reduced Newton (solvers/newton.h): the half-bandwidth w of da/dq and da/dv
+  // (zero wherever |i - j| > w), -1 when the problem gives none; and cq da/dq + cv da/dv at
+  // s = [q; v], added into `band` (position_count() square). Must not allocate.
+  virtual int acceleration_jacobian_bandwidth() const { return -1; }
+  virtual void add_acceleration_jacobian(double t, const State& s, double cq, double cv, BandMatrix& band) const;
 
   // doConstraints: repair s2 after a step (bounces). Returns true when it changed the
   // state, so that solvers with history restart. Appends what it did to `events`.

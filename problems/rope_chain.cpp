@@ -148,13 +148,36 @@ class RopeChain final : public Problem {
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(size_t(p) + size_t(n_) * (c_ > 0 ? 32 : 16));
     for (int i = 0; i < (pinned_ ? p - 2 : p); ++i) t.emplace_back(i, p + i, 1.0);
-    auto add_block = [&](int row_particle, int col_particle, int offset, const double (&B)[2][2],
+    for_each_acceleration_block(s, [&](int row, int col, bool of_velocity, const double (&B)[2][2]) {
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) t.emplace_back(p + row + r, (of_velocity ? p : 0) + col + c, B[r][c]);
+    });
+    J.resize(2 * p, 2 * p);
+    J.setFromTriplets(t.begin(), t.end());  // sums the duplicates of shared particles
+  }
+  // Neighbours only: particle j (rows 2j, 2j+1) couples to j - 1 and j + 1, |i - j| <= 3.
+  int acceleration_jacobian_bandwidth() const override { return 3; }
+  void add_acceleration_jacobian(double, const State& s, double cq, double cv, BandMatrix& band) const override {
+    for_each_acceleration_block(s, [&](int row, int col, bool of_velocity, const double (&B)[2][2]) {
+      const double scale = of_velocity ? cv : cq;
+      for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) band.add(row + r, col + c, scale * B[r][c]);
+    });
+  }
+
+  // Calls visit(row, col, of_velocity, B) for each 2 x 2 block B of da/dq (of_velocity
+  // false) or da/dv at rows row..row+1, columns col..col+1 of the position block; blocks of
+  // shared particles repeat and add up.
+  template <class Visit>
+  void for_each_acceleration_block(const State& s, Visit visit) const {
+    const int p = 2 * n_;
+    auto add_block = [&](int row_particle, int col_particle, bool of_velocity, const double (&B)[2][2],
                          double sign) {
       if (pinned_ && row_particle == n_ - 1) return;  // the pinned end does not accelerate
+      double scaled[2][2];
       for (int r = 0; r < 2; ++r)
-        for (int c = 0; c < 2; ++c)
-          t.emplace_back(p + 2 * row_particle + r, offset + 2 * col_particle + c,
-                         sign * B[r][c] / m_);
+        for (int c = 0; c < 2; ++c) scaled[r][c] = sign * B[r][c] / m_;
+      visit(2 * row_particle, 2 * col_particle, of_velocity, scaled);
     };
     for (int j = first_spring(); j < n_; ++j) {
       const int i = j - 1;  // -1: the anchor, which is not in the state
@@ -173,15 +196,13 @@ class RopeChain final : public Problem {
                     c_ / d * (u[r] * Pdv[c] + rate * P);
           H[r][c] = -c_ * u[r] * u[c];
         }
-      add_block(j, j, 0, G, 1);
-      if (c_ > 0) add_block(j, j, p, H, 1);
+      add_block(j, j, false, G, 1);
+      if (c_ > 0) add_block(j, j, true, H, 1);
       if (i >= 0) {
-        add_block(j, i, 0, G, -1), add_block(i, j, 0, G, -1), add_block(i, i, 0, G, 1);
-        if (c_ > 0) add_block(j, i, p, H, -1), add_block(i, j, p, H, -1), add_block(i, i, p, H, 1);
+        add_block(j, i, false, G, -1), add_block(i, j, false, G, -1), add_block(i, i, false, G, 1);
+        if (c_ > 0) add_block(j, i, true, H, -1), add_block(i, j, true, H, -1), add_block(i, i, true, H, 1);
       }
     }
-    J.resize(2 * p, 2 * p);
-    J.setFromTriplets(t.begin(), t.end());  // sums the duplicates of shared particles
   }
 
   // Longitudinal modes of the straight chain (the transverse stiffness k (1 - l0/d) is

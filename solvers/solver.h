@@ -49,6 +49,9 @@ class Solver {
     reset(sys, t, s1, h);
   }
   virtual StepResult step(System& sys, double t, const State& s1, double h, State& s2) = 0;
+  // How an implicit solver solved its linear systems in the steps since reset() (which path
+  // a run took: `score`'s linear_solve); empty for a solver that solves none.
+  virtual std::string linear_solve() const { return ""; }
 
   const std::string& name() const { return name_; }
   const Parameters& options() const { return options_; }

@@ -32,6 +32,12 @@ class System {
   // evaluations, counted as such). Counted as one Jacobian evaluation either way.
   void jacobian(double t, const State& s, Eigen::MatrixXd& J);
   void sparse_jacobian(double t, const State& s, Eigen::SparseMatrix<double>& J);
+  // cq da/dq + cv da/dv added into `band` (Problem::add_acceleration_jacobian), counted as
+  // one Jacobian evaluation.
+  void add_acceleration_jacobian(double t, const State& s, double cq, double cv, BandMatrix& band) {
+    ++jac_evals_;
+    problem_.add_acceleration_jacobian(t, s, cq, cv, band);
+  }
 
   long f_evals() const { return f_evals_; }
   long jac_evals() const { return jac_evals_; }

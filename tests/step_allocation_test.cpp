@@ -18,9 +18,12 @@ TEST(StepAllocation, NoneAfterTheFirstStep) {
       auto problem = p.make(p.parameters());
       auto solver = make_solver(entry.name);
       if (solver->needs_mechanical() && problem->position_count() == 0) continue;
-      // Eigen's SparseLU allocates inside factorize(): the implicit solvers' sparse path
-      // is documented as allocating (solvers/newton.h).
-      if (solver->f_evals_per_step() < 0 && problem->jacobian_is_sparse()) continue;
+      // Eigen's SparseLU allocates inside factorize(): the implicit solvers' full-state
+      // sparse path is documented as allocating (solvers/newton.h). A problem with a band
+      // acceleration Jacobian takes the velocity-reduced band path, which must not.
+      if (solver->f_evals_per_step() < 0 && problem->jacobian_is_sparse() &&
+          problem->acceleration_jacobian_bandwidth() < 0)
+        continue;
       System sys(*problem);
       State s1 = problem->initial_state(), s2 = s1;
       const double h = 1e-3;

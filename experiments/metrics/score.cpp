@@ -154,6 +154,7 @@ Score score(const ScoreRequest& rq) {
   s.steps = r.steps;
   s.rhs_evals = r.f_evals;
   s.jac_evals = r.jac_evals;
+  s.linear_solve = solver->linear_solve();
   s.truth = truth.kind;
   s.reference_error_bar = truth.error_bar;
   s.truth_sufficient = truth.sufficient;
@@ -201,6 +202,8 @@ std::vector<ResultField> fields(const Score& s) {
           {"steps", std::to_string(s.steps)},
           {"rhs_evals", std::to_string(s.rhs_evals)},
           {"jac_evals", std::to_string(s.jac_evals)},
+          // null (NA) for a solver that solves no linear system
+          {"linear_solve", s.linear_solve.empty() ? std::nullopt : std::optional(s.linear_solve), true},
           {"truth", s.truth, true},
           {"reference_error_bar", num(s.reference_error_bar)},
           boolean_field("truth_sufficient", s.truth_sufficient),

@@ -50,6 +50,8 @@ struct Score {
   std::optional<double> dt, tol;
   double t_end = 0;
   long steps = 0, rhs_evals = 0, jac_evals = 0;
+  // An implicit solver's linear algebra, the path its Newton took (Solver::linear_solve).
+  std::string linear_solve = {};
   std::string truth;
   double reference_error_bar = 0;
   bool truth_sufficient = true;
