@@ -8,6 +8,7 @@
 // Properties: explicit, one-step, R(z) the quartic Taylor polynomial of e^z (Hairer &
 // Wanner, Solving ODEs II, IV.2); not symmetric, not symplectic (GNI VI.4: no explicit RK is).
 #include "solvers/solver.h"
+#include "solvers/stage_kernels.h"
 
 namespace solverlab {
 namespace {
@@ -16,7 +17,7 @@ SolverProperties properties() {
   return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
           .showcase = 1,
           .trajectory_panel = true,
-          .state_passes = 23};  // 4 f 8 + 3 stages x 3 + (s2 = s1 + h/6 (k1 + 2 k2 + 2 k3 + k4)) 6
+          .state_passes = 25};  // 4 f 8 + fused stages 4 + 5 + 5 + (s2 += h/6 k4) 3
 }
 
 class Rk4 final : public Solver {
@@ -24,22 +25,24 @@ class Rk4 final : public Solver {
   int order() const override { return 4; }
   int f_evals_per_step() const override { return 4; }
   void reset(System& sys, double, const State&, double) override {
-    for (State* v : {&k1_, &k2_, &k3_, &k4_, &stage_}) v->resize(sys.dim());
+    for (State* v : {&k_, &stage_}) v->resize(sys.dim());
   }
+  // s2 accumulates s1 + (h/6) k1 + (h/3) k2 + (h/3) k3 + (h/6) k4 as each k_i arrives, so one
+  // buffer k_ holds k1, k2, k3, k4 in turn (solvers/stage_kernels.h).
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
-    sys.f(t, s1, k1_);
-    stage_ = s1 + (h / 2) * k1_;
-    sys.f(t + h / 2, stage_, k2_);
-    stage_ = s1 + (h / 2) * k2_;
-    sys.f(t + h / 2, stage_, k3_);
-    stage_ = s1 + h * k3_;
-    sys.f(t + h, stage_, k4_);
-    s2 = s1 + (h / 6) * (k1_ + 2 * k2_ + 2 * k3_ + k4_);
+    sys.f(t, s1, k_);                                        // k1
+    start_stage_and_sum(s1, k_, h / 2, h / 6, stage_, s2);
+    sys.f(t + h / 2, stage_, k_);                            // k2
+    stage_and_sum(s1, k_, h / 2, h / 3, stage_, s2);
+    sys.f(t + h / 2, stage_, k_);                            // k3
+    stage_and_sum(s1, k_, h, h / 3, stage_, s2);
+    sys.f(t + h, stage_, k_);                                // k4
+    s2 += (h / 6) * k_;
     return {};
   }
 
  private:
-  State k1_, k2_, k3_, k4_, stage_;
+  State k_, stage_;
 };
 
 }  // namespace

@@ -48,6 +48,7 @@ class Solver {
   virtual void after_constraint(System& sys, double t, const State& s1, double h) {
     reset(sys, t, s1, h);
   }
+  // One step from s1 at t into s2, which is never s1 (solvers build s2 while reading s1).
   virtual StepResult step(System& sys, double t, const State& s1, double h, State& s2) = 0;
   // How an implicit solver solved its linear systems in the steps since reset() (which path
   // a run took: `score`'s linear_solve); empty for a solver that solves none.
