@@ -31,11 +31,11 @@ class Rk4 final : public Solver {
   // buffer k_ holds k1, k2, k3, k4 in turn (solvers/stage_kernels.h).
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     sys.f(t, s1, k_);                                        // k1
-    start_stage_and_sum(s1, k_, h / 2, h / 6, stage_, s2);
+    stage_and_sum<true>(s1, k_, h / 2, h / 6, stage_, s2);
     sys.f(t + h / 2, stage_, k_);                            // k2
-    stage_and_sum(s1, k_, h / 2, h / 3, stage_, s2);
+    stage_and_sum<false>(s1, k_, h / 2, h / 3, stage_, s2);
     sys.f(t + h / 2, stage_, k_);                            // k3
-    stage_and_sum(s1, k_, h, h / 3, stage_, s2);
+    stage_and_sum<false>(s1, k_, h, h / 3, stage_, s2);
     sys.f(t + h, stage_, k_);                                // k4
     s2 += (h / 6) * k_;
     return {};

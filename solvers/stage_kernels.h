@@ -10,25 +10,16 @@
 
 namespace solverlab {
 
-// stage = s1 + a k;  acc = s1 + b k   (the first stage: starts the sum)
-inline void start_stage_and_sum(const Eigen::VectorXd& s1, const Eigen::VectorXd& k, double a, double b,
-                                Eigen::VectorXd& stage, Eigen::VectorXd& acc) {
-  const double *s = s1.data(), *kk = k.data();
-  double *st = stage.data(), *ac = acc.data();
-  for (Eigen::Index i = 0, n = s1.size(); i < n; ++i) {
-    st[i] = s[i] + a * kk[i];
-    ac[i] = s[i] + b * kk[i];
-  }
-}
-
-// stage = s1 + a k;  acc += b k
+// stage = s1 + a k, and acc = s1 + b k (kStartSum: the first stage starts the sum) or
+// acc += b k (every later stage).
+template <bool kStartSum>
 inline void stage_and_sum(const Eigen::VectorXd& s1, const Eigen::VectorXd& k, double a, double b,
                           Eigen::VectorXd& stage, Eigen::VectorXd& acc) {
   const double *s = s1.data(), *kk = k.data();
   double *st = stage.data(), *ac = acc.data();
   for (Eigen::Index i = 0, n = s1.size(); i < n; ++i) {
     st[i] = s[i] + a * kk[i];
-    ac[i] += b * kk[i];
+    ac[i] = (kStartSum ? s[i] : ac[i]) + b * kk[i];
   }
 }
 
