@@ -2,6 +2,7 @@
 // suite's CSVs alone (reports/report.h), merging the shards of one suite.
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -16,6 +17,7 @@ void define_report(CLI::App& c) {
   add_values(c, "--from", "DIR...", "the suite output folder, or every shard's folder", true);
   add_option(c, "--out", "DIR", "where the report goes", "the first --from folder");
   add_switch(c, "--force", "overwrite an existing report");
+  add_option(c, "--jobs", "N", "figures drawn in parallel", "the number of cores");
   add_examples(c, {"solverlab report --from out/suite --force",
                    "solverlab report --from out/s1 out/s2 --out out/merged   # the shards of suite --shard I/2"});
 }
@@ -25,6 +27,7 @@ int command_report(const Arguments& a) {
   o.from = a.all("from");
   if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
   o.out = a.value("out").value_or("");
+  o.jobs = int(a.integer("jobs", long(std::max(1u, std::thread::hardware_concurrency())), 1));
   // Writing over an existing report needs --force, like any other overwrite, also when it
   // is the source folder's own report (`report --from X`, `report --from X --out X`); so
   // does writing into another suite's folder.

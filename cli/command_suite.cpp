@@ -53,7 +53,7 @@ void define_suite(CLI::App& c) {
   add_option(c, "--only", "EXPERIMENT,...", "run only these experiments (comma-separated)");
   add_option(c, "--plan", "FILE.json", "run the experiments a plan file describes (README: plans)");
   add_switch(c, "--quick", "the CI size: fewer steps and shorter horizons (a plan runs as written)");
-  add_option(c, "--jobs", "N", "cases run in parallel", "the number of cores");
+  add_option(c, "--jobs", "N", "cases run in parallel, longest first, then figures drawn in parallel", "the number of cores");
   add_option(c, "--shard", "I/N", "run the I-th of N parts (merge them with `solverlab report`)");
   add_required(c, "--out", "DIR", "the output folder (data, figures, report)");
   add_switch(c, "--force", "overwrite an earlier result in --out");
@@ -112,7 +112,7 @@ int command_suite(const Arguments& a) {
   if (auto only = a.value("only")) command += " --only " + shell_word(*only);
   if (auto plan = a.value("plan")) command += " --plan " + shell_word(*plan);
   command += " --out " + shell_word(o.out) + (o.force ? " --force" : "");
-  const int code = build_report({{o.out}, o.out, command, &progress});
+  const int code = build_report({{o.out}, o.out, command, &progress, o.jobs});
   progress.finish();
   std::cerr << "report: " << o.out << "/index.html, " << o.out << "/report.md\n";
   return code;

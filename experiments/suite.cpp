@@ -1,17 +1,23 @@
 #include "experiments/suite.h"
 
+#include <time.h>  // clock_gettime(CLOCK_THREAD_CPUTIME_ID)
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>  // sscanf
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "support/output_file.h"
+#include "support/parallel.h"
 #include "support/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
 #include "support/errors.h"
 #include "support/format.h"
@@ -114,21 +120,31 @@ void write_case(const std::string& dir, const Case& c, const std::vector<CsvRow>
   out.commit();
 }
 
+// CPU seconds used by the calling thread so far: a case's cost without the time it spent
+// waiting (a work-precision timing case waits for its sweep, which another case runs).
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
 // Progress: on a terminal the suite's live line (cases done of all, ETA); otherwise one
 // line per finished experiment; nothing with --quiet.
 class Progress {
  public:
-  Progress(const std::vector<ListedCase>& cases, const SuiteOptions& o) : line_(o.progress), quiet_(o.quiet) {
+  // weight: the cases' expected seconds together (the live line's ETA weighs each case).
+  Progress(const std::vector<ListedCase>& cases, const SuiteOptions& o, double weight)
+      : line_(o.progress), quiet_(o.quiet) {
     for (const auto& c : cases) {
       if (totals_.empty() || totals_.back().first != c.experiment->name)
         totals_.push_back({c.experiment->name, 0});
       totals_.back().second++;
     }
     done_.assign(totals_.size(), 0);
-    if (line_) line_->add_total(long(cases.size()));
+    if (line_) line_->add_total(long(cases.size()), weight);
   }
-  void finished(const std::string& experiment) {
-    if (line_ && line_->live()) return line_->advance(experiment);
+  void finished(const std::string& experiment, double weight) {
+    if (line_ && line_->live()) return line_->advance(experiment, weight);
     std::lock_guard<std::mutex> lock(mutex_);
     for (size_t i = 0; i < totals_.size(); ++i) {
       if (totals_[i].first != experiment || ++done_[i] != totals_[i].second || quiet_) continue;
@@ -148,6 +164,16 @@ class Progress {
 
 }  // namespace
 
+std::vector<const ListedCase*> longest_first(std::vector<const ListedCase*> cases, const CaseSeconds& seconds) {
+  auto cost = [&](const ListedCase* c) {
+    const std::optional<double> s = seconds ? seconds(c->item.id) : std::nullopt;
+    return s ? *s : std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(cases.begin(), cases.end(),
+                   [&](const ListedCase* a, const ListedCase* b) { return cost(a) > cost(b); });
+  return cases;
+}
+
 int run_suite(const SuiteOptions& o) {
   const auto all = list_cases(o.config, o.only, o.experiments ? *o.experiments : experiment_registry());
   Manifest manifest;
@@ -162,29 +188,50 @@ int run_suite(const SuiteOptions& o) {
   std::vector<const ListedCase*> mine;
   for (size_t k = 0; k < all.size(); ++k)
     if (int(k % size_t(o.shard_count)) == o.shard_index - 1) mine.push_back(&all[k]);
+  const std::vector<const ListedCase*> listed = mine;
+  mine = longest_first(std::move(mine), o.case_seconds);
 
+  // Each case's expected seconds, for the ETA: its recorded cost, or the mean recorded one.
+  std::vector<std::optional<double>> recorded;
+  double known_sum = 0;
+  int known = 0;
+  for (const auto* c : mine) {
+    recorded.push_back(o.case_seconds ? o.case_seconds(c->item.id) : std::nullopt);
+    if (recorded.back()) known_sum += *recorded.back(), ++known;
+  }
+  std::vector<double> expected;
+  for (const auto& r : recorded) expected.push_back(r ? *r : known ? known_sum / known : 1.0);
   std::vector<ListedCase> selected;
-  for (const auto* c : mine) selected.push_back(*c);
-  Progress progress(selected, o);
-  std::atomic<size_t> next{0};
+  for (const auto* c : listed) selected.push_back(*c);
+  Progress progress(selected, o, std::accumulate(expected.begin(), expected.end(), 0.0));
   std::atomic<int> errors{0};
   std::mutex error_mutex;
-  auto worker = [&] {
-    for (size_t k; (k = next++) < mine.size();) {
-      const ListedCase& c = *mine[k];
-      try {
-        write_case(o.out, c.item, c.item.run());
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        std::cerr << "solverlab: internal error in case " << c.item.id << ": " << e.what() << "\n";
-        ++errors;
-      }
-      progress.finished(c.experiment->name);
+  std::vector<std::pair<double, double>> seconds(mine.size(), {0.0, 0.0});  // CPU, wall
+  run_in_parallel(mine.size(), o.jobs, [&](size_t k) {
+    const ListedCase& c = *mine[k];
+    const double cpu0 = thread_cpu_seconds();
+    const auto wall0 = std::chrono::steady_clock::now();
+    try {
+      write_case(o.out, c.item, c.item.run());
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      std::cerr << "solverlab: internal error in case " << c.item.id << ": " << e.what() << "\n";
+      ++errors;
     }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::max(1, o.jobs); ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
+    seconds[k] = {thread_cpu_seconds() - cpu0,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()};
+    progress.finished(c.experiment->name, expected[k]);
+  });
+  {  // what each case cost, in listing order (scripts/record-case-seconds.sh reads it)
+    std::map<const ListedCase*, std::pair<double, double>> by_case;
+    for (size_t k = 0; k < mine.size(); ++k) by_case[mine[k]] = seconds[k];
+    OutputFile t(o.out + "/suite.timings");
+    t.stream() << "case\tcpu_seconds\twall_seconds\n";
+    for (const auto* c : listed)
+      t.stream() << c->item.id << "\t" << format_fixed(by_case[c].first, 4) << "\t"
+                 << format_fixed(by_case[c].second, 4) << "\n";
+    t.commit();
+  }
   write_manifest(o.out, manifest);  // last: a folder without one is not a finished shard
   return errors;
 }

@@ -1,19 +1,26 @@
 // The suite runner (`solverlab suite`): lists the cases of the selected experiments in a
 // fixed order, keeps the I-th of N deterministic slices (--shard I/N: case k belongs to
-// slice k mod N), runs them on --jobs threads, and writes each case's rows to
+// slice k mod N), runs them on --jobs threads longest first, and writes each case's rows to
 // DIR/cases/<case id>.csv as soon as it finishes (atomically: a killed suite leaves only
 // complete files). DIR/suite.manifest records the configuration and the full case list,
 // so `solverlab report --from` can check that shards belong together and cover every case.
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "experiments/case_seconds.h"
 
 #include "experiments/experiment.h"
 #include "support/progress.h"
 #include "support/errors.h"
 
 namespace solverlab {
+
+// A case's expected cost in seconds, or none when unknown.
+using CaseSeconds = std::function<std::optional<double>(const std::string& case_id)>;
 
 struct SuiteOptions {
   SuiteConfig config;
@@ -27,6 +34,8 @@ struct SuiteOptions {
   bool force = false;
   bool quiet = false;               // no progress lines
   ProgressLine* progress = nullptr;  // the live line (a terminal), which the report continues
+  // The order cases start in: longest first by these (experiments/case_seconds.h).
+  CaseSeconds case_seconds = recorded_case_seconds;
 };
 
 struct ListedCase {
@@ -54,7 +63,14 @@ struct Manifest {
 void write_manifest(const std::string& dir, const Manifest& m);
 Manifest read_manifest(const std::string& dir);  // throws UsageError naming what is wrong
 
-// Runs the selected cases; returns the number of cases that raised an internal error.
+// The cases in the order the suite starts them: longest first (Graham's LPT rule: on m
+// threads the last case to finish then ends at most (4/3 - 1/(3m)) x the best possible
+// time; R. L. Graham, "Bounds on multiprocessing timing anomalies", SIAM J. Appl. Math. 17,
+// 1969), a case of unknown cost before every known one, ties in listing order.
+std::vector<const ListedCase*> longest_first(std::vector<const ListedCase*> cases, const CaseSeconds& seconds);
+
+// Runs the selected cases, longest first, and writes DIR/suite.timings (each case's CPU
+// and wall seconds, in listing order); returns the number of cases that raised an internal error.
 int run_suite(const SuiteOptions& options);
 
 }  // namespace solverlab

@@ -3,8 +3,10 @@
 // adaptive references (odeint dopri5, rkf78, bulirsch-stoer, rosenbrock4; GSL rkf45,
 // rk8pd, msadams, msbdf, bsimp) over a tolerance sweep rtol = atol = 1e-3 .. 1e-12.
 // Cost: f-evaluations counted by the harness (Jacobian evaluations are listed, not added),
-// and wall time, the minimum of 3 timed repeats after one untimed warm-up (as SciML's
-// DiffEqDevTools; experiments/metrics/score.h). Error: |s(T) - truth|_inf (experiments/metrics/truth.h);
+// and wall time, the minimum of up to 3 timed runs, which stop once they total 0.1 s (Google
+// Benchmark's min_time rule: a longer run is timed once, with no warm-up, its cold start a
+// negligible part of it; a short one 3 times; experiments/metrics/score.h). The run that
+// measures the error is the first timed run (no energy trace: this experiment uses none). Error: |s(T) - truth|_inf (experiments/metrics/truth.h);
 // errors below 100 x the reference truth's error bar are flagged below_truth_floor.
 // A failed or blown-up run is a row with error NA and its failure text.
 // Scenes, horizons and step ranges: every scene that declares a work-precision sweep
@@ -42,6 +44,10 @@ using WorkScene = Declared<StepSweep>;
 std::vector<WorkScene> scenes() { return declared_scenes(&SuiteUse::work_precision); }
 
 constexpr int timing_repeats = 3;
+constexpr double timing_min_time = 0.1;  // seconds
+// The timing rule in words, for the axis, the captions and the summary.
+const std::string timing_rule = "minimum of up to " + std::to_string(timing_repeats) + " timed runs, stopping at " +
+                                format_number(timing_min_time) + " s of them";
 const std::vector<double> targets = {1e-2, 1e-4, 1e-6, 1e-8};
 
 const CsvRow header = {"scene", "solver", "family", "kind", "dt", "tol", "error", "f_evals",
@@ -78,6 +84,8 @@ std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool
   const int n = probe->is_adaptive() ? (quick ? 4 : 10) : (quick ? 4 : 8);
   for (int i = 0; i < n; ++i) {
     ScoreRequest rq{s.scene.problem, s.scene.settings, solver, 0, std::nullopt, t_end, timing_repeats};
+    rq.trace_invariants = false;
+    rq.min_time = timing_min_time;
     if (probe->is_adaptive()) {
       rq.tol = std::pow(10.0, -3.0 - (quick ? 2 * i : i));
       rq.solver += ":max_steps=" + std::to_string(step_budget(solver));
@@ -155,7 +163,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
         for (const Score& r : sweep(s, solver, quick)) {
           CsvRow row = common(s, r, solver);
           row.insert(row.end(), {csv_number(r.wall_seconds_min), csv_number(r.wall_seconds_median),
-                                 std::to_string(timing_repeats), r.stable ? "1" : "0"});
+                                 std::to_string(r.timed_runs), r.stable ? "1" : "0"});
           rows.push_back(std::move(row));
         }
         return rows;
@@ -217,7 +225,7 @@ Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, co
   const bool time = cost_column != "f_evals";
   Figure f{name, title, caption, table.name, ""};
   f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel '" +
-             std::string(time ? "wall time, min of 3 repeats (s)" : "f-evaluations (counted by the harness)") +
+             std::string(time ? "wall time (s), the fastest timed run" : "f-evaluations (counted by the harness)") +
              "'\nset ylabel 'error at T, max norm'\nset key outside right top box opaque font ',10' "
              "spacing 0.9\n" + plot_per_value(part, "solver", x, "$7", "linespoints", titles);
   std::string shown;
@@ -276,8 +284,7 @@ std::vector<Figure> figures(const Tables& tables) {
         for (const auto& s : best(points, members, 3)) shown.push_back(s);
       }
       all.push_back(figure(table, shown, name, "Work-precision (wall time) on " + scene,
-                           "Error at T against wall-clock time (minimum of 3 timed repeats after a "
-                           "warm-up), for the 3 fastest solvers to 1e-6 of each family. Times depend on "
+                           "Error at T against wall-clock time (" + timing_rule + "), for the 3 fastest solvers to 1e-6 of each family. Times depend on "
                            "the machine and its load; the f-evaluation figures are the reproducible "
                            "measure, this one shows what the bookkeeping of each library costs on top.",
                            "wall_seconds_min"));
@@ -356,8 +363,8 @@ Experiment work_precision_experiment() {
   std::vector<std::string> timing;
   for (const auto& s : scenes()) timing.push_back("work-precision-time-" + s.scene.table_name());
   return {"work-precision", "Work-precision: error against cost",
-          "Error at T against f-evaluations (reproducible) and against wall time (minimum of 3 "
-          "repeats after a warm-up; machine-dependent, kept in separate tables) for every solver: "
+          "Error at T against f-evaluations (reproducible) and against wall time (" + timing_rule +
+          "; machine-dependent, kept in separate tables) for every solver: "
           "fixed-step solvers over 8 dts, adaptive references over rtol = atol = 1e-3..1e-12 "
           "(with --quick: the 4 largest dts, and every other tolerance to 1e-9). "
           "Scenes: " + declared_text(scenes(), [](const auto& d) { return "T = " + d.use.horizon.text(*make_scene(d.scene)); }) +

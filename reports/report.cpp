@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "support/output_file.h"
+#include "support/parallel.h"
 #include "experiments/plan.h"
 #include "experiments/suite.h"
 #include "support/build_info.h"
@@ -156,6 +157,42 @@ std::string readme_link(const std::string& out) {
   return ec || relative.empty() ? "" : relative.string();
 }
 
+// What one figure costs, roughly, in the seconds the suite's cases are weighed in on the
+// progress line (experiments/case_seconds.h): 35 s of gnuplot for the full suite's 110
+// figures, PNG and SVG, with --jobs 1 (this project's 2-core machine, 2026-12-22).
+constexpr double figure_seconds = 0.3;
+
+// Draws every figure of `drawn`, `o.jobs` at a time (each is one or two gnuplot processes,
+// independent of the others), then warns about those that failed, in report order
+// (that gnuplot is missing, once: `warned_gnuplot`).
+void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOptions& o, bool& warned_gnuplot) {
+  std::vector<std::pair<Drawn*, size_t>> figures;
+  for (auto& d : drawn) {
+    fs::create_directories(out + "/" + d.experiment->name);
+    for (size_t i = 0; i < d.figures.size(); ++i) figures.push_back({&d, i});
+  }
+  if (o.progress) o.progress->add_total(long(figures.size()), double(figures.size()) * figure_seconds);
+  run_in_parallel(figures.size(), o.jobs, [&](size_t k) {
+    auto& [d, i] = figures[k];
+    auto& [figure, result] = d->figures[i];
+    result = draw_figure(out + "/" + d->experiment->name, figure);
+    if (o.progress) o.progress->advance("drawing " + d->experiment->name + "/" + figure.name, figure_seconds);
+  });
+  for (const auto& [d, i] : figures) {
+    const auto& [figure, r] = d->figures[i];
+    if (r.ok) continue;
+    if (!gnuplot_available()) {
+      if (!warned_gnuplot)
+        std::cerr << "solverlab: warning: gnuplot not found on PATH: data and gnuplot "
+                     "scripts are written, figures are not (install gnuplot-nox)\n";
+      warned_gnuplot = true;
+    } else {
+      std::cerr << "solverlab: warning: figure " << d->experiment->name << "/" << figure.name
+                << " not drawn: " << r.error << "\n";
+    }
+  }
+}
+
 }  // namespace
 
 int build_report(const ReportOptions& o) {
@@ -202,7 +239,6 @@ int build_report(const ReportOptions& o) {
   // Tables, figures, report tables: per experiment, in registry order.
   std::vector<Drawn> drawn;
   std::set<std::string> seen;
-  bool missing_figures = false, warned_gnuplot = false;
   for (const auto& lc : listed) {
     const Experiment* e = lc.experiment;
     if (!seen.insert(e->name).second) continue;
@@ -218,28 +254,11 @@ int build_report(const ReportOptions& o) {
       f.commit();
     }
     Drawn d{e, {}, e->report_tables ? e->report_tables(mine) : std::vector<ReportTable>{}};
-    const std::vector<Figure> figures = e->figures(mine);
-    if (o.progress) o.progress->add_total(long(figures.size()));
-    for (const auto& figure : figures) {
-      DrawResult r = draw_figure(dir, figure);
-      if (o.progress) o.progress->advance("drawing " + e->name + "/" + figure.name);
-      if (!r.ok) {
-        missing_figures = true;
-        if (!gnuplot_available()) {
-          if (!warned_gnuplot)
-            std::cerr << "solverlab: warning: gnuplot not found on PATH: data and gnuplot "
-                         "scripts are written, figures are not (install gnuplot-nox)\n";
-          warned_gnuplot = true;
-        } else {
-          std::cerr << "solverlab: warning: figure " << e->name << "/" << figure.name
-                    << " not drawn: " << r.error << "\n";
-        }
-      }
-      d.figures.push_back({figure, r});
-    }
+    for (auto& figure : e->figures(mine)) d.figures.push_back({std::move(figure), DrawResult{}});
     drawn.push_back(std::move(d));
   }
-
+  bool warned_gnuplot = false;  // said once per report
+  draw_all(out, drawn, o, warned_gnuplot);
   // --- performance hook (issue 7): when DIR/performance/benchmarks.csv (scripts/bench.sh's
   // Google Benchmark CSV) exists, a Performance section with its tidy table and figures.
   static const Experiment performance_section = [] {
@@ -260,12 +279,10 @@ int build_report(const ReportOptions& o) {
     for (const auto& row : bench->rows) f.stream() << csv_line(row) << "\n";
     f.commit();
     Drawn d{&performance_section, {}, {}};
-    for (const auto& figure : performance_figures(*bench)) {
-      DrawResult r = draw_figure(dir, figure);
-      if (!r.ok) missing_figures = true;
-      d.figures.push_back({figure, r});
-    }
-    drawn.push_back(std::move(d));
+    for (auto& figure : performance_figures(*bench)) d.figures.push_back({std::move(figure), DrawResult{}});
+    std::vector<Drawn> performance{std::move(d)};
+    draw_all(out, performance, o, warned_gnuplot);
+    drawn.push_back(std::move(performance[0]));
   }
   // --- end of performance hook
 
@@ -349,6 +366,9 @@ int build_report(const ReportOptions& o) {
   md << "\n";
   html_file.commit();
   md_file.commit();
+  bool missing_figures = false;
+  for (const auto& d : drawn)
+    for (const auto& [f, r] : d.figures) missing_figures = missing_figures || !r.ok;
   return missing_figures ? exit_figures_missing : 0;
 }
 

@@ -17,6 +17,7 @@ struct ReportOptions {
   std::string out;                // where the report goes; default: the first `from`
   std::string command;            // the command that made it, for the footer; default: `report`'s
   ProgressLine* progress = nullptr;  // a live line to count the figures on (the suite's)
+  int jobs = 1;                      // figures drawn at once (gnuplot processes)
 };
 
 // Exit code when some figure could not be drawn (gnuplot missing or failing): the data,

@@ -17,7 +17,7 @@ static double steady_seconds() {
 }
 
 ProgressLine::ProgressLine(std::string label, long total, bool live, double delay_seconds, Clock clock)
-    : label_(std::move(label)), total_(total), live_(live), delay_(delay_seconds),
+    : label_(std::move(label)), total_(total), weight_total_(double(total)), live_(live), delay_(delay_seconds),
       clock_(clock ? clock : Clock(steady_seconds)), start_(clock_()) {
   if (live_ && delay_ > 0 && !clock) ticker_ = std::thread(&ProgressLine::tick, this);
 }
@@ -32,9 +32,10 @@ void ProgressLine::tick() {
 
 ProgressLine::~ProgressLine() { finish(); }
 
-void ProgressLine::add_total(long n) {
+void ProgressLine::add_total(long n, double weight) {
   std::lock_guard<std::mutex> lock(mutex_);
   total_ += n;
+  weight_total_ += weight < 0 ? double(n) : weight;
 }
 
 static std::string duration_text(double s) {
@@ -43,19 +44,22 @@ static std::string duration_text(double s) {
   return std::to_string(whole / 60) + " min " + std::to_string(whole % 60) + " s";
 }
 
-std::string ProgressLine::eta_text(double elapsed, long done, long total) {
+std::string ProgressLine::eta_text(double elapsed, double done, double total) {
   if (done <= 0 || total <= done) return "";
-  return "ETA " + duration_text(elapsed / double(done) * double(total - done));
+  return "ETA " + duration_text(elapsed / done * (total - done));
 }
 
 std::string ProgressLine::line(const std::string& label, long done, long total, double elapsed,
-                               const std::string& now_doing, double counted_from) {
+                               const std::string& now_doing, double counted_from, double weight_done,
+                               double weight_total) {
   const long percent = total > 0 ? long(100.0 * double(done) / double(total)) : 0;
   std::string s = label + ": ";
   if (total > 0 || done > 0)
     s += std::to_string(done) + "/" + std::to_string(total) + " (" + std::to_string(percent) + "%), ";
   s += format_fixed(elapsed, 1) + " s elapsed";
-  const std::string eta = eta_text(elapsed - counted_from, done, total);
+  const bool weighed = weight_done >= 0 && weight_total >= 0;
+  const std::string eta = done >= total ? "" : eta_text(elapsed - counted_from, weighed ? weight_done : double(done),
+                                                        weighed ? weight_total : double(total));
   if (!eta.empty()) s += ", " + eta;
   if (!now_doing.empty()) s += ": " + now_doing;
   return s;
@@ -69,12 +73,14 @@ void ProgressLine::draw() {
   if (drawn_any_ && done_ < total_ && now - drawn_ < 0.1) return;
   drawn_ = now;
   drawn_any_ = true;
-  std::cerr << "\r\033[K" << line(label_, done_, total_, now - start_, now_doing_, counted_from_) << std::flush;
+  std::cerr << "\r\033[K" << line(label_, done_, total_, now - start_, now_doing_, counted_from_, weight_done_, weight_total_)
+            << std::flush;
 }
 
-void ProgressLine::advance(const std::string& now_doing) {
+void ProgressLine::advance(const std::string& now_doing, double weight) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
+  weight_done_ += weight;
   now_doing_ = now_doing;
   draw();
 }
@@ -83,6 +89,8 @@ void ProgressLine::update(long done, long total, const std::string& now_doing) {
   std::lock_guard<std::mutex> lock(mutex_);
   done_ = done;
   total_ = total;
+  weight_done_ = double(done);
+  weight_total_ = double(total);
   now_doing_ = now_doing;
   if (total == 0 || uncounted_) counted_from_ = clock_() - start_;  // until the counting starts
   uncounted_ = total == 0;

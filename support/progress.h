@@ -38,8 +38,10 @@ class ProgressLine {
   ProgressLine(const ProgressLine&) = delete;
   ProgressLine& operator=(const ProgressLine&) = delete;
 
-  void add_total(long n);
-  void advance(const std::string& now_doing = "");  // one unit done; thread-safe
+  // Units may weigh differently (the suite's cases: their recorded seconds), so that the
+  // ETA is right when the long ones run first; by default a unit weighs 1.
+  void add_total(long n, double weight = -1);  // weight: of all n together (-1: n)
+  void advance(const std::string& now_doing = "", double weight = 1);  // one unit done; thread-safe
   // done of total units, replacing the counts (for work measured in steps or runs);
   // total 0: work not counted yet, shown as elapsed time and now_doing, left out of the ETA.
   void update(long done, long total, const std::string& now_doing = "");
@@ -51,12 +53,15 @@ class ProgressLine {
   void finish();  // once: the final line ("...: done") and a newline, when any was drawn
   bool live() const { return live_; }
 
-  // "ETA 35 s", "ETA 2 min 5 s", or "" before the first unit: elapsed / done per unit left.
-  static std::string eta_text(double elapsed_seconds, long done, long total);
+  // "ETA 35 s", "ETA 2 min 5 s", or "" before the first unit: elapsed / done per unit left
+  // (done and total counted in units, or in their weights).
+  static std::string eta_text(double elapsed_seconds, double done, double total);
   // The line as drawn, without the carriage return; the ETA from the time since
-  // counted_from (the end of the uncounted work).
+  // counted_from (the end of the uncounted work), by the weights done and in all (by the
+  // counts when they are not given).
   static std::string line(const std::string& label, long done, long total, double elapsed_seconds,
-                          const std::string& now_doing, double counted_from = 0);
+                          const std::string& now_doing, double counted_from = 0, double weight_done = -1,
+                          double weight_total = -1);
 
  private:
   void draw();  // with mutex_ held
@@ -64,6 +69,7 @@ class ProgressLine {
 
   std::string label_, now_doing_;
   long total_ = 0, done_ = 0;
+  double weight_total_ = 0, weight_done_ = 0;
   bool live_ = false, finished_ = false, drawn_any_ = false, uncounted_ = false;
   double delay_ = 0;
   Clock clock_;

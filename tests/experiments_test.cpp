@@ -119,6 +119,28 @@ TEST(Score, BlowUpIsUnstableWithItsTimeAndDoesNotCrash) {
   EXPECT_EQ(json_type(score_json(s), "final_error"), '0');
 }
 
+// The timing rule (score.h): with an energy trace, `repeat` timed runs after the warm-up;
+// without one, timed runs until `repeat` of them or `min_time` seconds, whichever first.
+// The two ends of min_time, where the count must flip between 1 and `repeat`:
+// any run takes more than 1e-12 s, none reaches 1e9 s.
+TEST(Score, TimedRunsStopAtTheMinimumTimeOrTheRepeatCount) {
+  ScoreRequest rq{"harmonic", {}, "rk4", 0.01, std::nullopt, 1, 4};
+  EXPECT_EQ(score(rq).timed_runs, 4);
+  ASSERT_TRUE(score(rq).max_rel_energy_error);
+  rq.trace_invariants = false;
+  rq.min_time = 1e9;
+  const Score all = score(rq);
+  EXPECT_EQ(all.timed_runs, 4);
+  EXPECT_FALSE(all.max_rel_energy_error);  // no trace asked for, none reported
+  EXPECT_GT(all.wall_seconds_min, 0.0);
+  EXPECT_LE(all.wall_seconds_min, all.wall_seconds_median);
+  rq.min_time = 1e-12;
+  EXPECT_EQ(score(rq).timed_runs, 1);
+  // The measured numbers do not depend on the timing.
+  EXPECT_EQ(score(rq).final_error, all.final_error);
+  EXPECT_EQ(score(rq).rhs_evals, 400);
+}
+
 TEST(Score, ToleranceIsForAdaptiveReferencesOnly) {
   EXPECT_THROW(score(ScoreRequest{"harmonic", {}, "rk4", 0, 1e-6, 1}), UsageError);
   EXPECT_THROW(score(ScoreRequest{"harmonic", {}, "rk4", 0, std::nullopt, 1}), UsageError);

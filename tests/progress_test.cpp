@@ -33,6 +33,25 @@ struct CapturedStderr {
   ~CapturedStderr() { std::cerr.rdbuf(saved); }
 };
 
+// Weighed units (the suite's cases by their recorded seconds, longest first): the ETA is
+// elapsed / weight done x weight left. Two long cases of 10 s done of 20 s in all after
+// 10 s: 10 s left, where counting the 2 of 10 cases alone would say 40 s.
+TEST(ProgressLine, WeighedUnitsGiveTheEtaByWeight) {
+  EXPECT_EQ(ProgressLine::line("suite", 2, 10, 10, "work-precision", 0, 10, 20),
+            "suite: 2/10 (20%), 10.0 s elapsed, ETA 10 s: work-precision");
+  EXPECT_EQ(ProgressLine::line("suite", 2, 10, 10, "work-precision"),
+            "suite: 2/10 (20%), 10.0 s elapsed, ETA 40 s: work-precision");
+  // The line object keeps the weights it is given.
+  CapturedStderr captured;
+  double now = 0;
+  ProgressLine line("suite", 0, true, 0, [&] { return now; });
+  line.add_total(3, 12.0);  // a 10 s case and two of 1 s
+  now = 10;
+  line.advance("long", 10.0);
+  EXPECT_NE(captured.text.str().find("1/3 (33%), 10.0 s elapsed, ETA 2 s: long"), std::string::npos)
+      << captured.text.str();
+}
+
 // A single command's line waits for its delay (command_progress_delay): nothing before,
 // the line with an ETA after; a command done before the delay gets no final line either.
 TEST(ProgressLine, DrawsNothingBeforeTheDelay) {

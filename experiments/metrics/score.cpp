@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <numeric>
 #include <cmath>
 
 #include "support/csv.h"
@@ -132,20 +133,29 @@ Score score(const ScoreRequest& rq) {
   const int l_index = invariant_index(*problem, "angular_momentum");
   const double l0 = l_index >= 0 ? problem->invariant(l_index, s0) : 0;
   Trend energy_error, l_error;
-  const Observer observe = [&](long, double t, const State& x) {
+  Observer observe = [&](long, double t, const State& x) {
     if (energy) energy_error.add(t, (problem->energy(x) - e0) / e_scale);
     if (l_index >= 0) l_error.add(t, (problem->invariant(l_index, x) - l0) / std::abs(l0));
   };
+  if (!rq.trace_invariants) observe = {};
   const Truth& truth = truth_at(*problem, rq.t_end);  // computed before the timing
-  const RunResult r = simulate(*problem, *solver, options, observe);  // the warm-up
-
   std::vector<double> seconds;
-  for (int i = 0; i < rq.repeat; ++i) {
-    auto timed = make_solver(spec);
+  auto timed_run = [&](Solver& solver_to_time) {
     const auto start = std::chrono::steady_clock::now();
-    simulate(*problem, *timed, options);
+    RunResult result = simulate(*problem, solver_to_time, options, observe);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return result;
+  };
+  // The measuring run: a warm-up when it carries the observer, else the first timed run.
+  const RunResult r = rq.trace_invariants ? simulate(*problem, *solver, options, observe) : timed_run(*solver);
+  observe = {};
+  const double min_time = rq.trace_invariants ? 0 : rq.min_time;
+  auto total = [&] { return std::accumulate(seconds.begin(), seconds.end(), 0.0); };
+  while (int(seconds.size()) < rq.repeat && !(min_time > 0 && total() >= min_time)) {
+    auto timed = make_solver(spec);
+    timed_run(*timed);
   }
+  s.timed_runs = int(seconds.size());
   std::sort(seconds.begin(), seconds.end());
   s.wall_seconds_min = seconds.front();
   s.wall_seconds_median = seconds.size() % 2 ? seconds[seconds.size() / 2]
@@ -173,12 +183,12 @@ Score score(const ScoreRequest& rq) {
       worst = std::max(worst, std::abs(error[i]) / std::max(std::abs(truth.state[i]), floor));
     s.scd = -std::log10(worst);
   }
-  if (energy) {
+  if (energy && rq.trace_invariants) {
     s.max_rel_energy_error = energy_error.max_abs;
     s.final_rel_energy_error = std::abs(energy_error.last);
     s.energy_drift_rate = energy_error.slope();
   }
-  if (l_index >= 0) s.angular_momentum_error = l_error.max_abs;
+  if (l_index >= 0 && rq.trace_invariants) s.angular_momentum_error = l_error.max_abs;
   return s;
 }
 

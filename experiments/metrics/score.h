@@ -13,7 +13,11 @@
 //   stable                 false when the run blew up (non-finite state, |s|_inf above
 //                          1e12 (1 + |s0|_inf), or relative energy error above 1e6) or
 //                          failed (Newton, a library error); blow_up_time says when
-//   wall_seconds_*         of N timed repeats (no observer) after one untimed warm-up
+//   wall_seconds_*         of the timed runs (no observer): N after one untimed warm-up (the
+//                          run that measures the rest), or, for a request that asks for
+//                          no energy trace and a minimum time, the measuring run itself
+//                          and then more until N runs or `min_time` seconds of them
+//                          (timed_runs says how many; ScoreRequest)
 #pragma once
 
 #include <optional>
@@ -36,6 +40,13 @@ struct ScoreRequest {
   int repeat = 1;
   long max_steps = RunOptions{}.max_steps;
   bool shorten_last_step = false;  // --last-step=shorten: T need not be a whole number of steps
+  // false: no energy or angular-momentum trace (those fields stay empty), and the run that
+  // measures the error, which then has no observer, is the first timed run (no warm-up).
+  bool trace_invariants = true;
+  // With trace_invariants false: timed runs stop once they total this many seconds, at
+  // most `repeat` of them (Google Benchmark's --benchmark_min_time, for a run instead of an
+  // iteration): a run that long is timed once, a short one `repeat` times for its minimum.
+  double min_time = 0;
 };
 
 inline constexpr double score_energy_blow_up = 1e6;
@@ -62,6 +73,7 @@ struct Score {
   std::optional<std::string> failure;
   std::optional<double> blow_up_time;
   double wall_seconds_median = 0, wall_seconds_min = 0;
+  int timed_runs = 0;
 };
 
 // Throws UsageError for anything wrong with the request, before any work.
