@@ -189,14 +189,17 @@ int run_suite(const SuiteOptions& o) {
   for (size_t k = 0; k < all.size(); ++k)
     if (int(k % size_t(o.shard_count)) == o.shard_index - 1) mine.push_back(&all[k]);
   const std::vector<const ListedCase*> listed = mine;
-  mine = longest_first(std::move(mine), o.case_seconds);
+  const CaseSeconds case_seconds = o.case_seconds ? o.case_seconds : [quick = o.config.quick](const std::string& id) {
+    return recorded_case_seconds(id, quick);
+  };
+  mine = longest_first(std::move(mine), case_seconds);
 
   // Each case's expected seconds, for the ETA: its recorded cost, or the mean recorded one.
   std::vector<std::optional<double>> recorded;
   double known_sum = 0;
   int known = 0;
   for (const auto* c : mine) {
-    recorded.push_back(o.case_seconds ? o.case_seconds(c->item.id) : std::nullopt);
+    recorded.push_back(case_seconds(c->item.id));
     if (recorded.back()) known_sum += *recorded.back(), ++known;
   }
   std::vector<double> expected;

@@ -34,8 +34,9 @@ struct SuiteOptions {
   bool force = false;
   bool quiet = false;               // no progress lines
   ProgressLine* progress = nullptr;  // the live line (a terminal), which the report continues
-  // The order cases start in: longest first by these (experiments/case_seconds.h).
-  CaseSeconds case_seconds = recorded_case_seconds;
+  // The order cases start in: longest first by these; empty: the recorded ones of this
+  // size, full or quick (experiments/case_seconds.h).
+  CaseSeconds case_seconds = {};
 };
 
 struct ListedCase {

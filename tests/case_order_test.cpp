@@ -104,13 +104,19 @@ TEST(CaseOrder, TheSuiteStartsCasesInThatOrderAndRecordsEachCost) {
 }
 
 // The recorded table is keyed by the built-in suite's case ids: most of today's cases must
-// find their cost there, or the order silently falls back to the listing order. (A newly
-// added case has none until the table is re-recorded: scripts/record-case-seconds.sh.)
+// find their cost there, at both sizes, or the order silently falls back to the listing
+// order. (A newly added case has none until the table is re-recorded:
+// scripts/record-case-seconds.sh.)
 TEST(CaseOrder, TheRecordedCostsCoverTheBuiltInSuite) {
-  const auto listed = list_cases({}, {});
-  size_t known = 0;
-  for (const auto& c : listed) known += recorded_case_seconds(c.item.id).has_value();
-  EXPECT_GE(double(known), 0.9 * double(listed.size())) << known << " of " << listed.size();
+  for (const bool quick : {false, true}) {
+    SuiteConfig config;
+    config.quick = quick;
+    const auto listed = list_cases(config, {});
+    size_t known = 0;
+    for (const auto& c : listed) known += recorded_case_seconds(c.item.id, quick).has_value();
+    EXPECT_GE(double(known), 0.9 * double(listed.size())) << known << " of " << listed.size() << ", quick " << quick;
+  }
+  EXPECT_FALSE(recorded_case_seconds("convergence/no-such-scene/rk4", false));
 }
 
 }  // namespace
