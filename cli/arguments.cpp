@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <thread>
 #include <stdexcept>
 
 #include "support/errors.h"
@@ -58,6 +60,10 @@ long Arguments::integer(const std::string& name, long fallback, long min) const 
     throw UsageError(command_ + ": --" + name + "='" + *value(name) +
                      "' must be an integer >= " + std::to_string(min));
   return long(x);
+}
+
+int Arguments::jobs() const {
+  return int(integer("jobs", long(std::max(1u, std::thread::hardware_concurrency())), 1));
 }
 
 std::string Arguments::choice(const std::string& name, const std::vector<std::string>& valid) const {

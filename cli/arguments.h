@@ -28,6 +28,8 @@ class Arguments {
   double number(const std::string& name) const;  // throws UsageError if not a number
   std::optional<double> optional_number(const std::string& name) const;
   long integer(const std::string& name, long fallback, long min) const;
+  // --jobs N (>= 1), by default the number of cores.
+  int jobs() const;
   // The value of --name, one of `valid` (the first is the default).
   std::string choice(const std::string& name, const std::vector<std::string>& valid) const;
 

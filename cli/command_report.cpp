@@ -2,7 +2,6 @@
 // suite's CSVs alone (reports/report.h), merging the shards of one suite.
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -27,7 +26,7 @@ int command_report(const Arguments& a) {
   o.from = a.all("from");
   if (o.from.empty()) throw UsageError("report: --from DIR [DIR...] is required");
   o.out = a.value("out").value_or("");
-  o.jobs = int(a.integer("jobs", long(std::max(1u, std::thread::hardware_concurrency())), 1));
+  o.jobs = a.jobs();
   // Writing over an existing report needs --force, like any other overwrite, also when it
   // is the source folder's own report (`report --from X`, `report --from X --out X`); so
   // does writing into another suite's folder.

@@ -8,7 +8,6 @@
 #include <fstream>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -68,8 +67,7 @@ int command_suite(const Arguments& a) {
   o.config.quick = a.has("quick");
   o.force = a.has("force");
   if (auto only = a.value("only")) o.only = split_list(*only);
-  const long cores = std::max(1u, std::thread::hardware_concurrency());
-  o.jobs = int(a.integer("jobs", cores, 1));
+  o.jobs = a.jobs();
   if (auto shard = a.value("shard")) {
     char tail = 0;
     if (std::sscanf(shard->c_str(), "%d/%d%c", &o.shard_index, &o.shard_count, &tail) != 2 ||

@@ -165,12 +165,13 @@ class Progress {
 }  // namespace
 
 std::vector<const ListedCase*> longest_first(std::vector<const ListedCase*> cases, const CaseSeconds& seconds) {
-  auto cost = [&](const ListedCase* c) {
+  std::vector<std::pair<double, const ListedCase*>> by_cost;  // each case's cost looked up once
+  for (const auto* c : cases) {
     const std::optional<double> s = seconds ? seconds(c->item.id) : std::nullopt;
-    return s ? *s : std::numeric_limits<double>::infinity();
-  };
-  std::stable_sort(cases.begin(), cases.end(),
-                   [&](const ListedCase* a, const ListedCase* b) { return cost(a) > cost(b); });
+    by_cost.push_back({s ? *s : std::numeric_limits<double>::infinity(), c});
+  }
+  std::stable_sort(by_cost.begin(), by_cost.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (size_t k = 0; k < cases.size(); ++k) cases[k] = by_cost[k].second;
   return cases;
 }
 

@@ -164,8 +164,8 @@ constexpr double figure_seconds = 0.3;
 
 // Draws every figure of `drawn`, `o.jobs` at a time (each is one or two gnuplot processes,
 // independent of the others), then warns about those that failed, in report order
-// (that gnuplot is missing, once: `warned_gnuplot`).
-void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOptions& o, bool& warned_gnuplot) {
+// (that gnuplot is missing, once).
+void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOptions& o) {
   std::vector<std::pair<Drawn*, size_t>> figures;
   for (auto& d : drawn) {
     fs::create_directories(out + "/" + d.experiment->name);
@@ -178,6 +178,7 @@ void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOpt
     result = draw_figure(out + "/" + d->experiment->name, figure);
     if (o.progress) o.progress->advance("drawing " + d->experiment->name + "/" + figure.name, figure_seconds);
   });
+  bool warned_gnuplot = false;
   for (const auto& [d, i] : figures) {
     const auto& [figure, r] = d->figures[i];
     if (r.ok) continue;
@@ -257,8 +258,6 @@ int build_report(const ReportOptions& o) {
     for (auto& figure : e->figures(mine)) d.figures.push_back({std::move(figure), DrawResult{}});
     drawn.push_back(std::move(d));
   }
-  bool warned_gnuplot = false;  // said once per report
-  draw_all(out, drawn, o, warned_gnuplot);
   // --- performance hook (issue 7): when DIR/performance/benchmarks.csv (scripts/bench.sh's
   // Google Benchmark CSV) exists, a Performance section with its tidy table and figures.
   static const Experiment performance_section = [] {
@@ -280,11 +279,10 @@ int build_report(const ReportOptions& o) {
     f.commit();
     Drawn d{&performance_section, {}, {}};
     for (auto& figure : performance_figures(*bench)) d.figures.push_back({std::move(figure), DrawResult{}});
-    std::vector<Drawn> performance{std::move(d)};
-    draw_all(out, performance, o, warned_gnuplot);
-    drawn.push_back(std::move(performance[0]));
+    drawn.push_back(std::move(d));
   }
   // --- end of performance hook
+  draw_all(out, drawn, o);  // every figure, the performance section's too
 
   // index.html and report.md, the same content.
   OutputFile html_file(out + "/index.html"), md_file(out + "/report.md");

@@ -4,6 +4,7 @@
 // the caller, is the order in which work starts). The tasks must not throw.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <thread>

@@ -135,10 +135,11 @@ TEST(Score, TimedRunsStopAtTheMinimumTimeOrTheRepeatCount) {
   EXPECT_GT(all.wall_seconds_min, 0.0);
   EXPECT_LE(all.wall_seconds_min, all.wall_seconds_median);
   rq.min_time = 1e-12;
-  EXPECT_EQ(score(rq).timed_runs, 1);
+  const Score one = score(rq);
+  EXPECT_EQ(one.timed_runs, 1);
   // The measured numbers do not depend on the timing.
-  EXPECT_EQ(score(rq).final_error, all.final_error);
-  EXPECT_EQ(score(rq).rhs_evals, 400);
+  EXPECT_EQ(one.final_error, all.final_error);
+  EXPECT_EQ(one.rhs_evals, 400);  // 4 f per rk4 step, 100 steps
 }
 
 TEST(Score, ToleranceIsForAdaptiveReferencesOnly) {

@@ -133,22 +133,20 @@ Score score(const ScoreRequest& rq) {
   const int l_index = invariant_index(*problem, "angular_momentum");
   const double l0 = l_index >= 0 ? problem->invariant(l_index, s0) : 0;
   Trend energy_error, l_error;
-  Observer observe = [&](long, double t, const State& x) {
+  const Observer observe = [&](long, double t, const State& x) {
     if (energy) energy_error.add(t, (problem->energy(x) - e0) / e_scale);
     if (l_index >= 0) l_error.add(t, (problem->invariant(l_index, x) - l0) / std::abs(l0));
   };
-  if (!rq.trace_invariants) observe = {};
   const Truth& truth = truth_at(*problem, rq.t_end);  // computed before the timing
   std::vector<double> seconds;
   auto timed_run = [&](Solver& solver_to_time) {
     const auto start = std::chrono::steady_clock::now();
-    RunResult result = simulate(*problem, solver_to_time, options, observe);
+    RunResult result = simulate(*problem, solver_to_time, options);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return result;
   };
   // The measuring run: a warm-up when it carries the observer, else the first timed run.
   const RunResult r = rq.trace_invariants ? simulate(*problem, *solver, options, observe) : timed_run(*solver);
-  observe = {};
   const double min_time = rq.trace_invariants ? 0 : rq.min_time;
   auto total = [&] { return std::accumulate(seconds.begin(), seconds.end(), 0.0); };
   while (int(seconds.size()) < rq.repeat && !(min_time > 0 && total() >= min_time)) {
