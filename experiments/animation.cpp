@@ -273,7 +273,7 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
       const PanelState ps = it == state.end() ? PanelState{} : it->second;
       const std::string colour = std::string("lc rgb '") + solver_line(a.panels[i - 1].solver).colour + "'";
       const std::string mine = "$" + P + " == " + std::to_string(i);
-      Panel p;
+      GridPanel p;
       p.title = a.panels[i - 1].label + "\n" +
                 (ps.failure.empty() ? "t = " + format_fixed(ps.t, 2) + "   " +
                                           (energy_words.empty() ? "" : energy_words + energy_error_text(parse_number(ps.energy_error).value_or(NAN)))

@@ -8,9 +8,11 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "experiments/figure.h"
 #include "support/csv.h"
 #include "support/errors.h"
 
@@ -27,18 +29,25 @@ struct Case {
   std::function<std::vector<CsvRow>()> run;
 };
 
+// A figure: what it shows (experiments/figure.h), never how it is drawn (reports/).
 struct Figure {
   std::string name;     // file stem, unique in the suite
   std::string title;
-  std::string caption;  // two or three sentences: what it shows, what to notice
-  std::string table;    // the table it plots: `data` in the script is its CSV file
-  std::string script;   // gnuplot commands that draw it (terminal and output are set outside)
-  int height = 720;     // of the image in pixels: taller for stacked panels
+  std::string caption;  // two or three sentences: what it shows, what to notice (generated)
+  std::string table;    // the table it plots (series with table "" read it)
+  // TRANSITIONAL (removed when every experiment describes its panels): gnuplot commands.
+  std::string script;
+  int height = 720;  // of the image in pixels: taller for stacked panels
   int width = 1100;
-  // An animation: drawn as NAME.gif only (gnuplot's `gif animate`, one frame per plot or
-  // multiplot of the script, `delay` hundredths of a second apart), no PNG or SVG.
-  bool animation = false;
+  bool animation = false;  // TRANSITIONAL: an animation is a figure with frames
+  // An animation: one grid of panels per frame, drawn as NAME.gif only, `delay` hundredths
+  // of a second apart.
   int delay = 10;
+  std::vector<Panel> panels = {};  // a still figure: one panel, or a grid of `columns` per row
+  int columns = 1;
+  bool shared_key = false;  // a grid: one legend for all panels (their series share titles)
+  std::vector<std::vector<Panel>> frames = {};
+  std::optional<LabLink> lab = {};  // the settings, when the lab can replay the figure
 };
 
 using Tables = std::map<std::string, CsvTable>;

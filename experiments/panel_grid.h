@@ -8,7 +8,7 @@
 
 namespace solverlab {
 
-struct Panel {
+struct GridPanel {  // TRANSITIONAL: figure.h's Panel replaces it
   std::string title;  // drawn above the panel (plain text)
   std::string plot;   // the panel's whole "plot ..." command
 };
@@ -16,7 +16,7 @@ struct Panel {
 struct PanelGrid {
   std::string title;   // the figure's title, over the grid
   std::string axes;    // gnuplot commands shared by every panel: ranges, labels, key, size ratio
-  std::vector<Panel> panels;
+  std::vector<GridPanel> panels;
   int columns = 4;
   int panel_height = 300;  // pixels per row of panels
 };

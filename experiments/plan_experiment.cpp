@@ -235,7 +235,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
     const std::string run = r.text("run");
     if (run == exact_run) continue;
     const std::string select = gnuplot_column_is(1, run);
-    Panel p;
+    GridPanel p;
     p.title = run + (r.text("failure").empty() ? "" : " (stopped at t = " + csv_significant(r.text("failure_time"), 3) + ")");
     p.plot = "plot " + (exact ? "data using " + A + ":(" + gnuplot_column_is(1, exact_run) + " ? $" + B +
                                     " : NaN) with lines lw 5 lc rgb '#bbbbbb' title 'exact', \\\n     "

@@ -354,7 +354,7 @@ Figure phase_figure(const PhaseScene& s, const CsvTable& t) {
     // many turns would read as hatching, so every panel's line is solid.
     LineStyle solid = solver_line(solver);
     solid.dash = 1;
-    Panel p;
+    GridPanel p;
     p.title = solver;
     p.plot = "plot data using " + A + ":(strcol(1) eq " + gnuplot_quote(ref) + " ? $" + B + " : NaN) with lines lw 5 " +
              grey + " title " + gnuplot_quote(ref) + ", \\\n     data using " + A + ":(" + select + " ? $" + B +
@@ -418,7 +418,7 @@ Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
   for (const auto& r : last) {
     const std::string solver = r.text("solver");
     if (solver == "reference") continue;
-    Panel p;
+    GridPanel p;
     p.title = solver;
     p.plot = "plot data using " + X + ":(strcol(1) eq 'reference' && $" + M + " >= 0 ? $" + Y +
              " : NaN) with lines lw 5 " + grey + " title 'reference'";
@@ -559,7 +559,7 @@ Figure apex_figure(const BounceScene& b, const CsvTable& t) {
   for (const auto& solver : distinct(t, "solver")) {
     const LineStyle line = solver_line(solver);
     const std::string colour = std::string("lc rgb '") + line.colour + "'";
-    Panel p;
+    GridPanel p;
     p.title = solver;
     p.plot = "plot " + exact + " with lines lw 5 " + grey + " title 'exact apex'";
     for (const auto& contact : contacts_of(solver))
