@@ -22,18 +22,19 @@ int command_list(const Arguments&) {
   for (const auto& e : solver_registry()) {
     const Parameters defaults = e.options();
     auto solver = make_solver(e.name);
-    const int evals = solver->f_evals_per_step();
+    const auto evals = solver->f_evals_per_step();
     std::string options;
     for (const auto& o : defaults.all())
       options += (options.empty() ? "" : ",") + o.name + "=" + o.text();
     std::cout << "  " << std::left << std::setw(22) << e.name << "  " << std::setw(12) << e.family
               << "  order=" << solver->order()
               << "  f/step="
-              << (solver->is_adaptive() ? std::string("adaptive")
-                  : evals < 0           ? std::string("newton")
-                                        : std::to_string(evals))
-              << (solver->needs_mechanical() ? "  mechanical-only" : "")
-              << (solver->needs_position_only_forces() ? "  position-only-forces" : "")
+              << (solver->is_adaptive()                   ? std::string("adaptive")
+                  : e.properties.iterates_to_convergence ? std::string("newton")
+                  : evals                                ? std::to_string(*evals)
+                                                         : std::string("undeclared"))
+              << (e.properties.needs_mechanical ? "  mechanical-only" : "")
+              << (e.properties.needs_position_only_forces ? "  position-only-forces" : "")
               << (options.empty() ? "" : "  options:" + options) << "  [" << property_words(e.properties)
               << "]  " << e.summary << "\n";
   }

@@ -40,7 +40,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
         for (int i = 0; i < n; ++i) dts.push_back(dt_min * std::pow(sweep.dt_max / dt_min, double(i) / (n - 1)));
         // Newton-based solvers stop at the scene's floor for them, as in work-precision (each
         // of their steps costs a Jacobian, a factorisation and several f-evaluations).
-        if (sweep.newton_dt_min > 0 && make_solver(solver)->f_evals_per_step() < 0)
+        if (sweep.newton_dt_min > 0 && make_solver(solver)->properties().iterates_to_convergence)
           std::erase_if(dts, [&](double dt) { return dt < sweep.newton_dt_min * (1 - 1e-12); });
         const double t_end = sweep.horizon.in_time(*make_scene(s.scene));
         const Convergence c = converge({s.scene.problem, s.scene.settings, solver, dts, t_end});

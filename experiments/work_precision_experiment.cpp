@@ -92,7 +92,7 @@ std::vector<Score> run_sweep(const WorkScene& s, const std::string& solver, bool
     } else {
       const double exponent = std::min(1.0, w.order_scale / probe->order());
       double dt_min = w.dt_max * std::pow(w.dt_min / w.dt_max, exponent);
-      if (probe->f_evals_per_step() < 0) dt_min = std::max(dt_min, w.newton_dt_min);
+      if (probe->properties().iterates_to_convergence) dt_min = std::max(dt_min, w.newton_dt_min);
       const double dt = w.dt_max * std::pow(dt_min / w.dt_max, i / 7.0);
       rq.dt = t_end / std::max(1.0, std::round(t_end / dt));
     }
@@ -258,8 +258,9 @@ std::string doubling_sentence(const std::vector<std::string>& solvers) {
   std::string text;
   for (const auto& s : solvers) {
     const auto solver = make_solver(s);
-    if (!solver->properties().step_doubling || solver->f_evals_per_step() < 0) continue;
-    text += (text.empty() ? " " : "; ") + s + " costs " + std::to_string(solver->f_evals_per_step()) +
+    const auto f_evals = solver->f_evals_per_step();
+    if (!solver->properties().step_doubling || !f_evals) continue;
+    text += (text.empty() ? " " : "; ") + s + " costs " + std::to_string(*f_evals) +
             " f per step (step doubling)";
   }
   return text.empty() ? text : text + ".";

@@ -13,7 +13,6 @@ namespace solverlab {
 
 namespace {
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 std::string problem_of(const std::string& scene) { return Scene::from_label(scene).problem; }
 std::optional<double> number_in(const CsvRecord& r, const std::string& column) {
   return parse_number(r.text(column));
@@ -94,7 +93,7 @@ std::optional<long> count_in(const CsvRecord& r, const std::string& column) {
 std::map<std::pair<std::string, std::string>, std::string> energy_classes(const Tables& tables) {
   std::map<std::pair<std::string, std::string>, std::string> out;
   for (const auto& [name, t] : tables) {
-    if (!starts_with(name, "energy-") || t.column("energy_class") < 0) continue;
+    if (!name.starts_with("energy-") || t.column("energy_class") < 0) continue;
     for (const auto& r : t.records())
       if (r.text("last") == "1") out[{r.text("scene"), r.text("solver")}] = r.text("energy_class");
   }
@@ -107,7 +106,7 @@ std::string horizon_text(double t_end) { return "T = " + format_significant(t_en
 void gather_searches(const Tables& tables, Gathered& g) {
   const auto classes = energy_classes(tables);
   for (const auto& [name, t] : tables) {
-    if (!starts_with(name, guide_table_prefix) || t.column("wall_seconds_median") < 0) continue;
+    if (!name.starts_with(guide_table_prefix) || t.column("wall_seconds_median") < 0) continue;
     for (const auto& r : t.records()) {
       const bool energy = r.text("metric") == "max_rel_energy_error";
       const auto bound = number_in(r, "target");
@@ -163,7 +162,7 @@ void gather_searches(const Tables& tables, Gathered& g) {
 std::map<std::string, double> evals_per_step(const Tables& tables, const std::string& problem, SceneClass c) {
   std::map<std::string, std::vector<double>> per;
   for (const auto& [name, t] : tables) {
-    if (!starts_with(name, "work-precision-") || starts_with(name, "work-precision-time-")) continue;
+    if (!name.starts_with("work-precision-") || name.starts_with("work-precision-time-")) continue;
     for (const auto& r : t.records()) {
       if (problem_of(r.text("scene")) != problem || class_of(r.text("scene")) != c) continue;
       const auto steps = number_in(r, "steps"), evals = number_in(r, "f_evals");
@@ -181,7 +180,7 @@ std::map<std::string, double> evals_per_step(const Tables& tables, const std::st
 // step: the stability limits on the table's stiffest configuration (largest omega_max).
 void gather_steps(const Tables& tables, Gathered& g) {
   for (const auto& [name, t] : tables) {
-    if (!starts_with(name, "stability-") || t.rows.empty() || t.column("omega_max") < 0) continue;
+    if (!name.starts_with("stability-") || t.rows.empty() || t.column("omega_max") < 0) continue;
     std::string stiffest;
     double omega = -1;
     for (const auto& r : t.records())

@@ -28,8 +28,6 @@ namespace {
 // grid_table): columns re, im, stable.
 const std::string regions_prefix = "stability-regions-";
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
-
 // The names of the tables a figure reads: its own, and every table whose CSV file its
 // script names ('NAME.csv', "NAME.csv" or .../NAME.csv).
 std::vector<std::string> tables_read(const Figure& figure, const Tables& tables) {
@@ -131,8 +129,8 @@ SolverCard solver_card(const SolverEntry& entry, const Tables& tables, const std
   c.properties = property_words(entry.properties);
   const auto solver = make_solver(entry.name);
   c.order = std::to_string(solver->order());
-  c.cost = solver->f_evals_per_step() < 0 ? "varies (Newton iterations or adaptive steps)"
-                                           : std::to_string(solver->f_evals_per_step());
+  const auto f_evals = solver->f_evals_per_step();
+  c.cost = f_evals ? std::to_string(*f_evals) : "varies (Newton iterations or adaptive steps)";
   if (const auto h = solver_source_header(entry.name)) {
     c.source_file = h->file;
     c.formula = h->formula;
@@ -153,8 +151,8 @@ SolverCard solver_card(const SolverEntry& entry, const Tables& tables, const std
     return by_scene[scene];
   };
   for (const auto& [name, t] : tables) {
-    const bool convergence = starts_with(name, "convergence-"), energy = starts_with(name, "energy-");
-    const bool stability = starts_with(name, "stability-") && !starts_with(name, regions_prefix);
+    const bool convergence = name.starts_with("convergence-"), energy = name.starts_with("energy-");
+    const bool stability = name.starts_with("stability-") && !name.starts_with(regions_prefix);
     if (!(convergence || energy || stability) || t.column("scene") < 0 || t.column("solver") < 0) continue;
     for (const auto& row : t.records()) {
       CardScene& s = scene_of(row.text("scene"));
@@ -176,7 +174,7 @@ SolverCard solver_card(const SolverEntry& entry, const Tables& tables, const std
   }
   // The guide's searches: its answer per target on each scene.
   for (const auto& [name, t] : tables) {
-    if (!starts_with(name, guide_table_prefix) || t.column("solver") < 0) continue;
+    if (!name.starts_with(guide_table_prefix) || t.column("solver") < 0) continue;
     for (const auto& row : t.records()) {
       CardScene& s = scene_of(row.text("scene"));
       if (s.cheapest == "-") s.cheapest = "not run";

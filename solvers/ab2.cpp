@@ -16,7 +16,9 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.steps = 2,
+  return {.order = 2,
+          .f_evals_per_step = 1,  // the first step: 2 (start=midpoint) or 1 (start=euler)
+          .steps = 2,
           .rho = {{0.0, -1.0, 1.0}},
           .sigma = {{-0.5, 1.5}},
           .showcase = 2,
@@ -27,8 +29,6 @@ SolverProperties properties() {
 class Ab2 final : public Solver {
  public:
   explicit Ab2(bool euler_start) : euler_start_(euler_start) {}
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&f0_, &f1_, &sM_}) v->resize(sys.dim());
     started_ = false;

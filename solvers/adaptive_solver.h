@@ -27,7 +27,6 @@ using AdaptiveObserver = std::function<void(double t, const State& s)>;
 class AdaptiveSolver : public Solver {
  public:
   bool is_adaptive() const final { return true; }
-  int f_evals_per_step() const override { return -1; }
   void reset(System&, double, const State&, double) final {}
   StepResult step(System&, double, const State&, double, State&) final {
     return StepResult::fail(name() + " is adaptive: it integrates intervals, not fixed steps");

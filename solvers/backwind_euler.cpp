@@ -44,7 +44,12 @@ RationalFunction stability_function(const Parameters& p) {
 }
 
 SolverProperties properties() {
-  return {.stability_function = stability_function,
+  return {// Heun (order 2) after one detailed-slides correction, else first order (above).
+          .order = [](const Parameters& p) {
+            return p.get_integer("iterations") == 1 && p.get_choice("correction") == "detailed-slides" ? 2 : 1;
+          },
+          .f_evals_per_step = [](const Parameters& p) { return 1 + int(p.get_integer("iterations")); },
+          .stability_function = stability_function,
           .trajectory_panel = true,
           .iteration = FixedPointIteration{.option = "iterations",
                                            .limit = "backward Euler, R = 1/(1 - z) (order 1)",
@@ -58,8 +63,6 @@ class BackwindEuler final : public Solver {
  public:
   BackwindEuler(int iterations, bool summary_slide)
       : iterations_(iterations), sign_(summary_slide ? -1.0 : 1.0) {}
-  int order() const override { return iterations_ == 1 && sign_ > 0 ? 2 : 1; }
-  int f_evals_per_step() const override { return 1 + iterations_; }
   void reset(System& sys, double, const State&, double) override {
     k_.resize(sys.dim());
     s3_.resize(sys.dim());

@@ -29,7 +29,9 @@ RationalFunction stability_function(const Parameters& p) {
 }
 
 SolverProperties properties() {
-  return {.stability_function = stability_function,
+  return {.order = 2,
+          .f_evals_per_step = [](const Parameters& p) { return 2 + 2 * int(p.get_integer("iterations")); },
+          .stability_function = stability_function,
           .iteration = FixedPointIteration{
               .option = "iterations",
               .limit = "the inverse of a backward midpoint step, R = 1/(1 - z + z^2/2) (order 2)",
@@ -42,8 +44,6 @@ SolverProperties properties() {
 class BackwindMidpoint final : public Solver {
  public:
   explicit BackwindMidpoint(int iterations) : iterations_(iterations) {}
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 2 + 2 * iterations_; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&k1_, &k2_, &sM_, &s3_}) v->resize(sys.dim());
   }

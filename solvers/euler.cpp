@@ -11,7 +11,9 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; },
+  return {.order = 1,
+          .f_evals_per_step = 1,
+          .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; },
           .showcase = 1,
           .trajectory_panel = true,
           .state_passes = 5};  // f 2 + (s2 = s1 + h k1) 3
@@ -19,8 +21,6 @@ SolverProperties properties() {
 
 class Euler final : public Solver {
  public:
-  int order() const override { return 1; }
-  int f_evals_per_step() const override { return 1; }
   void reset(System& sys, double, const State&, double) override { k1_.resize(sys.dim()); }
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     sys.f(t, s1, k1_);

@@ -13,7 +13,9 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.implicit = true,
+  return {.order = 1,
+          .iterates_to_convergence = true,
+          .implicit = true,
           .a_stable = true,
           .stability_function = [](const Parameters&) { return RationalFunction{{{1.0}}, {{1.0, -1.0}}}; },
           .trajectory_panel = true};
@@ -23,7 +25,7 @@ SolverProperties properties() {
 
 SolverEntry implicit_euler_solver() {
   return {"implicit-euler", "backward Euler, s2 = s1 + h f(s2), by Newton", "hand-written",
-          &newton_options, [](const Parameters& p) { return std::make_unique<ThetaMethod>(1.0, 1, p); },
+          &newton_options, [](const Parameters& p) { return std::make_unique<ThetaMethod>(1.0, p); },
           properties()};
 }
 

@@ -11,7 +11,9 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.implicit = true,
+  return {.order = 2,
+          .iterates_to_convergence = true,
+          .implicit = true,
           .symplectic = true,
           .time_reversible = true,
           .a_stable = true,
@@ -28,7 +30,7 @@ SolverProperties properties() {
 SolverEntry implicit_midpoint_solver() {
   return {"implicit-midpoint", "implicit midpoint, s2 = s1 + h f((s1 + s2)/2), by Newton",
           "hand-written", &newton_options,
-          [](const Parameters& p) { return std::make_unique<ThetaMethod>(0.5, 2, p); },
+          [](const Parameters& p) { return std::make_unique<ThetaMethod>(0.5, p); },
           properties()};
 }
 

@@ -11,15 +11,15 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; },
+  return {.order = 2,
+          .f_evals_per_step = 2,
+          .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; },
           .trajectory_panel = true,
           .state_passes = 10};  // 2 f 4 + sM 3 + s2 3
 }
 
 class Midpoint final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 2; }
   void reset(System& sys, double, const State&, double) override {
     k1_.resize(sys.dim());
     k2_.resize(sys.dim());

@@ -78,10 +78,8 @@ Parameters newton_options();
 // theta = 1 is implicit-euler, theta = 1/2 is implicit-midpoint (their files say more).
 class ThetaMethod final : public Solver {
  public:
-  ThetaMethod(double theta, int order, const Parameters& p)
-      : order_(order), newton_(theta, p.get("tol"), int(p.get_integer("max_iterations"))) {}
-  int order() const override { return order_; }
-  int f_evals_per_step() const override { return -1; }
+  ThetaMethod(double theta, const Parameters& p)
+      : newton_(theta, p.get("tol"), int(p.get_integer("max_iterations"))) {}
   void reset(System& sys, double, const State&, double) override { newton_.reset(sys); }
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     return newton_.solve(sys, t, s1, h, s2);
@@ -89,7 +87,6 @@ class ThetaMethod final : public Solver {
   std::string linear_solve() const override { return newton_.path(); }
 
  private:
-  int order_;
   ThetaNewton newton_;
 };
 

@@ -27,7 +27,11 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.symplectic = true,
+  // start=motionless carries an O(h) velocity error: first order from rest (the header).
+  return {.order = [](const Parameters& p) { return p.get_choice("start") == "motionless" ? 1 : 2; },
+          .f_evals_per_step = 1,
+          .needs_mechanical = true,
+          .symplectic = true,
           .time_reversible = true,
           .steps = 2,
           .oscillator_trace = {{2.0, 0.0, -1.0}},
@@ -41,9 +45,6 @@ SolverProperties properties() {
 class PositionVerlet final : public Solver {
  public:
   explicit PositionVerlet(bool motionless) : motionless_(motionless) {}
-  int order() const override { return motionless_ ? 1 : 2; }
-  int f_evals_per_step() const override { return 1; }
-  bool needs_mechanical() const override { return true; }
 
   void reset(System& sys, double t, const State& s1, double h) override {
     const int n = sys.position_count();

@@ -47,6 +47,9 @@ const SolverEntry& register_solver(SolverEntry entry) {
       throw std::invalid_argument(refused + "the name is taken (by the " + e.family +
                                   " solver: " + e.summary + "); choose another");
   if (!entry.make) throw std::invalid_argument(refused + "it has no make function");
+  if (!entry.properties.order.declared())
+    throw std::invalid_argument(refused + "it declares no order (properties.order = 2, or a function of "
+                                "its options): every order test and experiment reads it");
   if (!entry.options) entry.options = [] { return Parameters{}; };
   if (entry.family.empty()) entry.family = "registered";
   return entries().emplace_back(std::move(entry));
@@ -58,6 +61,14 @@ const SolverProperties& Solver::properties() const {
 }
 
 bool Solver::is_one_step() const { return properties().steps == 1; }
+
+int Solver::order() const { return properties().order(options_); }
+
+std::optional<int> Solver::f_evals_per_step() const {
+  const SolverProperties& p = properties();
+  if (is_adaptive() || p.iterates_to_convergence || !p.f_evals_per_step.declared()) return std::nullopt;
+  return p.f_evals_per_step(options_);
+}
 
 SolverProperties holds_for(const SolverProperties& properties, ForceType type) {
   SolverProperties held = properties;
@@ -126,11 +137,11 @@ Parameters tolerance_options(double default_tolerance) {
 }
 
 void check_fits(const Solver& solver, const Problem& problem) {
-  if (solver.needs_mechanical() && problem.position_count() == 0)
+  if (solver.properties().needs_mechanical && problem.position_count() == 0)
     throw UsageError("solver " + solver.name() + " needs a mechanical problem (state [q; v] "
                      "with accelerations) but " + problem.name() +
                      " is not one; use a first-order solver such as rk4");
-  if (solver.needs_position_only_forces() && problem.forces_depend_on_velocity())
+  if (solver.properties().needs_position_only_forces && problem.forces_depend_on_velocity())
     throw UsageError("solver " + solver.name() + " needs forces that depend on positions only "
                      "but " + problem.name() + " has velocity-dependent forces; use "
                      "velocity-verlet or rk4");

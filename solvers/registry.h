@@ -24,7 +24,8 @@ const SolverEntry& find_solver(const std::string& name);  // throws UsageError
 // solvers -- the experiments, the registry-parameterised tests -- see it exactly as they
 // see a compiled-in one. Returns the stored entry. Throws std::invalid_argument, naming
 // the problem, when the name is empty, holds white space or a character of the spec
-// syntax (':', ',', '='), or is already registered, or when `make` is empty. An empty
+// syntax (':', ',', '='), or is already registered, or when `make` is empty or
+// `properties.order` is not declared. An empty
 // `options` means no options; an empty `family` becomes "registered".
 // Register before running anything: registration is not synchronised with lookups made
 // from other threads (the suite's workers).

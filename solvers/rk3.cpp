@@ -13,13 +13,13 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(3)}; }};
+  return {.order = 3,
+          .f_evals_per_step = 3,
+          .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(3)}; }};
 }
 
 class Rk3 final : public Solver {
  public:
-  int order() const override { return 3; }
-  int f_evals_per_step() const override { return 3; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&k1_, &k2_, &k3_, &stage_}) v->resize(sys.dim());
   }

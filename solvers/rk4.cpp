@@ -14,7 +14,9 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
+  return {.order = 4,
+          .f_evals_per_step = 4,
+          .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
           .showcase = 1,
           .trajectory_panel = true,
           .state_passes = 25};  // 4 f 8 + fused stages 4 + 5 + 5 + (s2 += h/6 k4) 3
@@ -22,8 +24,6 @@ SolverProperties properties() {
 
 class Rk4 final : public Solver {
  public:
-  int order() const override { return 4; }
-  int f_evals_per_step() const override { return 4; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&k_, &stage_}) v->resize(sys.dim());
   }

@@ -11,6 +11,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "support/parameters.h"
 #include "solvers/stability_function.h"
@@ -31,17 +33,12 @@ class Solver {
  public:
   virtual ~Solver() = default;
 
-  virtual int order() const = 0;
-  // f (or acceleration) evaluations per step once started; -1 when it varies (Newton).
-  virtual int f_evals_per_step() const = 0;
-  virtual bool needs_mechanical() const { return false; }
-  // Symplectic RKN steppers take forces of q alone: problems with velocity-dependent
-  // forces are refused by check_fits().
-  virtual bool needs_position_only_forces() const { return false; }
-  // One-step methods map s1 to s2 alone: one step on dahlquist gives R(h lambda).
-  // Declared once, as SolverProperties::steps in the solver's entry.
-  bool is_one_step() const;
-  // Adaptive references (solvers/adaptive_solver.h) integrate intervals, not steps.
+  // What the method is, as its entry declares it (SolverProperties), at this solver's options.
+  int order() const;                            // SolverProperties::order; 0: not declared
+  std::optional<int> f_evals_per_step() const;  // nullopt: adaptive, iterates, or not declared
+  bool is_one_step() const;                     // SolverProperties::steps == 1
+  // Behaviour (which interface runs it): adaptive references (solvers/adaptive_solver.h)
+  // integrate intervals, not steps.
   virtual bool is_adaptive() const { return false; }
 
   virtual void reset(System& sys, double t, const State& s1, double h) = 0;
@@ -89,13 +86,46 @@ struct FixedPointIteration {
 // (experiments/metrics/truth.h): one reference, one independent cross-check.
 enum class TruthRole { none, reference, cross_check };
 
-// What a method is, as its sources state it: declared in the solver's own file beside its
-// formula, each with its citation. Every experiment and report groups, colours, captions
-// and overlays by these, never by a solver's name; tests/solver_properties_test.cpp holds
-// each declaration to a measurement of the code. A flag left false is not claimed (a
-// method that is A-stable but does not say so is drawn as one that is not). The order is
-// Solver::order() (it depends on the options); f-evaluations Solver::f_evals_per_step().
+// A whole number a solver declares that may depend on its options: a constant
+// (`.order = 4`) or a function of them (`.order = [](const Parameters& p) { ... }`:
+// backwind-euler's order and cost change with its iterations). Empty: not declared (0).
+class OptionDependent {
+ public:
+  OptionDependent() = default;
+  OptionDependent(int constant) : value_([constant](const Parameters&) { return constant; }) {}
+  // (enable_if, not a requires-clause: odeint_rosenbrock4.cpp includes this as C++17)
+  template <class F, class = std::enable_if_t<std::is_invocable_r_v<int, const F&, const Parameters&>>>
+  OptionDependent(F of_options) : value_(std::move(of_options)) {}
+  bool declared() const { return bool(value_); }
+  int operator()(const Parameters& options) const { return value_ ? value_(options) : 0; }
+
+ private:
+  std::function<int(const Parameters&)> value_;
+};
+
+// What a method is, as its sources state it: declared once, in the solver's own file beside
+// its formula, each with its citation (the solver's virtuals are behaviour only). Every
+// experiment and report groups, colours, captions and overlays by these, never by a
+// solver's name; tests/solver_properties_test.cpp holds each declaration to a measurement
+// of the code (tests/solver_costs_test.cpp the f-evaluations). A flag left false is not
+// claimed (a method that is A-stable but does not say so is drawn as one that is not).
 struct SolverProperties {
+  // The order p of the global error, O(h^p), at the solver's options (Solver::order());
+  // variable-order adaptive ones: the largest order they use.
+  OptionDependent order = {};
+  // f (or acceleration) evaluations per step once started, at the solver's options
+  // (Solver::f_evals_per_step()): the first `steps` steps may cost more (a multistep start,
+  // a first acceleration). Not declared for an adaptive solver or one that iterates.
+  OptionDependent f_evals_per_step = {};
+  // Each step iterates its equation to a tolerance (Newton, a library's stage solve): the
+  // f-evaluations of a step vary with the scene and the step, so none is declared.
+  bool iterates_to_convergence = false;
+  // The state is [q; v] and the step uses accelerations: check_fits() refuses a scene
+  // without positions.
+  bool needs_mechanical = false;
+  // Symplectic RKN steppers take forces of q alone: check_fits() refuses a scene with
+  // velocity-dependent forces.
+  bool needs_position_only_forces = false;
   // Each step solves an equation for s2 (Newton, a library's stage solve).
   bool implicit = false;
   // The step map (x, v) -> (x', v') preserves dx ^ dv on mechanical problems: a modified
@@ -150,9 +180,8 @@ struct SolverProperties {
   // both for the partitioned methods (GNI VI.1: the flow itself preserves no dq ^ dv).
   std::vector<ForceType> symplectic_for = {ForceType::position_only, ForceType::time_dependent};
   std::vector<ForceType> time_reversible_for = {ForceType::position_only, ForceType::time_dependent};
-  // The order on a scene with velocity-dependent forces where it is lower than
-  // Solver::order() (a velocity estimated from positions: position-verlet's is first order);
-  // 0: the same.
+  // The order on a scene with velocity-dependent forces where it is lower than `order`
+  // (a velocity estimated from positions: position-verlet's is first order); 0: the same.
   int velocity_dependent_order = 0;
 };
 

@@ -12,14 +12,15 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.symplectic = true, .oscillator_trace = {{2.0, 0.0, -1.0}}, .showcase = 3, .trajectory_panel = true};
+  return {.order = 1,
+          .f_evals_per_step = 1,
+          .needs_mechanical = true,
+          .symplectic = true,
+          .oscillator_trace = {{2.0, 0.0, -1.0}}, .showcase = 3, .trajectory_panel = true};
 }
 
 class SymplecticEuler final : public Solver {
  public:
-  int order() const override { return 1; }
-  int f_evals_per_step() const override { return 1; }
-  bool needs_mechanical() const override { return true; }
   void reset(System& sys, double, const State&, double) override { a_.resize(sys.position_count()); }
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     const int n = sys.position_count();

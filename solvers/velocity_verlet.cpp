@@ -18,7 +18,10 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.symplectic = true,
+  return {.order = 2,
+          .f_evals_per_step = 1,  // a2 is the next step's a1
+          .needs_mechanical = true,
+          .symplectic = true,
           .time_reversible = true,
           .oscillator_trace = {{2.0, 0.0, -1.0}},
           .showcase = 1,
@@ -29,9 +32,6 @@ SolverProperties properties() {
 
 class VelocityVerlet final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
-  bool needs_mechanical() const override { return true; }
   void reset(System& sys, double, const State&, double) override {
     const int n = sys.position_count();
     for (State* v : {&a1_, &a2_, &v_predicted_}) v->resize(n);

@@ -26,19 +26,27 @@ std::vector<std::string> close_names(const std::string& name, const std::vector<
 // " did you mean 'kepler'?" (or "'a' or 'b'"), or "" when nothing is close.
 std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates);
 
-// The entry named `name` in a registry (problems, solvers, experiments: anything with a
-// `name`); throws UsageError "unknown <what> 'name'; did you mean 'x'? valid: a, b, c".
-template <class Entries>
-const typename Entries::value_type& find_by_name(const Entries& entries, const std::string& name,
-                                                 const std::string& what) {
+// The entry whose `key` member is `name` in a registry (claims: &Claim::id); throws
+// UsageError "unknown <what> 'name'; did you mean 'x'? valid: a, b, c".
+template <class Entries, class Key>
+const typename Entries::value_type& find_by_key(const Entries& entries, Key key, const std::string& name,
+                                                const std::string& what) {
   std::vector<std::string> names;
   for (const auto& e : entries) {
-    if (e.name == name) return e;
-    names.push_back(e.name);
+    if (e.*key == name) return e;
+    names.push_back(e.*key);
   }
   std::string valid;
   for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
   throw UsageError("unknown " + what + " '" + name + "';" + did_you_mean(name, names) + " valid: " + valid);
+}
+
+// The entry named `name` in a registry (problems, solvers, experiments: anything with a
+// `name`), as find_by_key.
+template <class Entries>
+const typename Entries::value_type& find_by_name(const Entries& entries, const std::string& name,
+                                                 const std::string& what) {
+  return find_by_key(entries, &Entries::value_type::name, name, what);
 }
 
 }  // namespace solverlab

@@ -39,7 +39,8 @@ TEST_P(FixedStepReference, ShowsDeclaredOrderOnHarmonic) {
 TEST_P(FixedStepReference, CountsEvaluationsThroughSystem) {
   auto problem = make_problem("harmonic");
   auto solver = make_solver(GetParam());
-  if (solver->f_evals_per_step() < 0) GTEST_SKIP() << "Newton iterations: count varies";
+  if (solver->properties().iterates_to_convergence) GTEST_SKIP() << "Newton iterations: count varies";
+  ASSERT_TRUE(solver->f_evals_per_step()) << GetParam() << " declares no f-evaluations per step";
   const long n = 100;
   long startup = 0;
   if (GetParam() == "odeint-velocity-verlet") startup = 1;
@@ -47,7 +48,7 @@ TEST_P(FixedStepReference, CountsEvaluationsThroughSystem) {
   RunResult r;
   final_error(*problem, GetParam(), 0.01, 1.0, &r);
   EXPECT_EQ(r.steps, n);
-  EXPECT_EQ(r.f_evals, solver->f_evals_per_step() * n + startup) << GetParam();
+  EXPECT_EQ(r.f_evals, *solver->f_evals_per_step() * n + startup) << GetParam();
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, FixedStepReference,

@@ -36,8 +36,6 @@ class TwoStage final : public Solver {
  public:
   TwoStage(double c2, double a21, double b1, double b2, bool stage_at_t)
       : c2_(c2), a21_(a21), b1_(b1), b2_(b2), stage_at_t_(stage_at_t) {}
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 2; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&k1_, &k2_, &stage_}) v->resize(sys.dim());
   }
@@ -58,9 +56,6 @@ class TwoStage final : public Solver {
 // Velocity Verlet whose velocity update uses only the old acceleration: v2 = v1 + h a1.
 class OldAccelerationVerlet final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
-  bool needs_mechanical() const override { return true; }
   void reset(System& sys, double, const State&, double) override { a1_.resize(sys.position_count()); }
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     const int n = sys.position_count();
@@ -79,8 +74,6 @@ class OldAccelerationVerlet final : public Solver {
 // uses the f from before it (the velocity before it was reversed).
 class StaleHistoryAb2 final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
   void reset(System& sys, double, const State&, double) override {
     for (State* v : {&f0_, &f1_, &stage_}) v->resize(sys.dim());
     started_ = false;
@@ -107,6 +100,8 @@ class StaleHistoryAb2 final : public Solver {
 
 SolverProperties rk2_declared() {
   SolverProperties p;
+  p.order = 2;
+  p.f_evals_per_step = 2;
   p.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; };
   return p;
 }
@@ -137,13 +132,15 @@ void register_wrong_solvers() {
   rk4.properties.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(3)}; };
   ensure(rk4);
   SolverProperties two_step;
+  two_step.order = 2;
+  two_step.f_evals_per_step = 1;
   two_step.steps = 2;
   ensure({"check-stale-history", "AB2 that keeps its history across a contact", "test", {},
           [](const Parameters&) { return std::make_unique<StaleHistoryAb2>(); }, two_step});
   SolverEntry undeclared = find_solver("velocity-verlet");
   undeclared.name = "check-undeclared-verlet";
   undeclared.family = "test";
-  undeclared.properties = {};
+  undeclared.properties = {.order = 2, .f_evals_per_step = 1, .needs_mechanical = true};  // no claimed property
   ensure(undeclared);
   SolverEntry midpoint = find_solver("midpoint");
   midpoint.name = "check-false-symplectic";

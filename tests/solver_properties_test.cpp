@@ -44,26 +44,12 @@
 #include "support/format.h"
 #include "support/names.h"
 #include "tests/source_scan.h"
+#include "tests/test_problems.h"
 
 namespace solverlab {
 namespace {
 
-// The default spec, then one per choice of each choice option and a few values (0, 1, 3)
-// of the integer option that counts a declared iteration (backwind's iterations), one
-// option changed at a time. (Newton's max_iterations does not change R: it is left alone.)
-std::vector<std::string> option_variants(const SolverEntry& e) {
-  std::vector<std::string> specs = {e.name};
-  const Parameters options = e.options();  // named: all() refers into it
-  for (const auto& o : options.all()) {
-    if (!o.choices.empty()) {
-      for (const auto& c : o.choices) specs.push_back(e.name + ":" + o.name + "=" + c);
-    } else if (o.integer && e.properties.iteration && e.properties.iteration->option == o.name) {
-      for (long k : {0L, 1L, 3L})
-        if (k >= o.min && k <= o.max) specs.push_back(e.name + ":" + o.name + "=" + std::to_string(k));
-    }
-  }
-  return specs;
-}
+using testing::option_variants;
 
 bool fixed_step(const SolverEntry& e) { return !make_solver(e.name)->is_adaptive(); }
 
@@ -78,7 +64,7 @@ TEST(SolverProperties, DeclaredStabilityFunctionIsOneStepOnDahlquist) {
     ++declared;
     auto solver = make_solver(e.name);
     // R(z) is a one-step map of y alone: it must be measurable so.
-    ASSERT_TRUE(solver->is_one_step() && !solver->is_adaptive() && !solver->needs_mechanical())
+    ASSERT_TRUE(solver->is_one_step() && !solver->is_adaptive() && !e.properties.needs_mechanical)
         << e.name << " declares R(z) but is not a one-step fixed-step first-order solver";
     for (const auto& spec : option_variants(e)) {
       const RationalFunction r = *known_stability_function(spec);
@@ -206,10 +192,6 @@ TEST(SolverProperties, DeclaredRhoSigmaIsTheRecurrenceOnDahlquist) {
 //   symmetric (a symmetric composition of symplectic steps).
 class ForestRuth final : public Solver {
  public:
-  int order() const override { return 4; }
-  int f_evals_per_step() const override { return 3; }
-  bool needs_mechanical() const override { return true; }
-  bool needs_position_only_forces() const override { return true; }
   void reset(System& sys, double, const State&, double) override {
     for (State* x : {&q_, &v_, &a_}) x->resize(sys.position_count());
   }
@@ -237,9 +219,16 @@ class ForestRuth final : public Solver {
   State q_, v_, a_;
 };
 
+// What Forest-Ruth is whatever else it claims: order 4, 3 accelerations per step, mechanical
+// scenes with position-only forces.
+SolverProperties forest_ruth_facts() {
+  return {.order = 4, .f_evals_per_step = 3, .needs_mechanical = true, .needs_position_only_forces = true};
+}
+
 TEST(SolverProperties, ARegisteredSymplecticSolverIsInTheSymplecticGroup) {
   SolverEntry entry{"registered-forest-ruth", "Forest-Ruth fourth-order composition (registered by the test)",
-                    "hand-written", {}, [](const Parameters&) { return std::make_unique<ForestRuth>(); }};
+                    "hand-written", {}, [](const Parameters&) { return std::make_unique<ForestRuth>(); },
+                    forest_ruth_facts()};
   entry.properties.symplectic = true;
   entry.properties.time_reversible = true;
   register_solver(std::move(entry));
@@ -255,8 +244,8 @@ TEST(SolverProperties, ARegisteredSymplecticSolverIsInTheSymplecticGroup) {
   EXPECT_EQ(energy_group("velocity-verlet", ForceType::velocity_dependent), "other");
   EXPECT_EQ(energy_group("registered-forest-ruth", ForceType::velocity_dependent), "other");
   // Undeclared, the same code would be drawn with the non-symplectic ones.
-  SolverEntry plain{"registered-forest-ruth-undeclared", "the same, without its properties", "hand-written", {},
-                    [](const Parameters&) { return std::make_unique<ForestRuth>(); }};
+  SolverEntry plain{"registered-forest-ruth-undeclared", "the same, without its symplectic properties", "hand-written",
+                    {}, [](const Parameters&) { return std::make_unique<ForestRuth>(); }, forest_ruth_facts()};
   register_solver(std::move(plain));
   EXPECT_EQ(energy_group("registered-forest-ruth-undeclared", ForceType::position_only), "other");
 }
@@ -269,7 +258,7 @@ TEST(SolverProperties, ARegisteredStabilityFunctionIsOverlaid) {
     SolverEntry e = find_solver("midpoint");  // the same R(z): 1 + z + z^2/2
     e.name = name;
     e.family = "test";
-    if (!declared) e.properties = {};
+    if (!declared) e.properties.stability_function = {};
     return e;
   };
   register_solver(heun("registered-rk2-declared", true));

@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "examples/consumer/heun.h"
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/order_check.h"
 #include "problems/registry.h"
@@ -24,32 +25,8 @@
 namespace solverlab {
 namespace {
 
-// Heun's method (the explicit trapezoid rule), written here as a user of the library would:
-//   k1 = f(t, s1);  k2 = f(t + h, s1 + h k1);  s2 = s1 + (h/2)(k1 + k2)
-// Order 2, 2 f-evaluations per step, R(z) = 1 + z + z^2/2.
-class Heun final : public Solver {
- public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 2; }
-  void reset(System& sys, double, const State&, double) override {
-    for (State* v : {&k1_, &k2_, &stage_}) v->resize(sys.dim());
-  }
-  StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
-    sys.f(t, s1, k1_);
-    stage_ = s1 + h * k1_;
-    sys.f(t + h, stage_, k2_);
-    s2 = s1 + (h / 2) * (k1_ + k2_);
-    return {};
-  }
-
- private:
-  State k1_, k2_, stage_;
-};
-
-SolverEntry heun_entry(const std::string& name) {
-  return {name, "Heun's method (registered at run time by the tests)", "test", {},
-          [](const Parameters&) { return std::make_unique<Heun>(); }};
-}
+// The consumer example's Heun (examples/consumer/heun.h), as a user of the library writes it.
+SolverEntry heun_entry(const std::string& name) { return consumer::heun_entry(name, "test"); }
 
 const SolverEntry& registered_at_start = register_solver(heun_entry("registered-heun"));
 
@@ -137,7 +114,7 @@ TEST(RegisterSolver, ANameThatExistsIsRefused) {
   EXPECT_EQ(make_solver("rk4")->order(), 4);  // still the compiled-in one
 }
 
-TEST(RegisterSolver, AnEmptyOrUnparsableNameOrNoMakeIsRefused) {
+TEST(RegisterSolver, AnEmptyOrUnparsableNameNoMakeOrNoOrderIsRefused) {
   const auto before = solver_registry().size();
   EXPECT_EQ(refusal([] { register_solver(heun_entry("")); }), "register_solver: a solver needs a name");
   for (const char* bad : {"my:heun", "my,heun", "my=heun", "my heun", "heun\n"})
@@ -148,6 +125,9 @@ TEST(RegisterSolver, AnEmptyOrUnparsableNameOrNoMakeIsRefused) {
   no_make.make = nullptr;
   EXPECT_EQ(refusal([&] { register_solver(no_make); }),
             "register_solver: cannot register solver 'no-make': it has no make function");
+  SolverEntry no_order = heun_entry("no-order");
+  no_order.properties.order = {};
+  EXPECT_NE(refusal([&] { register_solver(no_order); }).find("it declares no order"), std::string::npos);
   EXPECT_EQ(solver_registry().size(), before);
 }
 

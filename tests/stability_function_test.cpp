@@ -5,12 +5,13 @@
 // one) still get the generic check that R(z) - e^z = O(z^(p+1)) for their declared order p.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <complex>
 #include <functional>
 #include <map>
 
+#include "experiments/metrics/stability_functions.h"
 #include "tests/test_problems.h"
-#include "support/format.h"
 
 namespace solverlab {
 namespace {
@@ -64,21 +65,16 @@ const std::map<std::string, StabilityFunction>& formulas() {
   return table;
 }
 
-// R(z) from one step of the code: y0 = 1, h = 1, lambda = z.
+// R(z) from one step of the code: y0 = 1, h = 1, lambda = z (one_step_factor).
 cplx one_step(const std::string& spec, cplx z) {
-  auto problem = make_problem("dahlquist", {"lambda_re=" + format_number(z.real()),
-                                            "lambda_im=" + format_number(z.imag()), "y0=1"});
-  auto solver = make_solver(spec);
-  System sys(*problem);
-  State s1 = problem->initial_state(), s2 = s1;
-  solver->reset(sys, 0, s1, 1.0);
-  EXPECT_TRUE(solver->step(sys, 0, s1, 1.0, s2).ok) << spec << " at z=" << z;
-  return {s2[0], s2[1]};
+  const auto r = one_step_factor(spec, z);
+  EXPECT_TRUE(r) << spec << " at z=" << z << ": the step failed or is not finite";
+  return r.value_or(cplx(std::nan(""), std::nan("")));
 }
 
 bool applies(const std::string& spec) {
   auto solver = make_solver(spec);
-  return solver->is_one_step() && !solver->is_adaptive() && !solver->needs_mechanical();
+  return solver->is_one_step() && !solver->is_adaptive() && !solver->properties().needs_mechanical;
 }
 
 TEST(StabilityFunction, OneStepEqualsTheMethodsFormula) {

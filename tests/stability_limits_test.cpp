@@ -1,8 +1,8 @@
-// The stability experiment's measured limits against each method's theory (issue #13,
-// defect 5). The expected limit is computed here, independently of the code's
-// stability_functions.cpp and stability_theory.cpp: from each method's update formula
-// (the solver files' headers), as the first s > 0 where the amplification along the ray
-// z = s d exceeds 1 (a grid of 0.01 and bisection). On the linear scenes a measured limit
+// The stability experiment's measured limits against each method's theory. The expected
+// limit is computed here, independently of the code's stability functions and theory
+// limits (stability_functions.cpp, stability_theory.cpp): from each method's update
+// formula (the solver files' headers), as the first s > 0 where the amplification along
+// the ray z = s d exceeds 1 (the library's grid-and-bisection search, first_failure). On the linear scenes a measured limit
 // must agree with it to 0.5 %; a method with no interval must say so, and an A-stable one
 // must report no limit, with its reason.
 #include <gtest/gtest.h>
@@ -68,17 +68,11 @@ double position_verlet(cplx z) {
 }
 
 // The first s where the amplification exceeds 1 (to 1e-14: round-off, not a property);
-// 0 when already at s = 0.01 (no interval), infinity when never up to s = 8.
+// 0 when already at s = 0.01 (no interval), infinity when never up to s = 8. The search is
+// the library's (first_failure: a grid of 0.01 and bisection); what it searches is written
+// here from the update formulas.
 double expected_limit(const Amplification& amplification, cplx d) {
-  const auto stable = [&](double s) { return amplification(s * d) <= 1 + 1e-14; };
-  for (int j = 1; j <= 800; ++j) {
-    if (stable(0.01 * j)) continue;
-    if (j == 1) return 0;
-    double lo = 0.01 * (j - 1), hi = 0.01 * j;
-    while (hi - lo > 1e-12) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
-    return lo;
-  }
-  return infinity;
+  return first_failure([&](double s) { return amplification(s * d) <= 1 + 1e-14; });
 }
 
 struct Expectation {

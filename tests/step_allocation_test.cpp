@@ -22,7 +22,7 @@ TEST(StepAllocation, NoneAfterTheFirstStep) {
     if (entry.family != "hand-written") continue;
     for (const auto& p : problem_registry()) {
       auto problem = p.make(p.parameters());
-      if (make_solver(entry.name)->needs_mechanical() && problem->position_count() == 0) continue;
+      if (entry.properties.needs_mechanical && problem->position_count() == 0) continue;
       if (allocates_by_design(entry.name, *problem)) continue;  // the documented sparse-LU path
       const auto solver = make_solver(entry.name);
       const auto allocations = step_loop_allocations(*solver, *problem, 1e-3);
@@ -38,8 +38,6 @@ TEST(StepAllocation, NoneAfterTheFirstStep) {
 // Eigen temporary would not be seen: Eigen allocates with std::malloc, not operator new).
 class AllocatingEuler final : public Solver {
  public:
-  int order() const override { return 1; }
-  int f_evals_per_step() const override { return 1; }
   void reset(System&, double, const State&, double) override {}
   StepResult step(System& sys, double t, const State& s1, double h, State& s2) override {
     std::vector<double> slopes(size_t(s1.size()));  // one operator new per step

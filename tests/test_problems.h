@@ -33,6 +33,23 @@ inline std::vector<std::string> fixed_step_solvers() {
   return names;
 }
 
+// The default spec, then one per choice of each choice option and a few values (0, 1, 3)
+// of the integer option that counts a declared iteration (backwind's iterations), one
+// option changed at a time. (Newton's max_iterations does not change R: it is left alone.)
+inline std::vector<std::string> option_variants(const SolverEntry& e) {
+  std::vector<std::string> specs = {e.name};
+  const Parameters options = e.options();  // named: all() refers into it
+  for (const auto& o : options.all()) {
+    if (!o.choices.empty()) {
+      for (const auto& c : o.choices) specs.push_back(e.name + ":" + o.name + "=" + c);
+    } else if (o.integer && e.properties.iteration && e.properties.iteration->option == o.name) {
+      for (long k : {0L, 1L, 3L})
+        if (k >= o.min && k <= o.max) specs.push_back(e.name + ":" + o.name + "=" + std::to_string(k));
+    }
+  }
+  return specs;
+}
+
 // y' = -y whose f turns NaN after t = 0.5: a library must record a failure, not abort.
 class NanAfterHalf final : public Problem {
  public:

@@ -22,16 +22,7 @@ const std::vector<Claim>& claim_registry() {
   return entries;
 }
 
-const Claim& find_claim(const std::string& id) {
-  std::vector<std::string> ids;
-  std::string valid;
-  for (const auto& c : claim_registry()) {
-    if (c.id == id) return c;
-    ids.push_back(c.id);
-    valid += (valid.empty() ? "" : ", ") + c.id;
-  }
-  throw UsageError("unknown claim '" + id + "';" + did_you_mean(id, ids) + " valid: " + valid);
-}
+const Claim& find_claim(const std::string& id) { return find_by_key(claim_registry(), &Claim::id, id, "claim"); }
 
 std::string verdict_name(Verdict v) {
   switch (v) {

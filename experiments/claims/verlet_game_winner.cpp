@@ -74,7 +74,7 @@ Cost cost(const std::string& scene, const std::string& solver, double target) {
   rq.repeat = 1;
   const Cheapest c = cheapest(rq);
   // Not reached: the search's last run was at the budget, so more than its f-evals.
-  const double f_evals = c.met ? double(c.rhs_evals) : double(kMaxSteps) * make_solver(solver)->f_evals_per_step();
+  const double f_evals = c.met ? double(c.rhs_evals) : double(kMaxSteps) * make_solver(solver)->f_evals_per_step().value();
   return {f_evals, double(c.rhs_evals), c.met, c.error};
 }
 
@@ -84,7 +84,7 @@ double stable_limit(const std::string& scene, const std::string& solver) {
   return st.no_interval || !st.max_stable_dt ? 0 : *st.max_stable_dt;
 }
 
-double f_evals_per_step(const std::string& solver) { return double(make_solver(solver)->f_evals_per_step()); }
+double f_evals_per_step(const std::string& solver) { return double(make_solver(solver)->f_evals_per_step().value()); }
 
 // "much faster" over some rivals, per (scene, target): the cases and the ratios decided.
 struct WorkCase {

@@ -34,7 +34,7 @@ const std::vector<Scene>& scenes() {
 }
 const char* const kRivals[] = {"euler", "midpoint", "rk3", "rk4"};
 
-int evals_per_step(const std::string& spec) { return std::max(1, make_solver(spec)->f_evals_per_step()); }
+int evals_per_step(const std::string& spec) { return make_solver(spec)->f_evals_per_step().value_or(1); }
 
 std::string scenes_text() {
   std::string text;

@@ -68,7 +68,7 @@ CheckStatus judged(bool declared, bool holds) {
 }
 
 // The one-step solvers of y alone, whose step on dahlquist is R(z).
-bool steps_y_alone(const Solver& s) { return s.is_one_step() && !s.is_adaptive() && !s.needs_mechanical(); }
+bool steps_y_alone(const Solver& s) { return s.is_one_step() && !s.is_adaptive() && !s.properties().needs_mechanical; }
 
 // ---- order ---------------------------------------------------------------------------
 
@@ -79,7 +79,7 @@ struct OrderScene {
 
 std::vector<OrderScene> order_scenes(const Solver& s) {
   std::vector<OrderScene> scenes = {{"harmonic", {}}, {"forced-oscillator", {}}};
-  if (!s.needs_mechanical()) scenes.push_back({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}});
+  if (!s.properties().needs_mechanical) scenes.push_back({"dahlquist", {"lambda_re=-0.5", "lambda_im=2"}});
   return scenes;
 }
 
@@ -198,34 +198,37 @@ void check_orders(const Solver& solver, const std::string& spec, SolverCheck& ou
   }
 }
 
-void check_f_evals(Solver& solver, const std::string& spec, SolverCheck& out) {
-  (void)spec;
-  auto problem = make_problem("harmonic", {});
-  System sys(*problem);
-  State s1 = problem->initial_state(), s2 = s1;
-  const double h = 0.01;
-  solver.reset(sys, 0, s1, h);
-  long before = 0;
-  const int first_counted = 2, counted = 10;  // after a multistep start
-  for (int n = 0; n < first_counted + counted; ++n) {
-    if (n == first_counted) before = sys.f_evals();
-    if (!solver.step(sys, n * h, s1, h, s2).ok) {
-      out.items.push_back(not_measured("f-evaluations per step", "a step on harmonic failed"));
-      return;
-    }
-    s1.swap(s2);
-  }
-  const double per_step = double(sys.f_evals() - before) / counted;
-  const int declared = solver.f_evals_per_step();
-  const std::string detail = "counted by the harness over steps " + std::to_string(first_counted + 1) + ".." +
-                             std::to_string(first_counted + counted) + " on harmonic, h = 0.01";
-  if (declared < 0) {
-    out.items.push_back(item("f-evaluations per step", CheckStatus::info, per_step, sig(per_step),
-                             "varies (declared -1)", detail));
+void check_f_evals(Solver& solver, SolverCheck& out) {
+  const int start = start_up_steps(solver.properties()), counted = 10;
+  const auto counts = f_evals_of_each_step(solver, *make_problem("harmonic", {}), 0.01, start + counted);
+  if (int(counts.size()) < start + counted) {
+    out.items.push_back(not_measured("f-evaluations per step", "a step on harmonic failed"));
     return;
   }
-  out.items.push_back(item("f-evaluations per step", per_step == declared ? CheckStatus::pass : CheckStatus::fail,
-                           per_step, sig(per_step), std::to_string(declared), detail));
+  long least = counts[start], most = counts[start], sum = 0;
+  for (int n = start; n < start + counted; ++n) {
+    least = std::min(least, counts[n]);
+    most = std::max(most, counts[n]);
+    sum += counts[n];
+  }
+  const double per_step = double(sum) / counted;
+  const std::string detail = "counted by the harness (System) in each of steps " + std::to_string(start + 1) + ".." +
+                             std::to_string(start + counted) + " on harmonic, h = 0.01" +
+                             (least == most ? "" : "; from " + std::to_string(least) + " to " + std::to_string(most));
+  const auto declared = solver.f_evals_per_step();
+  if (solver.properties().iterates_to_convergence) {
+    out.items.push_back(item("f-evaluations per step", CheckStatus::info, per_step, sig(per_step),
+                             "varies (declared: iterates to convergence)", detail));
+    return;
+  }
+  if (!declared) {
+    out.items.push_back(item("f-evaluations per step", CheckStatus::fail, per_step, sig(per_step),
+                             "a declared count", "declares neither f_evals_per_step nor iterates_to_convergence; " + detail));
+    return;
+  }
+  const bool holds = least == *declared && most == *declared;
+  out.items.push_back(item("f-evaluations per step", holds ? CheckStatus::pass : CheckStatus::fail, per_step,
+                           sig(per_step), std::to_string(*declared) + " in every step", detail));
 }
 
 // R(z), A-stability and the two axis limits, with what the measured R is like.
@@ -338,7 +341,7 @@ void check_step_map(const Solver& solver, const std::string& spec, SolverCheck& 
                              std::string("harmonic from (0.8, -0.6), h = 0.3") +
                                  (back && !p.time_reversible ? "; behaves as time-reversible though not declared so" : "")));
   }
-  if (p.steps != 1 || !solver.needs_mechanical()) return;  // a first-order one is compared by R(z)
+  if (p.steps != 1 || !p.needs_mechanical) return;  // a first-order one is compared by R(z)
   const auto m3 = step_matrix(spec, 0.3), m7 = step_matrix(spec, 0.7);
   const auto same = same_step_matrix(out.solver.substr(0, out.solver.find(':')), *m3, *m7);
   if (!same.empty())
@@ -424,7 +427,7 @@ void check_allocations(const std::string& spec, SolverCheck& out) {
            {"harmonic", {}}, {"kepler", {}}, {"rope-chain", {}}}) {
     auto problem = make_problem(name, settings);
     auto solver = make_solver(spec);
-    if (solver->needs_mechanical() && problem->position_count() == 0) continue;
+    if (solver->properties().needs_mechanical && problem->position_count() == 0) continue;
     try {
       check_fits(*solver, *problem);
     } catch (const UsageError&) {
@@ -571,8 +574,24 @@ std::string stability_function_text(const RationalFunction& r) {
   return wrapped(r.p, p) + "/" + wrapped(r.q, polynomial_text(r.q));
 }
 
+int start_up_steps(const SolverProperties& p) { return std::max(1, p.steps); }
+
+std::vector<long> f_evals_of_each_step(Solver& solver, const Problem& problem, double h, int steps) {
+  System sys(problem);
+  State s1 = problem.initial_state(), s2 = s1;
+  solver.reset(sys, 0, s1, h);
+  std::vector<long> counts;
+  for (int n = 0; n < steps; ++n) {
+    const long before = sys.f_evals();
+    if (!solver.step(sys, n * h, s1, h, s2).ok) break;
+    counts.push_back(sys.f_evals() - before);
+    s1.swap(s2);
+  }
+  return counts;
+}
+
 bool allocates_by_design(const std::string& spec, const Problem& problem) {
-  return make_solver(spec)->f_evals_per_step() < 0 && problem.jacobian_is_sparse() &&
+  return make_solver(spec)->properties().iterates_to_convergence && problem.jacobian_is_sparse() &&
          problem.acceleration_jacobian_bandwidth() < 0;
 }
 
@@ -606,7 +625,7 @@ SolverCheck check_solver(const std::string& spec, bool quick) {
     return out;
   }
   check_orders(*solver, out.solver, out);
-  check_f_evals(*solver, out.solver, out);
+  check_f_evals(*solver, out);
   check_stability_function(*solver, out.solver, quick, out);
   check_step_map(*solver, out.solver, out);
   check_momentum(*solver, out.solver, out);

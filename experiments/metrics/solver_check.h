@@ -4,8 +4,8 @@
 //   order       check_order (order_check.h) on harmonic, forced-oscillator (time-dependent:
 //               a stage at the wrong time loses an order there) and, for first-order solvers,
 //               dahlquist: observed against declared within 0.15;
-//   f per step  the harness's count (solvers/system.h) over steps 3..12 on harmonic against
-//               Solver::f_evals_per_step();
+//   f per step  the harness's count (solvers/system.h) in each of 10 steps on harmonic after
+//               the start-up (start_up_steps) against Solver::f_evals_per_step();
 //   R(z)        one step on dahlquist (h = 1) against the declared R(z) at 8 points, to 1e-12;
 //   A-stable    max |one step| on the left half-plane (step_map.h's grid) against 1;
 //   real / imaginary-axis limit  the measured stability interval (stability_functions.h)
@@ -79,6 +79,14 @@ std::optional<std::vector<double>> measured_taylor_coefficients(const std::strin
 
 // "1 + z + z^2/2", "1/(1 - z)": R(z) in the project's words.
 std::string stability_function_text(const RationalFunction& r);
+
+// The f-evaluations (f and accelerations, System's count) of each of `steps` steps of h from
+// reset() on `problem`, not those of reset() itself; fewer when a step fails.
+std::vector<long> f_evals_of_each_step(Solver& solver, const Problem& problem, double h, int steps);
+// The steps before a solver's declared f-evaluations per step hold: a k-step method's k - 1
+// starting steps and one more, in which a one-step method may fill a cache (odeint's velocity
+// Verlet evaluates a1 in its first step, velocity-verlet too after a reset): max(1, steps).
+int start_up_steps(const SolverProperties& properties);
 
 // Allocations in `steps` steps of h after the first (from reset()) on `problem`; nullopt when
 // this program does not count allocations (AllocationCounter::counting_installed()).

@@ -260,7 +260,7 @@ Stability stability(const StabilityRequest& rq, const ProgressReport& progress) 
   Stability s;
   s.solver = solver->spec();
   s.steps = rq.steps;
-  if (solver->f_evals_per_step() > 0) s.f_evals_per_step = solver->f_evals_per_step();
+  s.f_evals_per_step = solver->f_evals_per_step();
   s.criterion = "over " + std::to_string(rq.steps) + " steps: unstable when, at any of 5 states along the run, the "
                 "solver's steps on the scene's linearisation y' = J y grow a perturbation faster than the exact flow "
                 "by more than " + format_number(stability_growth_threshold) + " per step (window maxima, last quarter "

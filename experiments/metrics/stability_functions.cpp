@@ -101,7 +101,7 @@ std::vector<std::string> one_step_solvers() {
   std::vector<std::string> names;
   for (const auto& e : solver_registry()) {
     auto s = make_solver(e.name);
-    if (s->is_one_step() && !s->needs_mechanical() && !s->is_adaptive()) names.push_back(e.name);
+    if (s->is_one_step() && !s->properties().needs_mechanical && !s->is_adaptive()) names.push_back(e.name);
   }
   return names;
 }

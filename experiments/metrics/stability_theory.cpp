@@ -79,19 +79,10 @@ bool root_condition(const Polynomial& rho, const Polynomial& sigma, Complex z) {
   return largest <= 1 + 1e-12;
 }
 
-// The first s on a grid of 0.01 (up to 8, else infinity) where the method fails the root
-// condition, refined by bisection; 0 when the first grid point fails (ab2 on the imaginary
-// axis: |zeta| = 1 + y^4/4 + ..., 2.5e-9 past 1 at y = 0.01).
+// Where the method first fails the root condition along z = s d; 0 when at once (ab2 on the
+// imaginary axis: |zeta| = 1 + y^4/4 + ..., 2.5e-9 past 1 at y = 0.01).
 double multistep_extent(const SolverProperties& m, Complex d) {
-  const auto stable = [&](double s) { return root_condition(m.rho, m.sigma, s * d); };
-  for (int j = 1; j <= 800; ++j) {
-    if (stable(0.01 * j)) continue;
-    if (j == 1) return 0;
-    double lo = 0.01 * (j - 1), hi = 0.01 * j;
-    while (hi - lo > 1e-12) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
-    return lo;
-  }
-  return infinity;
+  return first_failure([&](double s) { return root_condition(m.rho, m.sigma, s * d); });
 }
 
 // The first nu > 0 past which |T(nu)| > 2, from the roots of T - 2 and T + 2 (the
@@ -111,6 +102,17 @@ double oscillator_extent(const Polynomial& trace) {
 }
 
 }  // namespace
+
+double first_failure(const std::function<bool(double s)>& stable) {
+  for (int j = 1; j <= 800; ++j) {
+    if (stable(0.01 * j)) continue;
+    if (j == 1) return 0;
+    double lo = 0.01 * (j - 1), hi = 0.01 * j;
+    while (hi - lo > 1e-12) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+    return lo;
+  }
+  return infinity;
+}
 
 double ray_extent(const RationalFunction& r, Complex d) {
   const auto along = [&](const Polynomial& p) {

@@ -15,6 +15,7 @@
 // Other scenes and methods: none.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,5 +37,11 @@ std::optional<TheoryLimit> theory_limit(const std::string& solver, const std::st
 // e.g. euler on the imaginary axis, |R(iy)|^2 = 1 + y^2), infinity when |R| <= 1 on the
 // whole ray, else the first root of E past which E > 0.
 double ray_extent(const RationalFunction& r, Complex direction);
+
+// The first s > 0 at which `stable(s)` fails, searched on a grid of 0.01 up to s = 8 and
+// refined by bisection to 1e-12; 0 when it fails at the first grid point (no interval),
+// infinity when it holds up to 8. (The multistep limits' search; the tests' expected
+// limits run it on amplifications written from the update formulas.)
+double first_failure(const std::function<bool(double s)>& stable);
 
 }  // namespace solverlab

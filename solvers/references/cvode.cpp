@@ -306,14 +306,15 @@ SolverEntry cvode_bdf_solver() {
   return {"cvode-bdf", "SUNDIALS CVODE BDF 1-5, Newton, banded or dense LU (stiff), adaptive",
           "sundials", bdf_options,
           [](const Parameters&) { return std::make_unique<CvodeSolver>(true); },
-          SolverProperties{.implicit = true, .steps = 5}};
+          // order: the maximum orders (CVodeSetMaxOrd)
+          SolverProperties{.order = 5, .implicit = true, .steps = 5}};
 }
 
 SolverEntry cvode_adams_solver() {
   return {"cvode-adams", "SUNDIALS CVODE Adams-Moulton 1-12, fixed-point iteration, adaptive",
           "sundials", [] { return adaptive_options(); },
           [](const Parameters&) { return std::make_unique<CvodeSolver>(false); },
-          SolverProperties{.implicit = true, .steps = 12}};
+          SolverProperties{.order = 12, .implicit = true, .steps = 12}};
 }
 
 }  // namespace solverlab

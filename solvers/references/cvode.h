@@ -31,8 +31,6 @@ class CvodeSolver final : public SteppedAdaptive {
   CvodeSolver(const CvodeSolver&) = delete;
   CvodeSolver& operator=(const CvodeSolver&) = delete;
 
-  int order() const override { return bdf_ ? 5 : 12; }  // the maximum orders (CVodeSetMaxOrd)
-
   // The linear algebra the last run used: "band ml=7 mu=6", "dense", "none (fixed point)".
   const std::string& linear_solver() const { return linear_solver_; }
   bool analytic_jacobian() const { return analytic_jac_; }

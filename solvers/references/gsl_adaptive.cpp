@@ -30,8 +30,7 @@ namespace {
 
 class GslAdaptive final : public SteppedAdaptive {
  public:
-  GslAdaptive(const gsl_odeiv2_step_type* type, int order) : type_(type), order_(order) {}
-  int order() const override { return order_; }
+  explicit GslAdaptive(const gsl_odeiv2_step_type* type) : type_(type) {}
 
  protected:
   void begin(System& sys) override {
@@ -66,40 +65,39 @@ class GslAdaptive final : public SteppedAdaptive {
 
  private:
   const gsl_odeiv2_step_type* type_;
-  int order_;
   std::optional<GslSystem> gsys_;
   GslDriver driver_;
 };
 
 SolverEntry entry(const char* name, const char* summary, const gsl_odeiv2_step_type* type,
-                  int order, bool jacobian, SolverProperties properties) {
+                  bool jacobian, SolverProperties properties) {
   return {name, summary, "gsl",
           [jacobian] { return jacobian ? jacobian_adaptive_options() : adaptive_options(); },
-          [type, order](const Parameters&) { return std::make_unique<GslAdaptive>(type, order); },
+          [type](const Parameters&) { return std::make_unique<GslAdaptive>(type); },
           std::move(properties)};
 }
 
 }  // namespace
 
 SolverEntry gsl_rkf45_solver() {
-  return entry("gsl-rkf45", "GSL rkf45, adaptive", gsl_odeiv2_step_rkf45, 4, false, {});
+  return entry("gsl-rkf45", "GSL rkf45, adaptive", gsl_odeiv2_step_rkf45, false, {.order = 4});
 }
 SolverEntry gsl_rk8pd_solver() {
-  return entry("gsl-rk8pd", "GSL rk8pd (Prince-Dormand 8(7)), adaptive", gsl_odeiv2_step_rk8pd, 8,
-               false, {.truth = TruthRole::cross_check});
+  return entry("gsl-rk8pd", "GSL rk8pd (Prince-Dormand 8(7)), adaptive", gsl_odeiv2_step_rk8pd,
+               false, {.order = 8, .truth = TruthRole::cross_check});
 }
 SolverEntry gsl_msadams_solver() {
   return entry("gsl-msadams", "GSL msadams (variable-order Adams), adaptive",
-               gsl_odeiv2_step_msadams, 12, false, {.implicit = true, .steps = 12});
+               gsl_odeiv2_step_msadams, false, {.order = 12, .implicit = true, .steps = 12});
 }
 SolverEntry gsl_msbdf_solver() {
   return entry("gsl-msbdf", "GSL msbdf (variable-order BDF, stiff), adaptive", gsl_odeiv2_step_msbdf,
-               5, true, {.implicit = true, .steps = 5, .dense_jacobian = true});
+               true, {.order = 5, .implicit = true, .steps = 5, .dense_jacobian = true});
 }
 SolverEntry gsl_bsimp_solver() {
   return entry("gsl-bsimp", "GSL bsimp (implicit Bulirsch-Stoer, stiff), adaptive",
-               gsl_odeiv2_step_bsimp, 6, true,
-               {.implicit = true, .dense_jacobian = true, .extrapolation = true});
+               gsl_odeiv2_step_bsimp, true,
+               {.order = 6, .implicit = true, .dense_jacobian = true, .extrapolation = true});
 }
 
 }  // namespace solverlab

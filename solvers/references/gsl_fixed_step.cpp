@@ -12,7 +12,7 @@
 // The *imp steppers solve their stages by modified Newton with the Jacobian callback
 // (System::jacobian) and take the Newton tolerance from a driver's control
 // (docs/library-traps.md), here gsl_odeiv2_driver_alloc_y_new(..., newton_tol, newton_tol):
-// f-evaluations per step vary (-1). A failed step_apply becomes the step's failure
+// f-evaluations per step vary (declared iterates_to_convergence). A failed step_apply becomes the step's failure
 // with the code's name; GSL's error handler is off (GslSystem).
 // Properties (step doubling: R(z) = R_1(z/2)^2, R_1 the single step's):
 //   gsl-rk4    explicit, R_1 the quartic Taylor polynomial;
@@ -31,10 +31,7 @@ namespace {
 
 class GslFixed final : public Solver {
  public:
-  GslFixed(const gsl_odeiv2_step_type* type, int order, int f_evals, double newton_tol)
-      : type_(type), order_(order), f_evals_(f_evals), newton_tol_(newton_tol) {}
-  int order() const override { return order_; }
-  int f_evals_per_step() const override { return f_evals_; }
+  GslFixed(const gsl_odeiv2_step_type* type, double newton_tol) : type_(type), newton_tol_(newton_tol) {}
   void reset(System& sys, double, const State&, double h) override {
     if (!gsys_ || dim_ != sys.dim()) {
       driver_.reset();
@@ -61,7 +58,6 @@ class GslFixed final : public Solver {
 
  private:
   const gsl_odeiv2_step_type* type_;
-  int order_, f_evals_;
   double newton_tol_;
   int dim_ = -1;
   std::optional<GslSystem> gsys_;
@@ -86,17 +82,21 @@ Parameters newton_options() {
 SolverEntry gsl_rk4_solver() {
   return {"gsl-rk4", "GSL rk4 (step doubling: RK4 at h/2 twice, 11 f per step)", "gsl",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4, 4, 11, 1e-12); },
-          SolverProperties{.stability_function = [](const Parameters&) { return half_step_twice({taylor_exp(4)}); },
+          [](const Parameters&) { return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4, 1e-12); },
+          SolverProperties{.order = 4,
+                           .f_evals_per_step = 11,
+                           .stability_function = [](const Parameters&) { return half_step_twice({taylor_exp(4)}); },
                            .step_doubling = true}};
 }
 
 SolverEntry gsl_rk2imp_solver() {
   return {"gsl-rk2imp", "GSL rk2imp, implicit midpoint (step doubling)", "gsl", newton_options,
           [](const Parameters& p) {
-            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk2imp, 2, -1, p.get("newton_tol"));
+            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk2imp, p.get("newton_tol"));
           },
-          SolverProperties{.implicit = true,
+          SolverProperties{.order = 2,
+                           .iterates_to_convergence = true,
+                           .implicit = true,
                            .symplectic = true,
                            .time_reversible = true,
                            .a_stable = true,
@@ -110,9 +110,11 @@ SolverEntry gsl_rk2imp_solver() {
 SolverEntry gsl_rk4imp_solver() {
   return {"gsl-rk4imp", "GSL rk4imp, Gauss-Legendre 2-stage (step doubling)", "gsl",
           newton_options, [](const Parameters& p) {
-            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4imp, 4, -1, p.get("newton_tol"));
+            return std::make_unique<GslFixed>(gsl_odeiv2_step_rk4imp, p.get("newton_tol"));
           },
-          SolverProperties{.implicit = true,
+          SolverProperties{.order = 4,
+                           .iterates_to_convergence = true,
+                           .implicit = true,
                            .symplectic = true,
                            .time_reversible = true,
                            .a_stable = true,

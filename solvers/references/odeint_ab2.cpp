@@ -17,8 +17,6 @@ namespace odeint = boost::numeric::odeint;
 
 class OdeintAb2 final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
   void reset(System& sys, double, const State&, double) override {
     f_.sys = &sys;
     stepper_.reset();
@@ -48,7 +46,7 @@ class OdeintAb2 final : public Solver {
 SolverEntry odeint_ab2_solver() {
   return {"odeint-ab2", "Boost.Odeint adams_bashforth<2>, started by runge_kutta4", "odeint",
           [] { return Parameters{}; }, [](const Parameters&) { return std::make_unique<OdeintAb2>(); },
-          SolverProperties{.steps = 2, .rho = {{0.0, -1.0, 1.0}}, .sigma = {{-0.5, 1.5}}}};
+          SolverProperties{.order = 2, .f_evals_per_step = 1, .steps = 2, .rho = {{0.0, -1.0, 1.0}}, .sigma = {{-0.5, 1.5}}}};
 }
 
 }  // namespace solverlab

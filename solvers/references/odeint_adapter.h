@@ -38,9 +38,6 @@ struct Acceleration {
 template <class Stepper>
 class Explicit final : public Solver {
  public:
-  Explicit(int order, int f_evals) : order_(order), f_evals_(f_evals) {}
-  int order() const override { return order_; }
-  int f_evals_per_step() const override { return f_evals_; }
   void reset(System& sys, double, const State&, double) override {
     stepper_ = Stepper();
     f_.sys = &sys;
@@ -52,7 +49,6 @@ class Explicit final : public Solver {
   }
 
  private:
-  int order_, f_evals_;
   Stepper stepper_;
   Derivative f_;
 };

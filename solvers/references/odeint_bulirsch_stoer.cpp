@@ -16,9 +16,9 @@ SolverEntry odeint_bulirsch_stoer_solver() {
           [] { return adaptive_options(); },
           [](const Parameters&) {
             return std::make_unique<odeint_glue::ControlledReference<Controlled>>(
-                8, [](double atol, double rtol) { return Controlled(atol, rtol); });
+                [](double atol, double rtol) { return Controlled(atol, rtol); });
           },
-          SolverProperties{.extrapolation = true}};
+          SolverProperties{.order = 8, .extrapolation = true}};
 }
 
 }  // namespace solverlab

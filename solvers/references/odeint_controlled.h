@@ -14,8 +14,7 @@ template <class Controlled>
 class ControlledReference final : public SteppedAdaptive {
  public:
   using Make = std::function<Controlled(double atol, double rtol)>;
-  ControlledReference(int order, Make make) : order_(order), make_(std::move(make)) {}
-  int order() const override { return order_; }
+  explicit ControlledReference(Make make) : make_(std::move(make)) {}
 
  protected:
   void begin(System& sys) override {
@@ -31,7 +30,6 @@ class ControlledReference final : public SteppedAdaptive {
   }
 
  private:
-  int order_;
   Make make_;
   Controlled stepper_;
   Derivative f_;

@@ -22,7 +22,6 @@ class OdeintDopri5 final : public SteppedAdaptive {
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>>;
 
  public:
-  int order() const override { return 5; }
 
  protected:
   bool has_dense_output() const override { return true; }
@@ -85,7 +84,7 @@ SolverEntry odeint_dopri5_solver() {
   return {"odeint-dopri5", "Boost.Odeint dense-output runge_kutta_dopri5, adaptive", "odeint",
           [] { return adaptive_options(); },
           [](const Parameters&) { return std::make_unique<OdeintDopri5>(); },
-          SolverProperties{.trajectory_panel = true}};
+          SolverProperties{.order = 5, .trajectory_panel = true}};
 }
 
 }  // namespace solverlab

@@ -11,8 +11,10 @@ SolverEntry odeint_euler_solver() {
   using Stepper = boost::numeric::odeint::euler<State>;
   return {"odeint-euler", "Boost.Odeint euler, fixed step", "odeint",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<odeint_glue::Explicit<Stepper>>(1, 1); },
-          SolverProperties{.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; }}};
+          [](const Parameters&) { return std::make_unique<odeint_glue::Explicit<Stepper>>(); },
+          SolverProperties{.order = 1,
+                           .f_evals_per_step = 1,
+                           .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; }}};
 }
 
 }  // namespace solverlab

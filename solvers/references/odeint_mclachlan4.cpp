@@ -34,10 +34,6 @@ struct Force {
 
 class OdeintMcLachlan4 final : public Solver {
  public:
-  int order() const override { return 4; }
-  int f_evals_per_step() const override { return 6; }
-  bool needs_mechanical() const override { return true; }
-  bool needs_position_only_forces() const override { return true; }
   void reset(System& sys, double, const State&, double) override {
     const int n = sys.position_count();
     x_.first.resize(n + 1);
@@ -73,7 +69,12 @@ SolverEntry odeint_mclachlan4_solver() {
   return {"odeint-mclachlan4", "Boost.Odeint symplectic_rkn_sb3a_mclachlan, order 4", "odeint",
           [] { return Parameters{}; },
           [](const Parameters&) { return std::make_unique<OdeintMcLachlan4>(); },
-          SolverProperties{.symplectic = true, .time_reversible = true}};
+          SolverProperties{.order = 4,
+                           .f_evals_per_step = 6,
+                           .needs_mechanical = true,
+                           .needs_position_only_forces = true,
+                           .symplectic = true,
+                           .time_reversible = true}};
 }
 
 }  // namespace solverlab

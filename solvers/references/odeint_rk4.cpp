@@ -11,8 +11,10 @@ SolverEntry odeint_rk4_solver() {
   using Stepper = boost::numeric::odeint::runge_kutta4<State>;
   return {"odeint-rk4", "Boost.Odeint runge_kutta4, fixed step", "odeint",
           [] { return Parameters{}; },
-          [](const Parameters&) { return std::make_unique<odeint_glue::Explicit<Stepper>>(4, 4); },
-          SolverProperties{.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; }}};
+          [](const Parameters&) { return std::make_unique<odeint_glue::Explicit<Stepper>>(); },
+          SolverProperties{.order = 4,
+                           .f_evals_per_step = 4,
+                           .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; }}};
 }
 
 }  // namespace solverlab

@@ -18,11 +18,11 @@ SolverEntry odeint_rkf78_solver() {
           [] { return adaptive_options(); },
           [](const Parameters&) {
             return std::make_unique<odeint_glue::ControlledReference<Controlled>>(
-                8, [](double atol, double rtol) {
+                [](double atol, double rtol) {
                   return odeint::make_controlled(atol, rtol, odeint::runge_kutta_fehlberg78<State>());
                 });
           },
-          SolverProperties{.truth = TruthRole::reference}};
+          SolverProperties{.order = 8, .truth = TruthRole::reference}};
 }
 
 }  // namespace solverlab

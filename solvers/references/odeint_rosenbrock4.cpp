@@ -67,7 +67,6 @@ class OdeintRosenbrock4 final : public SteppedAdaptive {
   using Controlled = odeint::rosenbrock4_controller<odeint::rosenbrock4<double>>;
 
  public:
-  int order() const override { return 4; }
 
  protected:
   void begin(System& sys) override {
@@ -102,6 +101,7 @@ class OdeintRosenbrock4 final : public SteppedAdaptive {
 // This file is compiled as C++17 (CMakeLists.txt): no designated initialisers.
 SolverProperties properties() {
   SolverProperties p;
+  p.order = 4;
   p.implicit = true;
   p.dense_jacobian = true;
   return p;

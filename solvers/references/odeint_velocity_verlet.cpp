@@ -17,9 +17,6 @@ namespace odeint = boost::numeric::odeint;
 
 class OdeintVelocityVerlet final : public Solver {
  public:
-  int order() const override { return 2; }
-  int f_evals_per_step() const override { return 1; }
-  bool needs_mechanical() const override { return true; }
   void reset(System& sys, double, const State&, double) override {
     acc_.sys = &sys;
     stepper_.reset();
@@ -49,7 +46,10 @@ SolverEntry odeint_velocity_verlet_solver() {
   return {"odeint-velocity-verlet", "Boost.Odeint velocity_verlet (declared order 2)", "odeint",
           [] { return Parameters{}; },
           [](const Parameters&) { return std::make_unique<OdeintVelocityVerlet>(); },
-          SolverProperties{.symplectic = true, .time_reversible = true, .oscillator_trace = {{2.0, 0.0, -1.0}},
+          SolverProperties{.order = 2,
+                           .f_evals_per_step = 1,
+                           .needs_mechanical = true,
+                           .symplectic = true, .time_reversible = true, .oscillator_trace = {{2.0, 0.0, -1.0}},
                            .velocity_dependent_order = 1}};
 }
 
