@@ -26,7 +26,7 @@ std::vector<std::string> specs(bool mechanical_problem) {
         "backwind-midpoint:iterations=3", "position-verlet:start=motionless"})
     all.push_back(extra);
   if (!mechanical_problem)
-    std::erase_if(all, [](const std::string& s) { return find_solver(s).properties.needs_mechanical; });
+    std::erase_if(all, [](const std::string& s) { return make_solver(s)->properties().needs_mechanical; });
   return all;
 }
 
