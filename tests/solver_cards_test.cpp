@@ -178,6 +178,7 @@ TEST(SolverCards, EveryRegisteredSolverHasACardAndALink) {
     e.name = "registered-card-test";
     e.summary = "a solver registered by solver_cards_test";
     e.make = [](const Parameters& p) { return find_solver("euler").make(p); };
+    e.properties = {.order = 1, .f_evals_per_step = 1};  // euler's
     return std::ref(register_solver(std::move(e)));
   }();
   const std::string out = testing::fresh_dir("solver_cards");
