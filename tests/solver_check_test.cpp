@@ -22,6 +22,7 @@
 #include <sstream>
 
 #include "cli/run_cli.h"
+#include "examples/consumer/heun.h"
 #include "experiments/metrics/solver_check.h"
 #include "solvers/registry.h"
 #include "tests/cli_helpers.h"
@@ -114,8 +115,7 @@ void ensure(SolverEntry e) {
 }
 
 void register_wrong_solvers() {
-  ensure({"check-heun", "Heun's method, correct", "test", {},
-          [](const Parameters&) { return std::make_unique<TwoStage>(1, 1, 0.5, 0.5, false); }, rk2_declared()});
+  ensure(consumer::heun_entry("check-heun", "test"));  // examples/consumer/heun.h, correct
   ensure({"check-weight-off", "Heun with b = (1/2 - 1e-3, 1/2 + 1e-3)", "test", {},
           [](const Parameters&) { return std::make_unique<TwoStage>(1, 1, 0.5 - 1e-3, 0.5 + 1e-3, false); },
           rk2_declared()});
