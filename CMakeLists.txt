@@ -114,6 +114,7 @@ set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/source_headers.cpp PROPE
   INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated
   OBJECT_DEPENDS ${CMAKE_BINARY_DIR}/generated/solver_headers.inc)
 solverlab_layer(experiments SOURCES experiments/*.cpp experiments/metrics/*.cpp experiments/claims/*.cpp
+                experiments/scene_uses/*.cpp
                 BELOW solverlab_solvers)
 # Header-only, used inside experiments/plan.cpp alone: not part of the installed interface.
 target_link_libraries(solverlab_experiments PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -4,7 +4,7 @@ add_executable(solverlab_problem_bench rope_chain_f_bench.cpp)
 target_link_libraries(solverlab_problem_bench PRIVATE solverlab_core solverlab_warnings
                       benchmark::benchmark)
 
-# solverlab_bench (issue 7): time per step of the hand-written solvers against Boost.Odeint
+# solverlab_bench: time per step of the hand-written solvers against Boost.Odeint
 # and GSL, f alone, a triad bandwidth probe and the inverse-mass comparison. Run it with
 # scripts/bench.sh (docs/performance.md).
 add_executable(solverlab_bench solverlab_bench.cpp rosenbrock4_step.cpp)

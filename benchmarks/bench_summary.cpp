@@ -1,4 +1,4 @@
-// solverlab_bench_summary CSV: the ratios of issue 7 from solverlab_bench's CSV, as a
+// solverlab_bench_summary CSV: the ratios of docs/performance.md from solverlab_bench's CSV, as a
 // markdown table (scripts/bench.sh prints it; docs/performance.md is made from it), and
 // the tidy table (reports/performance.h) as CSV with --tidy FILE.
 #include <cstdio>

@@ -1,4 +1,4 @@
-// solverlab_bench (issue 7): what a step costs, for the hand-written solvers and their
+// solverlab_bench: what a step costs, for the hand-written solvers and their
 // Boost.Odeint and GSL counterparts, read against the cost of f and the memory bandwidth
 // of the machine. Google Benchmark; run with scripts/bench.sh (docs/performance.md).
 //
@@ -31,7 +31,7 @@
 // unusable) and GSL rk1imp. Implicit pairs run on kepler and rope-chain n = 10, 100 only:
 // the libraries' Jacobians and LU are dense (n = 1000 is a 4000 x 4000 LU per step, tens of
 // seconds); implicit-euler alone (sparse LU) also runs at n = 1000, 10000.
-// Stiff steps at scale (issue 17): step/implicit-euler, step/implicit-midpoint (fixed h, as
+// Stiff steps at scale (docs/performance.md, "Stiff steps at scale"): step/implicit-euler, step/implicit-midpoint (fixed h, as
 // above) and step/cvode-bdf (banded LU) on rope-chain n = 10^3, 10^4, 10^5. CVODE chooses
 // its own h and order, so step/cvode-bdf is its average step: each iteration is one
 // CV_ONE_STEP call continuing the same integration (rtol = atol = 1e-6, after 20 warm-up
@@ -73,7 +73,7 @@ struct Scene {
 };
 
 const std::vector<long> kRopeSizes = {10, 1000, 100000, 1000000};
-// The inverse-mass-faster claim decides from at least six pairs (issue 14): every decade.
+// The inverse-mass-faster claim decides from at least six pairs (experiments/claims/inverse_mass_faster.cpp): every decade.
 const std::vector<long> kInverseMassSizes = {10, 100, 1000, 10000, 100000, 1000000};
 
 std::string name(const std::string& kind, const std::string& solver, const std::string& library,

@@ -88,7 +88,7 @@ std::string solver_names() {
 std::vector<std::pair<double, double>> configuration(const Problem& p, const State& s) {
   std::vector<std::pair<double, double>> points;
   if (points_in_space(p)) {
-    if (p.anchored_at_origin()) points.emplace_back(0.0, 0.0);
+    if (const auto anchor = p.anchor()) points.emplace_back(anchor->x, anchor->y);
     for (int i = 0; i + 1 < p.position_count(); i += 2) points.emplace_back(s[size_t(i)], s[size_t(i) + 1]);
   } else {
     points.emplace_back(s[0], s.size() > 1 ? s[1] : 0.0);
@@ -259,7 +259,8 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
                             y_label + " against " + x_label + ")";
   // No axis labels (in small panels they run into the neighbours): the title names the axes.
   std::string axes = window(t) + (in_space ? "set size ratio -1\n" : "") + "unset xlabel\nunset ylabel\nunset key\n";
-  if (problem->has_floor()) axes += "set xzeroaxis lt -1 lw 1\n";  // the floor
+  for (const auto& plane : problem->contact_planes())  // a floor at y = 0: gnuplot's x axis line
+    if (plane.normal.x == 0 && plane.point.y == 0) axes += "set xzeroaxis lt -1 lw 1\n";
   const std::string energy_words = problem->has_energy() ? "ΔE/|E0| = " : "";
   std::string script = "set encoding utf8\nset datafile columnheaders\n";
   for (int f = 0; f < a.frames; ++f) {

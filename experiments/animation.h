@@ -6,7 +6,7 @@
 //
 // What a panel draws, the scene's configuration in space:
 //   two-dimensional point masses (position_count even): the points, linked, from the anchor
-//     at the origin where Problem::anchored_at_origin() (a pinned chain, a pendulum); a single free
+//     at Problem::anchor() where there is one (a pinned chain, a pendulum); a single free
 //     point (kepler, bouncing-ball) with a short trail of its last positions;
 //   otherwise (harmonic, dahlquist, ...): the phase point (s0, s1) with its trail.
 // Where the problem has an exact solution, its configuration over [0, T] is drawn in grey

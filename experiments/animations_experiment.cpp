@@ -2,7 +2,7 @@
 // small panel per solver on the same axes and scale, in step, each panel printing the time
 // and its solver's relative energy error (experiments/animation.h: what is drawn, the
 // energy rule, gnuplot's `gif animate`). The same in the quick and the full suite:
-// one animation-<scene> for every scene that declares an animation (problems/suite_use.h,
+// one animation-<scene> for every scene that declares an animation (experiments/suite_use.h,
 // AnimationUse: its solvers, variants, step and span; 51 frames each). Today:
 //   animation-kepler         e = 0.6, dt = period/200, 3 orbits: euler spirals out,
 //                            implicit-euler falls in, midpoint drifts, rk4 and
@@ -23,7 +23,7 @@
 namespace solverlab {
 namespace {
 
-// One animation per scene that declares one (problems/suite_use.h, AnimationUse): its solvers
+// One animation per scene that declares one (experiments/suite_use.h, AnimationUse): its solvers
 // (the course's headline ones when it names none), each once per variant.
 std::vector<Animation> animations() {
   constexpr int frames = 51;  // 50 intervals: a whole number of steps (and samples) each

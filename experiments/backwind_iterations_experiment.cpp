@@ -48,7 +48,7 @@ struct ErrorScene {
   std::vector<double> dts;
 };
 
-// Every scene that declares an iteration study (problems/suite_use.h, IterationStudy).
+// Every scene that declares an iteration study (experiments/suite_use.h, IterationStudy).
 std::vector<ErrorScene> scenes() {
   std::vector<ErrorScene> all;
   for (const auto& d : declared_scenes(&SuiteUse::iterations))

@@ -1,5 +1,5 @@
 // bounces — how each solver's bounces follow the exact law, on every scene that declares
-// bounces (problems/suite_use.h, BounceStudy; the bouncing ball: linear air drag k, vx0 = 0,
+// bounces (experiments/suite_use.h, BounceStudy; the bouncing ball: linear air drag k, vx0 = 0,
 // height 1 m, e = 0.8, rest_speed 0.05 m/s; experiments/bouncing_ball_helpers.h): impact
 // times t_k, the roots of the closed-form flight under drag (problems/ball_flight.h), and the
 // vertical energy after impact k, E_k/(g h) = u_k^2/(2 g h). Drag matters: without it every
@@ -32,7 +32,7 @@ namespace {
 
 constexpr double reference_tol = 1e-10;
 
-// The scenes that declare bounces (problems/suite_use.h, BounceStudy: the ball dropped from
+// The scenes that declare bounces (experiments/suite_use.h, BounceStudy: the ball dropped from
 // rest with no drag), each with its tables' and figures' stem ("bouncing-ball").
 using BounceScene = Declared<BounceStudy>;
 std::vector<BounceScene> bounce_scenes() { return declared_scenes(&SuiteUse::bounces); }

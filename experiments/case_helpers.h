@@ -7,6 +7,7 @@
 
 #include "experiments/experiment.h"
 #include "problems/problem.h"
+#include "experiments/scene_uses.h"
 #include "problems/registry.h"
 
 namespace solverlab {
@@ -17,11 +18,18 @@ enum class SolverKind { fixed_step, adaptive, any };
 // order), with their default options.
 std::vector<std::string> solvers_for(const Problem& problem, SolverKind kind);
 std::string solver_family(const std::string& spec);  // "hand-written", "odeint", "gsl"
-// The course's headline methods up to a level (SolverProperties::showcase: 1 Euler, RK4,
-// velocity Verlet; 2 with AB2 and position Verlet; 3 with symplectic Euler and implicit
-// midpoint), in registry order: how a crowded figure is thinned for the lecture.
+// The course's headline methods up to a level, in registry order: how a crowded figure is
+// thinned for the lecture, chosen from the declared properties (SolverProperties) and order.
+// 1: the hand-written explicit one-step methods that are not symplectic, of the lowest and
+// the highest order (Euler, RK4), and the time-reversible symplectic ones of the lowest order
+// (velocity Verlet); 2 adds the hand-written explicit multistep ones (AB2, position Verlet);
+// 3 every other hand-written symplectic one (symplectic Euler, implicit midpoint).
 std::vector<std::string> showcase_solvers(int level);
-// The trajectory figures' panels (SolverProperties::trajectory_panel), in registry order.
+// The trajectory figures' panels, in registry order: of the hand-written fixed-step methods,
+// per kind (explicit or implicit, symplectic, time-reversible, multistep, fixed-point iterated)
+// those of the lowest and the highest order, a multistep one with a one-step twin left to its
+// twin (the same trajectory); and a library's adaptive explicit Runge-Kutta pair of the lowest
+// order (the truth's and extrapolation aside).
 std::vector<std::string> trajectory_panel_solvers();
 // The first registered explicit one-step fixed-step solver of `order` that runs on the problem
 // and is (or is not) symplectic: a pair of the same order that differ in that alone. Empty: none.
@@ -40,7 +48,7 @@ struct Scene {
   std::string table_name() const { return preset.empty() ? problem : problem + "-" + preset; }
 };
 
-// A scene the suite runs, with one of its declarations (problems/suite_use.h).
+// A scene the suite runs, with one of its declarations (experiments/suite_use.h).
 template <class T>
 struct Declared {
   Scene scene;
@@ -53,7 +61,7 @@ template <class T>
 std::vector<Declared<T>> declared_scenes(std::optional<T> SuiteUse::*member) {
   std::vector<Declared<T>> all;
   for (const auto& entry : problem_registry())
-    for (const auto& use : entry.suite)
+    for (const auto& use : suite_uses(entry.name))
       if (use.*member) all.push_back({{entry.name, use.settings, use.preset}, *(use.*member)});
   return all;
 }

@@ -3,7 +3,7 @@
 // least squares over the asymptotic window (experiments/metrics/order_window.h: below 1e-1,
 // down to the truth's or round-off's floor).
 // Scenes, horizons and step ranges: every scene that declares a convergence sweep
-// (problems/suite_use.h, in the scene's own file). Step sizes: 10 log-spaced (5 with --quick)
+// (experiments/suite_use.h, in the scene's own file). Step sizes: 10 log-spaced (5 with --quick)
 // over the declared range, chosen per scene so that the errors run from ~1e-1 to round-off.
 #include <cmath>
 

@@ -13,7 +13,7 @@
 // slope (drift_rule() says it with the constants, in every caption). Geometric integration predicts BOUNDED for the symplectic
 // methods (those whose SolverProperties declare it; Hairer, Lubich & Wanner, "Geometric
 // Numerical Integration", IX.8) and a drift for the others.
-// Scenes: every scene that declares a long run (problems/suite_use.h): one step per scene,
+// Scenes: every scene that declares a long run (experiments/suite_use.h): one step per scene,
 // common to every solver, chosen in the scene's file so that omega_max dt sits well inside the
 // imaginary-axis intervals of rk3 (sqrt 3), rk4 (2 sqrt 2) and the Verlets (2).
 // Euler, midpoint and AB2 have no stability interval on the imaginary axis (Euler multiplies an
@@ -44,7 +44,7 @@ struct EnergyScene {
   std::string dt_label;
 };
 
-// Every scene that declares a long run (problems/suite_use.h), its step and horizons in time.
+// Every scene that declares a long run (experiments/suite_use.h), its step and horizons in time.
 std::vector<EnergyScene> scenes() {
   std::vector<EnergyScene> all;
   for (const auto& d : declared_scenes(&SuiteUse::energy)) {

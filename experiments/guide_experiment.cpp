@@ -167,7 +167,7 @@ std::vector<GuideTarget> of_kind(SceneClass c, TargetKind kind) {
 SceneClass class_of(const Scene& scene) {
   for (const auto& entry : problem_registry())
     if (entry.name == scene.problem)
-      for (const auto& use : entry.suite)
+      for (const auto& use : suite_uses(entry.name))
         if (use.settings == scene.settings && use.preset == scene.preset) return use.scene_class;
   return SceneClass::test_equation;
 }
@@ -217,7 +217,7 @@ Experiment guide_experiment() {
   e.cases = cases;
   e.figures = [](const Tables&) { return std::vector<Figure>{}; };
   for (const auto& entry : problem_registry())
-    for (const auto& use : entry.suite)
+    for (const auto& use : suite_uses(entry.name))
       if (use.work_precision || use.energy) {
         const std::string name = guide_table_prefix + Scene{entry.name, use.settings, use.preset}.table_name();
         if (std::find(e.timing_tables.begin(), e.timing_tables.end(), name) == e.timing_tables.end())

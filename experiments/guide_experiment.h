@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "problems/suite_use.h"
+#include "experiments/suite_use.h"
 
 namespace solverlab {
 

@@ -6,7 +6,7 @@
 // lines whose sum makes the V (experiments/metrics/round_off.h): the truncation C dt^p, C
 // fitted on the coarse arm, and the random walk of rounding eps |s| sqrt(T/dt); and the worst
 // case, rounding added up linearly, eps |s| T/dt (experiments/metrics/order_window.h).
-// Scenes: those that declare `round_off` (problems/suite_use.h); quick: the first solver,
+// Scenes: those that declare `round_off` (experiments/suite_use.h); quick: the first solver,
 // down to dt_min_quick.
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // that ran away is not stable either; a failed step is a numerical failure, kept apart),
 // per step and per f-evaluation, beside the limit from the method's stability function
 // (experiments/metrics/stability_theory.h).
-// Scenes: every scene that declares stability configurations (problems/suite_use.h), of two
+// Scenes: every scene that declares stability configurations (experiments/suite_use.h), of two
 // kinds:
 //   linear test scenes (Problem::test_eigenvalue(): dahlquist y' = lambda y, the harmonic
 //     oscillator with lambda = i omega): the limit is the stability interval h |lambda| along

@@ -1,5 +1,5 @@
 // stiffness — what stiffness costs each solver (issue 16, item 5). On every scene that declares
-// a stiffness sweep (problems/suite_use.h, StiffnessSweep; the undamped rope: K = 1e2 .. 1e6,
+// a stiffness sweep (experiments/suite_use.h, StiffnessSweep; the undamped rope: K = 1e2 .. 1e6,
 // 10 masses, T = 0.5 s), at each value of the swept parameter, each solver's cheapest run
 // that meets the final error target (experiments/metrics/cheapest.h: the largest dt, a whole
 // number of steps of T, or the loosest tolerance, checked against its neighbour), within the
@@ -10,7 +10,7 @@
 // is set by accuracy alone. The crossover, where the cheapest implicit run becomes cheaper than
 // the cheapest explicit one, is interpolated between the swept values (stiffness_experiment.h)
 // and is in the summary. Solvers: every one that fits but the implicit extrapolation methods
-// (solvers_of below); quick: the course's headline ones (SolverProperties::showcase 1) and the
+// (solvers_of below); quick: the course's headline ones (showcase_solvers(1), experiments/case_helpers.h) and the
 // implicit hand-written ones, three values of the parameter, a smaller step budget.
 // And L-stability, on every stiff-class scene (the damped stiff rope): implicit Euler against
 // implicit midpoint at a step far past the fast modes (ringing_rows below, stiffness_experiment.h).
@@ -116,9 +116,11 @@ const CsvRow header = {"scene", "value", "solver", "family", "implicit", "met", 
 // 8 s at K = 1e6 with the full budget.
 std::vector<std::string> solvers_of(const Problem& p, bool quick) {
   std::vector<std::string> out;
+  const auto showcase = showcase_solvers(1);
   for (const auto& name : solvers_for(p, SolverKind::any)) {
     const SolverEntry& e = find_solver(name);
-    const bool headline = e.properties.showcase == 1 || (e.properties.implicit && e.family == "hand-written");
+    const bool headline = std::find(showcase.begin(), showcase.end(), name) != showcase.end() ||
+                          (e.properties.implicit && e.family == "hand-written");
     const bool stalls = e.properties.implicit && e.properties.extrapolation;
     if ((!quick || headline) && !stalls) out.push_back(name);
   }
@@ -163,11 +165,11 @@ constexpr double ringing_dt = 2e-3, ringing_t_end = 0.2;
 constexpr const char* ringing_start = "initial_stretch=1.001";
 std::string ringing_table_of(const Scene& s) { return "l-stability-" + s.table_name(); }
 
-// The stiff class's scenes (problems/suite_use.h, SceneClass::stiff): where L-stability matters.
+// The stiff class's scenes (experiments/suite_use.h, SceneClass::stiff): where L-stability matters.
 std::vector<Scene> stiff_scenes() {
   std::vector<Scene> out;
   for (const auto& entry : problem_registry())
-    for (const auto& use : entry.suite)
+    for (const auto& use : suite_uses(entry.name))
       if (use.scene_class == SceneClass::stiff) out.push_back({entry.name, use.settings, use.preset});
   return out;
 }

@@ -21,7 +21,7 @@ struct StartScene {
   std::string t_converge_text;  // "10 time units", "1 period"
 };
 
-// Every scene that declares a verlet-start study (problems/suite_use.h, StartStudy), once per
+// Every scene that declares a verlet-start study (experiments/suite_use.h, StartStudy), once per
 // variant: harmonic (x0 = 1, v0 = 0), harmonic v0 = 1, kepler (e = 0.6); each has an exact solution.
 std::vector<StartScene> start_scenes();
 // For each multistep solver that declares a one-step twin (SolverProperties::one_step_twin)

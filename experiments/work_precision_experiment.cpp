@@ -10,7 +10,7 @@
 // errors below 100 x the reference truth's error bar are flagged below_truth_floor.
 // A failed or blown-up run is a row with error NA and its failure text.
 // Scenes, horizons and step ranges: every scene that declares a work-precision sweep
-// (problems/suite_use.h, in the scene's own file).
+// (experiments/suite_use.h, in the scene's own file).
 // dts: 8 log-spaced from dt_max down to dt_min^(min(1, order_scale/p)) relative to dt_max for
 // a solver of order p (order_scale 3 unless the scene says otherwise): higher orders reach
 // round-off at larger steps, and the smallest steps of the order-2 range would only cost

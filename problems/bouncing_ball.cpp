@@ -88,7 +88,10 @@ class BouncingBall final : public Problem {
   }
 
   bool has_constraints() const override { return true; }
-  bool has_floor() const override { return true; }
+  // The floor y = 0 and the walls x = -w and x = +w, which do_constraints reflects off.
+  std::vector<ContactPlane> contact_planes() const override {
+    return {{"floor", {0, 0}, {0, 1}}, {"wall", {-w_, 0}, {1, 0}}, {"wall", {w_, 0}, {-1, 0}}};
+  }
   bool event_contacts() const override { return event_; }
   bool do_constraints(double t, State& s, std::vector<ContactEvent>* events) const override {
     bool changed = false;
@@ -234,20 +237,7 @@ ProblemEntry bouncing_ball_problem() {
                      "course: repair s2 after the step; event: bounce at the crossing time");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<BouncingBall>(p); },
-          {{.scene_class = SceneClass::contacts,
-            .purpose = "The bouncing ball: the course's contact repair against located contacts, and "
-                       "apex heights against the exact law.",
-            // The headline solvers, each with the course's repair (the ball sinks below the floor,
-            // bounces late) beside the crossing located in the step.
-            .animation = AnimationUse{.variants = {{"contact=course"}, {"contact=event"}}, .settings = {"drag=0"},
-                                      .dt = {.time = 0.02}, .span = {.time = 4}, .columns = 2},
-            // Dropped from rest under linear drag: the law stays exact (problems/ball_flight.h), and a
-            // method's error in flight shows (drag-free, every method of order >= 2 is exact on the
-            // parabolas, so they all tie). k = 0.5 1/s: a terminal speed of 19.6 m/s; the ball meets
-            // the floor at 4.10 m/s (4.43 drag-free) and rests at impact 18, t = 3.08 s, inside 5 s.
-            .bounces = BounceStudy{.settings = {"vx0=0", "drag=0", "linear_drag=0.5"}, .horizon = {.time = 5},
-                                   .trajectory = {.time = 2}, .dts = {1e-2, 1e-3}}}}};
+          [](const Parameters& p) { return std::make_unique<BouncingBall>(p); }};
 }
 
 }  // namespace solverlab

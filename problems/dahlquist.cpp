@@ -72,11 +72,7 @@ ProblemEntry dahlquist_problem() {
             p.real("y0", 1, -1e6, 1e6, "", "initial value (real)");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<Dahlquist>(p); },
-          {{.scene_class = SceneClass::test_equation,
-            .purpose = "The test equation: stability intervals along the negative real axis "
-                       "(lambda = -1) and the imaginary axis (lambda = i).",
-            .stability = StabilitySweep{.full = {{"lambda_re=-1", "lambda_im=0"}, {"lambda_re=0", "lambda_im=1"}}}}}};
+          [](const Parameters& p) { return std::make_unique<Dahlquist>(p); }};
 }
 
 }  // namespace solverlab

@@ -118,16 +118,7 @@ ProblemEntry forced_oscillator_problem() {
                                "|forcing_omega - omega| > " + format_number(resonance_gap) +
                                " omega");
             return std::make_unique<ForcedOscillator>(p);
-          },
-          {{.scene_class = SceneClass::smooth,
-            .purpose = "A time-dependent force with an exact solution: a stage evaluated at the wrong "
-                       "time shows in its order.",
-            .convergence = StepSweep{.horizon = {.time = 10}, .dt_min = 1e-3, .dt_max = 0.2},
-            .work_precision = StepSweep{.horizon = {.time = 10}, .dt_min = 1e-3, .dt_max = 0.2},
-            // About 30 steps a natural period (2 pi/omega): the forced rosette, and Euler leaving it.
-            // Not at equal scale: v spans twice x here, and square panels would crowd the x tics.
-            .portrait = Portrait{.a = "x", .b = "v", .a_label = "position x", .b_label = "velocity v",
-                                 .dt = {.time = 0.2}, .quick = {.time = 20}, .full = {.time = 20}}}}};
+          }};
 }
 
 }  // namespace solverlab

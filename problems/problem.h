@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "problems/suite_use.h"
 #include "support/band_matrix.h"
 #include "support/parameters.h"
 
@@ -30,6 +29,18 @@ struct ContactEvent {
   std::string kind;  // "floor", "wall"
   double t;
   State after;  // the state just after the bounce
+};
+
+// A point of the plane the positions' (x, y) pairs live in.
+struct PlanePoint {
+  double x = 0, y = 0;
+};
+
+// A fixed straight boundary of that plane: the points p with (p - point) . normal = 0, the
+// allowed side the one `normal` points into.
+struct ContactPlane {
+  std::string kind;  // as in ContactEvent: "floor", "wall"
+  PlanePoint point, normal;
 };
 
 // What a mechanical scene's forces depend on, beyond positions: a solver's geometric
@@ -62,10 +73,14 @@ class Problem {
   // An external, time-dependent force (forced-oscillator): f depends on t, so the energy
   // is not conserved and a solver must pass every stage its own time.
   virtual bool forces_depend_on_time() const { return false; }
-  // How a picture of the scene is drawn (experiments/animation.h): its points hang from a
-  // fixed anchor at the origin (a pendulum, a pinned chain), or it moves above a floor at y = 0.
-  virtual bool anchored_at_origin() const { return false; }
-  virtual bool has_floor() const { return false; }
+  // Where the scene is tied to the ground: the fixed point its first body hangs from by a rod
+  // or a spring (a pendulum's pivot, a rope's pinned end), in the coordinates of the positions'
+  // (x, y) pairs. It is not in the state; its force on the first body is in a(t, q, v). None:
+  // nothing holds the bodies in place.
+  virtual std::optional<PlanePoint> anchor() const { return std::nullopt; }
+  // The fixed boundaries the bodies bounce off (do_constraints, boundary_distance): each a
+  // line of the positions' plane. Empty: no contacts.
+  virtual std::vector<ContactPlane> contact_planes() const { return {}; }
 
   // Energy (the CSV column) and further invariants, by name.
   virtual bool has_energy() const { return false; }
@@ -125,7 +140,9 @@ class Problem {
   // (dahlquist: lambda; the oscillator: i omega): the stability experiment compares its
   // measured limits with the methods' stability functions there. None for other scenes.
   virtual std::optional<std::complex<double>> test_eigenvalue() const { return std::nullopt; }
-  // The unit of t on figure axes: "s" for scenes in SI units, else "time units".
+  // The unit t is measured in, a fact of the equations as written: "s" for a scene in SI
+  // units (metres, kilograms, seconds), "time units" for a dimensionless one (Kepler's orbit in
+  // units where G M = 1). A time scale proper is period() and highest_frequency().
   virtual std::string time_unit() const { return "time units"; }
   // Free text for `describe`: units, layout, what makes the scene interesting.
   virtual std::string notes() const { return ""; }
@@ -141,9 +158,6 @@ struct ProblemEntry {
   std::string summary;
   std::function<Parameters()> parameters;  // defaults and ranges
   std::function<std::unique_ptr<Problem>(const Parameters&)> make;
-  // How the suite runs it (problems/suite_use.h): one entry per configuration; none, and no
-  // experiment runs it.
-  std::vector<SuiteUse> suite = {};
 };
 
 }  // namespace solverlab

@@ -1,7 +1,7 @@
 // The problems solverlab knows, by name. A new problem is one file in problems/ and one
-// line in problems/problem_list.inc; its ProblemEntry::suite declarations
-// (problems/suite_use.h) take it into every experiment they fit. A program that links the
-// library can also add one at run time: register_problem.
+// line in problems/problem_list.inc; how the suite runs it is declared above this layer
+// (experiments/scene_uses.h). A program that links the library can also add one at run
+// time: register_problem.
 #pragma once
 
 #include <deque>

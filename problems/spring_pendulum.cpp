@@ -38,7 +38,7 @@ class SpringPendulum final : public Problem {
   }
 
   int position_count() const override { return 2; }
-  bool anchored_at_origin() const override { return true; }
+  std::optional<PlanePoint> anchor() const override { return PlanePoint{0, 0}; }  // the pivot
   bool forces_depend_on_velocity() const override { return c_ > 0; }
   void acceleration(double, ConstVector q, ConstVector v, Vector a) const override {
     const double r = std::hypot(q[0], q[1]);
@@ -127,22 +127,7 @@ ProblemEntry spring_pendulum_problem() {
               throw UsageError("spring-pendulum stretch0=" + format_number(p.get("stretch0")) +
                                " puts the bob on or past the pivot; valid: stretch0 > -rest_length");
             return std::make_unique<SpringPendulum>(p);
-          },
-          {{.scene_class = SceneClass::conservative,
-            .purpose = "A swinging spring: two coupled modes (swing and stretch) and chaos at large "
-                       "amplitude; no exact solution.",
-            .convergence = StepSweep{.horizon = {.time = 5}, .dt_min = 2e-4, .dt_max = 0.02},
-            .work_precision = StepSweep{.horizon = {.time = 10}, .dt_min = 2e-4, .dt_max = 0.02},
-            // The spring's omega dt = sqrt(k/m) dt = 0.063.
-            .energy = LongRun{.dt = {.time = 0.01}, .quick = {.time = 50}, .full = {.time = 500}},
-            // omega dt = 0.32 for the spring: the solvers' portraits part within a few swings.
-            .portrait = Portrait{.a = "angle", .b = "stretch", .a_label = "angle from straight down (rad)",
-                                 .b_label = "stretch |r| - L_0 (m)", .dt = {.time = 0.05}, .quick = {.time = 6},
-                                 .full = {.time = 6},
-                                 .coordinates = [](const Problem& p, const Eigen::VectorXd& s) {
-                                   return std::pair{std::atan2(s[0], -s[1]),
-                                                    std::hypot(s[0], s[1]) - p.parameters().get("rest_length")};
-                                 }}}}};
+          }};
 }
 
 }  // namespace solverlab

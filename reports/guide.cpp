@@ -25,12 +25,12 @@ std::optional<double> number_in(const CsvRecord& r, const std::string& column) {
 std::optional<SceneClass> class_of(const std::string& label) {
   const std::string problem = problem_of(label);
   for (const auto& entry : problem_registry()) {
-    if (entry.name != problem || entry.suite.empty()) continue;
-    for (const auto& use : entry.suite)
+    if (entry.name != problem || suite_uses(entry.name).empty()) continue;
+    for (const auto& use : suite_uses(entry.name))
       if (Scene{entry.name, use.settings}.label() == label) return use.scene_class;
-    for (const auto& use : entry.suite)
+    for (const auto& use : suite_uses(entry.name))
       if (use.stability) return use.scene_class;
-    return entry.suite.front().scene_class;
+    return suite_uses(entry.name).front().scene_class;
   }
   return std::nullopt;
 }
@@ -216,12 +216,12 @@ void gather_steps(const Tables& tables, Gathered& g) {
   }
 }
 
-// The bounce study's horizon of a scene (problems/suite_use.h, BounceStudy).
+// The bounce study's horizon of a scene (experiments/suite_use.h, BounceStudy).
 std::string contact_horizon(const std::string& scene) {
   const std::string problem = problem_of(scene);
   for (const auto& entry : problem_registry())
     if (entry.name == problem)
-      for (const auto& use : entry.suite)
+      for (const auto& use : suite_uses(entry.name))
         if (use.bounces) return horizon_text(use.bounces->horizon.in_time(*make_problem(problem, use.settings)));
   return "T not declared";
 }

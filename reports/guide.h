@@ -1,4 +1,4 @@
-// The computed guide, "Which solver for which scene": per scene class (problems/suite_use.h),
+// The computed guide, "Which solver for which scene": per scene class (experiments/suite_use.h),
 // per target, the solver the user pays least for, hand-written and library side by side, with
 // its cost and one generated sentence of why. Nothing in it is written by hand: a change in
 // the data changes the guide.
@@ -29,7 +29,7 @@
 
 #include "experiments/experiment.h"
 #include "experiments/guide_experiment.h"
-#include "problems/suite_use.h"
+#include "experiments/scene_uses.h"
 
 namespace solverlab {
 

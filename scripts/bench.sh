@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Builds Release and runs solverlab_bench (issue 7): Google Benchmark CSV to OUT (default
+# Builds Release and runs solverlab_bench (docs/performance.md): Google Benchmark CSV to OUT (default
 # out/bench/benchmarks.csv, the aggregates over 5 repetitions, as before), then prints the
 # ratios (solverlab_bench_summary) and writes the tidy table beside it (OUT's
 # folder/performance.csv). Beside it also OUT with .json for .csv: the same run as Google
 # Benchmark JSON with every repetition kept, which `solverlab claims --bench-results` reads
-# (issue 14: the claim takes its own medians). Extra arguments go to the benchmark, e.g.
+# (the inverse-mass-faster claim takes its own medians). Extra arguments go to the benchmark, e.g.
 # scripts/bench.sh out/bench/b.csv --benchmark_filter='rope-chain/1000$'.
 # A report shows the figure when DIR/performance/benchmarks.csv exists: copy OUT there.
 set -euo pipefail

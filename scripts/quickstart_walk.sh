@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The quick start as a newcomer walks it (issue 11): clones this repository's committed
+# The quick start as a newcomer walks it: clones this repository's committed
 # HEAD into a fresh folder, runs exactly the README's first command in its quick form,
 # `bash scripts/main.sh out/quick --quick`, from the clone's root with its default
 # relative output folder, and fails unless the command exits 0, every figure script (.gp)

@@ -19,8 +19,6 @@ SolverProperties properties() {
   return {.steps = 2,
           .rho = {{0.0, -1.0, 1.0}},
           .sigma = {{-0.5, 1.5}},
-          .showcase = 2,
-          .trajectory_panel = true,
           .state_passes = 6};  // f 2 + (s1, f1, f0 -> s2) 4
 }
 

@@ -45,7 +45,6 @@ RationalFunction stability_function(const Parameters& p) {
 
 SolverProperties properties() {
   return {.stability_function = stability_function,
-          .trajectory_panel = true,
           .iteration = FixedPointIteration{.option = "iterations",
                                            .limit = "backward Euler, R = 1/(1 - z) (order 1)",
                                            .contraction = "|1 + z| < 2",

@@ -12,8 +12,6 @@ namespace {
 
 SolverProperties properties() {
   return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; },
-          .showcase = 1,
-          .trajectory_panel = true,
           .state_passes = 5};  // f 2 + (s2 = s1 + h k1) 3
 }
 

@@ -15,8 +15,7 @@ namespace {
 SolverProperties properties() {
   return {.implicit = true,
           .a_stable = true,
-          .stability_function = [](const Parameters&) { return RationalFunction{{{1.0}}, {{1.0, -1.0}}}; },
-          .trajectory_panel = true};
+          .stability_function = [](const Parameters&) { return RationalFunction{{{1.0}}, {{1.0, -1.0}}}; }};
 }
 
 }  // namespace

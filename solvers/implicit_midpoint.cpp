@@ -16,8 +16,6 @@ SolverProperties properties() {
           .time_reversible = true,
           .a_stable = true,
           .stability_function = [](const Parameters&) { return RationalFunction{{{1.0, 0.5}}, {{1.0, -0.5}}}; },
-          .showcase = 3,
-          .trajectory_panel = true,
           // A symmetric Runge-Kutta method is symmetric for every f (GNI V.2, Thm 2.3),
           // damping and Coriolis forces included.
           .time_reversible_for = {ForceType::position_only, ForceType::velocity_dependent, ForceType::time_dependent}};

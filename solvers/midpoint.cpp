@@ -12,7 +12,6 @@ namespace {
 
 SolverProperties properties() {
   return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; },
-          .trajectory_panel = true,
           .state_passes = 10};  // 2 f 4 + sM 3 + s2 3
 }
 

@@ -31,7 +31,6 @@ SolverProperties properties() {
           .time_reversible = true,
           .steps = 2,
           .oscillator_trace = {{2.0, 0.0, -1.0}},
-          .showcase = 2,
           .one_step_twin = "velocity-verlet",
           // The update reads a velocity only as (q2 - q1)/h, first order: with forces of v
           // (damping) each step's a1 is off by O(h) and the method is first order.

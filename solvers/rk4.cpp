@@ -15,8 +15,6 @@ namespace {
 
 SolverProperties properties() {
   return {.stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(4)}; },
-          .showcase = 1,
-          .trajectory_panel = true,
           .state_passes = 25};  // 4 f 8 + fused stages 4 + 5 + 5 + (s2 += h/6 k4) 3
 }
 

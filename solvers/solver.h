@@ -127,15 +127,6 @@ struct SolverProperties {
   // Extrapolation (Hairer, Norsett & Wanner I, II.9): ~100 f-evaluations per step.
   bool extrapolation = false;
   TruthRole truth = TruthRole::none;
-  // The course's headline methods, where a crowded figure is thinned for the lecture:
-  // 1 forward Euler, RK4 and velocity Verlet; 2 adds the two-step methods the course
-  // contrasts them with (AB2, position Verlet); 3 adds the other symplectic ones
-  // (symplectic Euler, implicit midpoint). 0: not a headline method.
-  int showcase = 0;
-  // A panel of the trajectory figures (issue 15): the family the course contrasts on a moving
-  // scene, one of each kind: explicit Runge-Kutta, multistep, backwind, symplectic, implicit,
-  // and a library adaptive one. false: not drawn there.
-  bool trajectory_panel = false;
   // State-sized array passes per step (reads + writes) of the hand-written update: the
   // memory-bandwidth floor of docs/performance.md. 0: not modelled.
   double state_passes = 0;

@@ -12,7 +12,7 @@ SOLVERLAB_SOLVER(position_verlet_solver)
 SOLVERLAB_SOLVER(symplectic_euler_solver)
 SOLVERLAB_SOLVER(implicit_euler_solver)
 SOLVERLAB_SOLVER(implicit_midpoint_solver)
-// References (issue 4): Boost.Odeint, GSL and SUNDIALS CVODE (issue 17), in solvers/references/.
+// References: Boost.Odeint, GSL and SUNDIALS CVODE, in solvers/references/.
 SOLVERLAB_SOLVER(odeint_euler_solver)
 SOLVERLAB_SOLVER(odeint_rk4_solver)
 SOLVERLAB_SOLVER(odeint_ab2_solver)

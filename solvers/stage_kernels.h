@@ -1,4 +1,4 @@
-// One pass per Runge-Kutta stage (issue 17, item 4): the next stage's argument and the
+// One pass per Runge-Kutta stage (docs/performance.md, "rk4 stage fusion"): the next stage's argument and the
 // running sum of the step written together, so that each k_i is read once, while it is
 // still in cache, and is not needed afterwards (one k buffer instead of four). Eigen writes
 // one expression per loop, so the two outputs are one hand-written loop. Byte model

@@ -12,7 +12,7 @@ namespace solverlab {
 namespace {
 
 SolverProperties properties() {
-  return {.symplectic = true, .oscillator_trace = {{2.0, 0.0, -1.0}}, .showcase = 3, .trajectory_panel = true};
+  return {.symplectic = true, .oscillator_trace = {{2.0, 0.0, -1.0}}};
 }
 
 class SymplecticEuler final : public Solver {

@@ -1,6 +1,6 @@
 // The harness's view of a problem while it is being solved: every f, acceleration and
 // Jacobian evaluation goes through here and is counted, for hand-written solvers and
-// library references alike (docs/architecture.md: "count work in the harness, not in the libraries").
+// library references alike (docs/architecture.md: "Work is counted in the harness, not in the libraries").
 #pragma once
 
 #include <Eigen/Dense>

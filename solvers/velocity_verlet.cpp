@@ -21,8 +21,6 @@ SolverProperties properties() {
   return {.symplectic = true,
           .time_reversible = true,
           .oscillator_trace = {{2.0, 0.0, -1.0}},
-          .showcase = 1,
-          .trajectory_panel = true,
           // acceleration 3 + q2 4 + v_predicted 3 + v2 4 half-sized arrays = 7 states
           .state_passes = 7};
 }

@@ -1,4 +1,4 @@
-// Progress of long work on standard error (issue 16, item 6): on a terminal one live line,
+// Progress of long work on standard error: on a terminal one live line,
 // "suite: 120/456 (26%), 12.3 s elapsed, ETA 35 s: energy", redrawn at most ten times a
 // second; elsewhere (a pipe, a log file) nothing, so callers print their own one line per
 // step. `quiet` silences it. The ETA assumes the remaining units take as long on average as

@@ -1,10 +1,12 @@
 file(GLOB SOLVERLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # solverlab_counting_new (support/counting_new.cpp) replaces global operator new/delete for the
 # whole binary. The README's
-# "Add your own problem" example is compiled in, so that its scene_declarations_test can register
-# it and check that it reaches the suite; once a user has copied it into problems/ (as
-# scripts/example_scene_walk.sh does), problems/ compiles it and the tests find it registered.
-set(SOLVERLAB_EXAMPLE_SCENE ${CMAKE_SOURCE_DIR}/examples/planar_pendulum/planar_pendulum.cpp)
+# "Add your own problem" example (the scene and its suite uses) is compiled in, so that its
+# scene_declarations_test can register it and check that it reaches the suite; once a user has
+# copied it into problems/ and experiments/scene_uses/ (as scripts/example_scene_walk.sh does),
+# those layers compile it and the tests find it registered.
+set(SOLVERLAB_EXAMPLE_SCENE ${CMAKE_SOURCE_DIR}/examples/planar_pendulum/planar_pendulum.cpp
+    ${CMAKE_SOURCE_DIR}/examples/planar_pendulum/planar_pendulum_uses.cpp)
 if(EXISTS ${CMAKE_SOURCE_DIR}/problems/planar_pendulum.cpp)
   set(SOLVERLAB_EXAMPLE_SCENE)
 endif()
@@ -21,3 +23,11 @@ gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Suite*"
   PROPERTIES LABELS suite TIMEOUT 900)
 gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Browser*"
   PROPERTIES LABELS browser TIMEOUT 900)
+# Every unit test again, in one process with a twin (the same entry under another name) of
+# solvers the experiments choose by kind registered at start-up (tests/twin_solver_test.cpp):
+# a solver with the same properties as another must not break a test about that other.
+add_test(NAME TwinSolvers.EveryUnitTestPassesWithTwinsRegistered
+  COMMAND solverlab_tests --gtest_filter=-Suite*:Browser*)
+set_tests_properties(TwinSolvers.EveryUnitTestPassesWithTwinsRegistered PROPERTIES
+  ENVIRONMENT "SOLVERLAB_TEST_TWINS=euler,rk4,velocity-verlet,symplectic-euler,odeint-mclachlan4,odeint-dopri5"
+  LABELS twin TIMEOUT 1800)

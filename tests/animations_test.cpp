@@ -1,4 +1,4 @@
-// Animations (issue 15, item 2): the suite's GIFs and `solverlab animate`, read back by
+// Animations: the suite's GIFs and `solverlab animate`, read back by
 // parsing the GIF itself (header, blocks, one image descriptor a frame; not gnuplot's word),
 // and the energy errors the panels print, against theory:
 //   velocity Verlet on x'' = -w^2 x from (x0, 0) with h w < 2: the step map conserves

@@ -1,4 +1,4 @@
-// The suite starts its cases longest first (experiments/suite.h, issue 17 item 5): the order
+// The suite starts its cases longest first (experiments/suite.h): the order
 // is the recorded cost's, descending, with unknown costs first and ties in listing order;
 // the order cases actually start in on one thread is that order; and every case's cost
 // is written to DIR/suite.timings.

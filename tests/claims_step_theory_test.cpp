@@ -1,5 +1,5 @@
 // The theory behind the expectations of implicit-larger-steps and smaller-steps-fix-blowups
-// (issue 14), checked on the oscillator (omega = 1) where it has closed forms.
+// (experiments/claims/), checked on the oscillator (omega = 1) where it has closed forms.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Counterexamples (issue 14): every claim's decision rerun with one of its solvers
+// Counterexamples: every claim's decision rerun with one of its solvers
 // replaced by one that, by theory, breaks the claim. The observed verdict must differ
 // from the expected one, so no decide function can be a constant or a threshold loose
 // enough to pass anything. Each row says why the replacement must flip the verdict.

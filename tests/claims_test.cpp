@@ -137,7 +137,7 @@ TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
       "verlet-symmetry-order", "velocity-verlet-bounces", "position-verlet-bounces", "verlet-start",
       "ab2-order", "runge-kutta-orders", "euler-blows-up", "velocity-sign-test",
       "backwind-summary-sign", "inverse-mass-faster",
-      // issue 14's new claims
+      // the second batch of the notes' claims
       "verlet-velocity-estimate", "backwind-more-stable", "verlet-stiff-systems", "euler-momentum",
       "implicit-larger-steps", "smaller-steps-fix-blowups", "velocity-scaling-fixes-blowups",
       "verlet-game-winner", "energy-formulas"};
@@ -153,7 +153,7 @@ TEST(ClaimRegistry, EveryIssueClaimIsRegisteredOnce) {
   EXPECT_THROW(find_claim("no-such-claim"), UsageError);
 }
 
-// Decide over the range (issue 14): every claim's verdict is combined from a sweep of at
+// Decide over the range: every claim's verdict is combined from a sweep of at
 // least six cases (the timing claim's cases are benchmark pairs: RealBenchmarkFileIsDecided).
 TEST(ClaimRegistry, EveryClaimDecidesFromAtLeastSixCases) {
   for (const auto& c : claim_registry()) {

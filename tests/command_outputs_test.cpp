@@ -1,4 +1,4 @@
-// Issue 16, item 2: the measuring commands as a user with a question of their own runs
+// The measuring commands as a user with a question of their own runs
 // them. score puts each problem parameter in its own CSV column and spells a missing value
 // NA and a boolean 1/0, as the suite's tables do; converge reports f-evaluations per point
 // and sweeps an adaptive solver over tolerances; score, converge, stability and cheapest

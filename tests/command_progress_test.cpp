@@ -1,4 +1,4 @@
-// Progress of the single commands (issue 16, item 6): `run`, `converge`, `stability` and
+// Progress of the single commands (support/progress.h): `run`, `converge`, `stability` and
 // `cheapest` draw a live line with an ETA on a terminal's stderr once their work has taken
 // over two seconds (command_progress_delay); through a pipe, or with --quiet, nothing.
 // The terminal is a pseudo-terminal (`script`, tests/cli_helpers.h). The long run is sized

@@ -1,5 +1,5 @@
 // The words a caption computes from its figure's curves (experiments/curve_facts.h) and the
-// one palette of every figure (issue 13, defect 7), on curves built here with known answers.
+// one palette of every figure, on curves built here with known answers.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -89,7 +89,7 @@ TEST(EnergyExperiment, ClassifiesKnownSignals) {
   EXPECT_EQ(classify_drift(trend_of([](double t) { return 1e-6 * t; }), true), Drift::failed);
 }
 
-// Issue 13, defect 3: the fitted secular drift b T against the oscillation amplitude a, on
+// The fitted secular drift b T against the oscillation amplitude a, on
 // e(t) = a sin(w t) + b t over T = 100 (w = 1: ~16 periods). The rule flips at b T = a
 // (bounded_drift_ratio = 1): b T = 10 a must be GAIN (or LOSS for -b), b T = a/10 BOUNDED.
 ErrorTrend oscillation_with_drift(double a, double b) {

@@ -1,4 +1,4 @@
-// Issue 13, defect 1: every series a figure's data holds is drawn, in every figure of the
+// Every series a figure's data holds is drawn, in every figure of the
 // quick suite. What a figure draws is asked of gnuplot itself: its own script re-run with
 // `set table` lists every curve with its title and the type of each point (i: in range),
 // independently of the C++ that wrote the filters. A curve whose title names a value of its
@@ -179,7 +179,7 @@ std::vector<std::pair<std::string, std::string>> figure_scripts(const std::strin
   return all;
 }
 
-// Issue 13, defect 7: a legend entry with nothing drawn (a "run stopped early" dot when no
+// A legend entry with nothing drawn (a "run stopped early" dot when no
 // run stopped) tells the reader of something that is not there.
 TEST(SuiteFigures, EveryLegendEntryHasSomethingDrawn) {
   const auto s = testing::cached_suite("quick", "--quick");
@@ -220,7 +220,7 @@ bool is_marker(const std::string& title) {
   return title.ends_with(": every run failed");
 }
 
-// Issue 13, defect 7: curves drawn on top of each other are named in the caption, and only
+// Curves drawn on top of each other are named in the caption, and only
 // those. Coincidence is recomputed here from the points gnuplot itself read (same x, y
 // within 2 %), independently of the C++ that wrote the sentence.
 TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
@@ -240,7 +240,7 @@ TEST(SuiteFigures, CaptionNamesExactlyTheCurvesDrawnOnTopOfEachOther) {
     for (size_t i = 0; i < curves.size(); ++i)
       for (size_t j = i + 1; j < curves.size(); ++j) {
         // One series drawn again under the same title (the exact solution in grey beneath
-        // every panel of a figure of panels, issue 15) is not two curves hiding each other.
+        // every panel of a figure of panels) is not two curves hiding each other.
         if (curves[i].title == curves[j].title) continue;
         // Markers laid over other curves' points (stability's "stable everywhere searched",
         // work-precision's crosses at a fixed height for a solver whose every run failed) mark

@@ -9,7 +9,7 @@
 namespace solverlab {
 namespace {
 
-// Issue 13, defect 4: one rounding for orders everywhere (a legend cut 4.0196 to "4.01"
+// One rounding for orders everywhere (a legend cut 4.0196 to "4.01"
 // while the summary showed "4.02").
 TEST(Format, OrdersAreRoundedToTwoDecimals) {
   EXPECT_EQ(format_order(4.0196), "4.02");

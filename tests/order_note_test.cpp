@@ -1,4 +1,4 @@
-// Issue 13, defect 4: declared against observed order, the flag and its generated reason
+// Declared against observed order, the flag and its generated reason
 // (experiments/metrics/order_note.h), on error columns whose slopes are known by
 // construction; and the convergence figure and report summary that show them.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 11: output paths as users give them. Relative folders work for every command that
+// Output paths as users give them. Relative folders work for every command that
 // writes; nothing that is not ours is ever replaced (a FIFO, a terminal device, the target
 // of a symbolic link, a file behind /dev/stdout); a directory where a file belongs, or two
 // outputs naming one file, is bad input before any work; every option an error message

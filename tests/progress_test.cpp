@@ -1,4 +1,4 @@
-// Progress for long work (issue 16, item 6): on a terminal one live line for the whole
+// Progress for long work (support/progress.h): on a terminal one live line for the whole
 // suite -- cases and then figures -- with done/total, percentage, elapsed time and an ETA;
 // through a pipe one line per experiment; nothing with --quiet. The terminal is a real
 // pseudo-terminal (`script`, util-linux), as a user's shell gives.

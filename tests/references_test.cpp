@@ -1,4 +1,4 @@
-// The references (issue 4) against theory: every fixed-step one shows its declared order
+// The references (solvers/references/) against theory: every fixed-step one shows its declared order
 // on harmonic, every adaptive one meets its tolerance against an exact solution, and
 // same-method pairs (rk4 / odeint-rk4, velocity-verlet / odeint-velocity-verlet) give the
 // same trajectory. Parameterised over the registry: registering a reference tests it.

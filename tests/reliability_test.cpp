@@ -1,4 +1,4 @@
-// Issue 8: bad input is refused with exit code 2 and one line naming what is valid,
+// Bad input is refused with exit code 2 and one line naming what is valid,
 // before any work; numerical and library failures are results; report --from names the
 // file and line of anything truncated or malformed; a failing gnuplot is reported per
 // figure and the data stay. (Kill tests: interrupt_test.cpp; suite-wide checks: suite_test.cpp.)

@@ -1,4 +1,4 @@
-// Issue 13, defects 6 and 9: the report's claims table shows what the notes say, what was
+// The report's claims table shows what the notes say, what was
 // tested and how it was decided, with numbers a person can read (3 significant digits,
 // each one the CSV's number rounded), and each claim's figure beside its row; every figure
 // says the command that makes its data again (and that command does); the footer says

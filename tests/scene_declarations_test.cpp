@@ -1,19 +1,22 @@
-// Scenes declare how the suite runs them (problems/suite_use.h, issue 18): every registered
-// scene's declarations are complete for its class and valid for its parameters; no
-// experiment or report names a scene; and a scene registered with one entry (the README's
-// planar pendulum, examples/planar_pendulum/) reaches every experiment its declarations fit.
+// How the suite runs each scene is declared (experiments/suite_use.h, one file per scene in
+// experiments/scene_uses/): every registered scene's declarations are complete for its class
+// and valid for its parameters; no experiment or report names a scene; and a scene registered
+// with its problem entry and its uses (the README's planar pendulum, examples/planar_pendulum/)
+// reaches every experiment its declarations fit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "experiments/scene_uses.h"
 #include "experiments/suite.h"
 #include "problems/registry.h"
 #include "tests/source_scan.h"
 
 namespace solverlab {
 ProblemEntry planar_pendulum_problem();  // examples/planar_pendulum/planar_pendulum.cpp
+SceneUses planar_pendulum_uses();        // examples/planar_pendulum/planar_pendulum_uses.cpp
 
 namespace {
 
@@ -21,15 +24,17 @@ namespace {
 // scripts/example_scene_walk.sh, copies it into problems/ and lists it): registered once.
 void register_pendulum_once() {
   if (std::none_of(problem_registry().begin(), problem_registry().end(),
-                   [](const auto& e) { return e.name == "planar-pendulum"; }))
+                   [](const auto& e) { return e.name == "planar-pendulum"; })) {
     register_problem(planar_pendulum_problem());
+    register_suite_uses(planar_pendulum_uses());
+  }
 }
 
 TEST(SceneDeclarations, EveryRegisteredSceneDeclaresWhatItsClassNeeds) {
   for (const auto& entry : problem_registry()) {
     SCOPED_TRACE(entry.name);
-    ASSERT_FALSE(entry.suite.empty()) << "declares no suite use: no experiment runs it";
-    for (const auto& use : entry.suite) {
+    ASSERT_FALSE(suite_uses(entry.name).empty()) << "declares no suite use: no experiment runs it";
+    for (const auto& use : suite_uses(entry.name)) {
       const auto missing = missing_declarations(use);
       std::string words;
       for (const auto& m : missing) words += " " + m;
@@ -107,7 +112,7 @@ TEST(SceneDeclarations, NoSceneNameIsAStringLiteralOfTheExperimentsOrReports) {
   // which is defined on Dahlquist's test equation (one step on y' = z y, z = h lambda, set
   // through its parameters). The course demonstrations (bounces, verlet-start, backwind
   // iterations, phase error, animations) take their scenes from declarations
-  // (problems/suite_use.h), and a picture finds an anchor or a floor through the Problem.
+  // (experiments/suite_use.h), and a picture finds an anchor or a floor through the Problem.
   // And `solverlab check`'s battery (solver_check.cpp with its step-matrix and free-chain
   // measurements, step_map.cpp, momentum_drift.cpp): the checks a solver is held to are
   // defined on fixed test scenes (the oscillator's step matrix, Dahlquist's equation, the
@@ -180,6 +185,10 @@ TEST(SceneDeclarations, TheReadmeShowsThePendulumFileAsItIs) {
   ASSERT_GT(file.size(), 1000u);
   EXPECT_NE(readme.find("```cpp\n" + file + "```"), std::string::npos)
       << "README.md's planar pendulum differs from examples/planar_pendulum/planar_pendulum.cpp";
+  const std::string uses = read_text(root + "/examples/planar_pendulum/planar_pendulum_uses.cpp");
+  ASSERT_GT(uses.size(), 500u);
+  EXPECT_NE(readme.find("```cpp\n" + uses + "```"), std::string::npos)
+      << "README.md's planar pendulum uses differ from examples/planar_pendulum/planar_pendulum_uses.cpp";
 }
 
 }  // namespace

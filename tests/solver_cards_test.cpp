@@ -1,4 +1,4 @@
-// Issue 15 item 4: one card per registered solver (DIR/solvers/NAME.html and a section of
+// One card per registered solver (DIR/solvers/NAME.html and a section of
 // report.md). A card exists for every solver in the registry (a solver registered here
 // included, so that a new one is covered without a new test); its observed orders, energy
 // classes and stability limits are the tables' (small tables written here, in the columns

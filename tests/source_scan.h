@@ -1,5 +1,5 @@
 // Scans the experiments' and reports' sources for names (solvers, scenes) written as string
-// literals: groupings and scene choices must come from declarations (issue 18), so a name
+// literals: groupings and scene choices must come from declarations (experiments/suite_use.h, SolverProperties), so a name
 // there is a hand-made list. Comments are skipped; the claims (experiments/claims/) are about
 // named methods and are not scanned.
 #pragma once

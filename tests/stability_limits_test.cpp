@@ -1,10 +1,9 @@
-// The stability experiment's measured limits against each method's theory (issue #13,
-// defect 5). The expected limit is computed here, independently of the code's
-// stability_functions.cpp and stability_theory.cpp: from each method's update formula
-// (the solver files' headers), as the first s > 0 where the amplification along the ray
-// z = s d exceeds 1 (a grid of 0.01 and bisection). On the linear scenes a measured limit
-// must agree with it to 0.5 %; a method with no interval must say so, and an A-stable one
-// must report no limit, with its reason.
+// The stability experiment's measured limits against each method's theory. The expected
+// limit is computed here, independently of the code's stability_functions.cpp and
+// stability_theory.cpp: from each method's update formula (the solver files' headers), as
+// the first s > 0 where the amplification along the ray z = s d exceeds 1 (a grid of 0.01
+// and bisection). On the linear scenes a measured limit must agree with it to 0.5 %; a method
+// with no interval must say so, and an A-stable one must report no limit, with its reason.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "experiments/scene_uses.h"
 #include "problems/registry.h"
 
 namespace solverlab {
@@ -16,7 +17,7 @@ namespace {
 std::vector<std::string> stiff_settings() {
   for (const auto& entry : problem_registry())
     if (entry.name == "rope-chain")
-      for (const auto& use : entry.suite)
+      for (const auto& use : suite_uses(entry.name))
         if (use.scene_class == SceneClass::stiff) return use.settings;
   return {};
 }

@@ -1,4 +1,4 @@
-// Issue 5, suite level: `suite --quick` writes every figure it lists (real PNGs, well-formed
+// The suite as a whole: `suite --quick` writes every figure it lists (real PNGs, well-formed
 // SVGs), every CSV with the header it promises, and an index.html whose every link and
 // image resolves; results do not depend on --jobs or on sharding; without gnuplot the data
 // and scripts are still written with one warning and exit code 4; the report opens in a

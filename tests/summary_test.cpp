@@ -1,4 +1,4 @@
-// Issue 13, defect 8: the report's summary tables. Each caption describes exactly the
+// The report's summary tables. Each caption describes exactly the
 // columns its table shows (no paragraph about columns that are not there); a solver that
 // never reaches the cost target shows the best error it did reach; a run of the stability
 // experiment alone still has a summary. Built from small tables written here, in the

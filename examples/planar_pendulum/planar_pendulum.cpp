@@ -65,18 +65,7 @@ ProblemEntry planar_pendulum_problem() {
             p.real("omega0", 0, -1e6, 1e6, "rad/s", "initial angular velocity");
             return p;
           },
-          [](const Parameters& p) { return std::make_unique<PlanarPendulum>(p); },
-          // How the suite runs it (problems/suite_use.h): a conservative scene is in the
-          // convergence, work-precision, energy and trajectories experiments.
-          {{.scene_class = SceneClass::conservative,
-            .purpose = "A planar pendulum swinging to 1 rad: a nonlinear oscillator whose period grows with "
-                       "its amplitude.",
-            .convergence = StepSweep{.horizon = {.periods = 1}, .dt_min = 1e-3, .dt_max = 0.05},
-            .work_precision = StepSweep{.horizon = {.periods = 5}, .dt_min = 1e-3, .dt_max = 0.05},
-            .energy = LongRun{.dt = {.per_period = 100}, .quick = {.periods = 50}, .full = {.periods = 500}},
-            .portrait = Portrait{.a = "theta", .b = "omega", .a_label = "angle theta (rad)",
-                                 .b_label = "angular velocity omega (rad/s)", .dt = {.per_period = 25},
-                                 .quick = {.periods = 4}, .full = {.periods = 4}, .points = true}}}};
+          [](const Parameters& p) { return std::make_unique<PlanarPendulum>(p); }};
 }
 
 }  // namespace solverlab

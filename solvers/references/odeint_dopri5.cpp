@@ -85,7 +85,7 @@ SolverEntry odeint_dopri5_solver() {
   return {"odeint-dopri5", "Boost.Odeint dense-output runge_kutta_dopri5, adaptive", "odeint",
           [] { return adaptive_options(); },
           [](const Parameters&) { return std::make_unique<OdeintDopri5>(); },
-          SolverProperties{.trajectory_panel = true}};
+          SolverProperties{}};
 }
 
 }  // namespace solverlab

@@ -1,8 +1,10 @@
-// How the suite runs a scene (issue 18). Each problem declares it in its own file, beside its
-// parameters (ProblemEntry::suite), and every experiment takes its scenes from these
-// declarations and names none: a scene registered with one line reaches every experiment that
-// its declarations fit, the report and the summary. The class says which declarations a scene
-// must make (tests/suite_use_test.cpp checks every registered scene against it).
+// How the suite runs a scene: its class and the configurations of the experiments it is in.
+// Each scene's declarations are in its own file, experiments/scene_uses/<scene>.cpp
+// (experiments/scene_uses.h), and every experiment takes its scenes from them and names none:
+// a scene registered with a line in problems/problem_list.inc and one in
+// experiments/scene_uses/scene_use_list.inc reaches every experiment its declarations fit, the
+// report and the summary. The class says which declarations a scene must make
+// (missing_declarations; tests/scene_declarations_test.cpp checks every registered scene).
 #pragma once
 
 #include <Eigen/Dense>
@@ -98,7 +100,7 @@ struct StabilitySweep {
 
 // An animation (experiments/animation.h): the scene under several solvers, one panel each.
 struct AnimationUse {
-  std::vector<std::string> solvers = {};  // one panel each; empty: the course's headline ones (showcase 1)
+  std::vector<std::string> solvers = {};  // one panel each; empty: the course's headline ones (showcase_solvers(1), experiments/case_helpers.h)
   // Each solver once per variant (extra "k=v" settings, e.g. {"contact=course"}, {"contact=event"}),
   // the variant's value in its panel's title; empty: once.
   std::vector<std::vector<std::string>> variants = {};

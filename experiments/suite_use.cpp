@@ -1,4 +1,4 @@
-#include "problems/suite_use.h"
+#include "experiments/suite_use.h"
 
 #include "problems/problem.h"
 #include "support/format.h"
@@ -19,7 +19,7 @@ const char* scene_class_name(SceneClass c) {
 
 namespace {
 // A count of periods needs a period: a declaration that says periods on a scene without
-// one is a programming error, caught by tests/suite_use_test.cpp.
+// one is a programming error, caught by tests/scene_declarations_test.cpp.
 double period_of(const Problem& p) {
   const auto period = p.period();
   if (!period) throw std::logic_error(p.name() + " declares a span in periods but has no period");
