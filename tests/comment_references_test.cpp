@@ -27,29 +27,34 @@ namespace {
 namespace fs = std::filesystem;
 
 // Citations left for after the merges of the other branches that edit experiments/ and
-// reports/ (file, the cited text): each is fixed by rewriting that comment, then its line
-// here is deleted. A line whose citation is gone fails (StaleExceptions), so the list only
+// reports/ (file, the cited text: an issue number, a missing path, a quotation not in its
+// document; the figure renderer's file arrives with its own branch): each is
+// fixed by rewriting that comment, then its line here is deleted. A line whose citation is gone fails (StaleExceptions), so the list only
 // shrinks; the goal is an empty list.
 const std::set<std::pair<std::string, std::string>> fixed_after_the_merges = {
     {"experiments/animation.h", "issue 15"},
     {"experiments/animations_experiment.cpp", "issue 15"},
-    {"experiments/claims/claim.h", "issue 14"},
-    {"experiments/claims/order_sweep.h", "issue 15"},
-    {"experiments/curve_facts.h", "issue 15"},
-    {"experiments/experiment.h", "issue 17"},
-    {"experiments/metrics/convergence.h", "issue 15"},
-    {"experiments/metrics/energy_trace.h", "issue 15"},
-    {"experiments/metrics/stability_functions.cpp", "issue 15"},
-    {"experiments/metrics/truth.h", "issue 16"},
+    {"experiments/claims/claim.h", "issue 6"},
+    {"experiments/claims/order_sweep.h", "issue 14"},
+    {"experiments/curve_facts.h", "issue 13"},
+    {"experiments/experiment.h", "issue 13"},
+    {"experiments/metrics/convergence.h", "issue 16"},
+    {"experiments/metrics/energy_trace.h", "issue 13"},
+    {"experiments/metrics/stability_functions.cpp", "issue 13"},
+    {"experiments/metrics/truth.h", "issue 4"},
     {"experiments/panel_grid.h", "issue 15"},
-    {"experiments/round_off_experiment.cpp", "issue 21"},
-    {"experiments/stiffness_experiment.cpp", "issue 25"},
-    {"experiments/suite.cpp", "issue 17"},
+    {"experiments/round_off_experiment.cpp", "issue 16"},
+    {"experiments/stiffness_experiment.cpp", "issue 16"},
+    {"experiments/suite.cpp", "issue 12"},
     {"experiments/trajectories_experiment.cpp", "issue 15"},
-    {"experiments/trajectories_experiment.cpp", "problems/suite_use.h"},
-    {"reports/performance.h", "issue 16"},
-    {"reports/report.cpp", "issue 17"},
+    {"reports/performance.h", "issue 7"},
+    {"reports/report.cpp", "issue 7"},
     {"reports/solver_cards.h", "issue 15"},
+    {"tests/trajectories_experiment_test.cpp", "issue 15"},
+    {"experiments/claims/velocity_scaling.h", "tests/claims_velocity_scaling_rules_test.cpp"},
+    {"experiments/figure.h", "reports/figure_gnuplot.cpp"},
+    {"experiments/metrics/truth.h", "Which reference for which job"},
+    {"experiments/trajectories_experiment.cpp", "problems/suite_use.h"},
 };
 
 // Files the README tells a reader to create (its walkthroughs): cited before they exist.
@@ -134,9 +139,12 @@ std::string one_line(const std::string& s) {
   return std::regex_replace(s, std::regex(R"(\s*\n\s*(//|#)?\s*|\s+)"), " ");
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
+// Lower case, without Markdown's '`' and '*'.
+std::string plain(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    if (c != '`' && c != '*') out += char(std::tolower(static_cast<unsigned char>(c)));
+  return out;
 }
 
 struct Citation {
@@ -186,23 +194,29 @@ TEST(CommentReferences, NoCommentCitesAnIssueNumber) {
   EXPECT_EQ(found, "") << "comments citing the tracker (say why, or cite a file, paper or commit):" << found;
 }
 
-// A quotation of a document, `docs/x.md: "..."` or `(docs/x.md, "...")`, is in that document
-// (letter case aside: a quotation may start a sentence the document continues).
-TEST(CommentReferences, EveryQuotationOfADocumentIsInIt) {
+// Quotations of a document, `docs/<name>.md: "..."` or `(docs/<name>.md, "...")`, that are not
+// in that document (letter case and Markdown's emphasis and code marks aside: a quotation may
+// start a sentence the document continues, and a comment writes no Markdown).
+std::vector<Citation> missing_quotations(int& quotations) {
   const std::regex quote(R"(((docs/[\w-]+\.md)|README\.md)[,:]? \(?"([^"]+)\")");
-  std::string found;
-  int quotations = 0;
+  std::vector<Citation> out;
+  quotations = 0;
   for (const auto& file : scanned_files()) {
     if (fs::path(file).extension() == ".md") continue;
     const std::string text = one_line(cited_text(file));
     for (auto it = std::sregex_iterator(text.begin(), text.end(), quote); it != std::sregex_iterator(); ++it) {
       ++quotations;
       const std::string doc = (*it)[1], quoted = (*it)[3];
-      if (lower(one_line(read_text(root / doc))).find(lower(quoted)) == std::string::npos)
-        found += "\n  " + file + " quotes " + doc + ": \"" + quoted + "\"";
+      if (plain(one_line(read_text(root / doc))).find(plain(quoted)) == std::string::npos) out.push_back({file, quoted});
     }
   }
-  EXPECT_GE(quotations, 4);
+  return out;
+}
+
+TEST(CommentReferences, EveryQuotationOfADocumentIsInIt) {
+  int quotations = 0;
+  const std::string found = listed(missing_quotations(quotations));
+  EXPECT_GE(quotations, 8);
   EXPECT_EQ(found, "") << "quotations that are not in the document they cite:" << found;
 }
 
@@ -212,6 +226,8 @@ TEST(CommentReferences, StaleExceptions) {
   std::set<std::pair<std::string, std::string>> present;
   for (const auto& c : missing_paths()) present.insert({c.file, c.cited});
   for (const auto& c : issue_numbers()) present.insert({c.file, c.cited});
+  int quotations = 0;
+  for (const auto& c : missing_quotations(quotations)) present.insert({c.file, c.cited});
   std::string stale;
   for (const auto& e : fixed_after_the_merges)
     if (!present.count(e)) stale += "\n  " + e.first + ": " + e.second;

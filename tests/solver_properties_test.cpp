@@ -291,9 +291,10 @@ TEST(SolverProperties, NoSolverNameIsAStringLiteralOfTheExperimentsOrReports) {
   std::vector<std::string> names;  // the compiled-in solvers (tests register others)
   for (const auto& e : solver_registry())
     if (e.name.rfind("registered-", 0) != 0) names.push_back(e.name);
-  // No exception: the trajectories' panels are SolverProperties::trajectory_panel, the
-  // phase-error pairs are chosen by symplectic and order, and the solvers an animation
-  // contrasts are its scene's declaration (problems/, AnimationUse).
+  // No exception: the headline methods and the trajectories' panels are chosen from the
+  // properties and the order (experiments/case_helpers.h), the phase-error pairs by
+  // symplectic and order, and the solvers an animation contrasts are its scene's
+  // declaration (experiments/scene_uses/, AnimationUse).
   const std::string found = names_in_experiments_and_reports(names, {});
   EXPECT_EQ(found, "") << "solver names in experiments/ or reports/ (declare a property instead):" << found;
 }

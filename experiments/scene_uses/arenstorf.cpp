@@ -22,7 +22,7 @@ SceneUses arenstorf_uses() {
             .portrait = Portrait{.a = "x", .b = "y", .a_label = "x (Earth-Moon distance)",
                                  .b_label = "y (Earth-Moon distance)", .dt = {.per_period = 20000},
                                  .quick = {.periods = 1}, .full = {.periods = 1}, .equal_scale = true,
-                                 .in_space = true}}};
+                                 .in_space = true}}}};
 }
 
 }  // namespace solverlab

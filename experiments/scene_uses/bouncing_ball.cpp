@@ -18,7 +18,7 @@ SceneUses bouncing_ball_uses() {
             // parabolas, so they all tie). k = 0.5 1/s: a terminal speed of 19.6 m/s; the ball meets
             // the floor at 4.10 m/s (4.43 drag-free) and rests at impact 18, t = 3.08 s, inside 5 s.
             .bounces = BounceStudy{.settings = {"vx0=0", "drag=0", "linear_drag=0.5"}, .horizon = {.time = 5},
-                                   .trajectory = {.time = 2}, .dts = {1e-2, 1e-3}}}};
+                                   .trajectory = {.time = 2}, .dts = {1e-2, 1e-3}}}}};
 }
 
 }  // namespace solverlab

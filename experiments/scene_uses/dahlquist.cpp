@@ -9,7 +9,7 @@ SceneUses dahlquist_uses() {
           {{.scene_class = SceneClass::test_equation,
             .purpose = "The test equation: stability intervals along the negative real axis "
                        "(lambda = -1) and the imaginary axis (lambda = i).",
-            .stability = StabilitySweep{.full = {{"lambda_re=-1", "lambda_im=0"}, {"lambda_re=0", "lambda_im=1"}}}}};
+            .stability = StabilitySweep{.full = {{"lambda_re=-1", "lambda_im=0"}, {"lambda_re=0", "lambda_im=1"}}}}}};
 }
 
 }  // namespace solverlab

@@ -14,7 +14,7 @@ SceneUses forced_oscillator_uses() {
             // About 30 steps a natural period (2 pi/omega): the forced rosette, and Euler leaving it.
             // Not at equal scale: v spans twice x here, and square panels would crowd the x tics.
             .portrait = Portrait{.a = "x", .b = "v", .a_label = "position x", .b_label = "velocity v",
-                                 .dt = {.time = 0.2}, .quick = {.time = 20}, .full = {.time = 20}}}};
+                                 .dt = {.time = 0.2}, .quick = {.time = 20}, .full = {.time = 20}}}}};
 }
 
 }  // namespace solverlab

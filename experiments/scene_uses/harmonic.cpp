@@ -27,7 +27,7 @@ SceneUses harmonic_uses() {
             // dt ~ 5e-4 (experiments/metrics/round_off.h), rk3's T dt^3/24 near 4e-5; order-2
             // solvers' near 1e-6 would need 1e9 steps to show the rise.
             .round_off = RoundOffStudy{.solvers = {"rk4", "rk3"}, .horizon = {.periods = 1},
-                                       .dt_max = 0.3, .dt_min = 1e-7, .dt_min_quick = 1e-6}}};
+                                       .dt_max = 0.3, .dt_min = 1e-7, .dt_min_quick = 1e-6}}}};
 }
 
 }  // namespace solverlab

@@ -29,7 +29,7 @@ SceneUses kepler_uses() {
             // Orders 2 and 4 at steps where the errors stay well above round-off over 10^4 orbits.
             .phase_error = PhaseErrorStudy{.order_steps = {{2, 2000}, {4, 400}}, .periods_quick = 1000,
                                            .periods_full = 10000, .samples = 120}},
-           // The extremes (issue 16): closer pericentre passes, fixed steps against adaptive ones.
+           // The extremes: closer pericentre passes, fixed steps against adaptive ones.
            // Pericentre at 1 - e, where highest_frequency() is 44 (e = 0.9) and 1400 (e = 0.99):
            // a fixed step must resolve that pass all orbit long, an adaptive one only there.
            // The steps run from omega dt ~ 0.4 at pericentre down 2 to 3 decades; Newton-based solvers
@@ -46,7 +46,7 @@ SceneUses kepler_uses() {
             .scene_class = SceneClass::extreme,
             .purpose = "The orbiting moon at e = 0.99: the pericentre pass is 2000x faster in angle than "
                        "the apocentre; where adaptive steps pay off.",
-            .work_precision = StepSweep{.horizon = {.periods = 1}, .dt_min = 3e-6, .dt_max = 3e-4, .newton_dt_min = 1e-5}}};
+            .work_precision = StepSweep{.horizon = {.periods = 1}, .dt_min = 3e-6, .dt_max = 3e-4, .newton_dt_min = 1e-5}}}};
 }
 
 }  // namespace solverlab

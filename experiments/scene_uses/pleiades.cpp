@@ -15,7 +15,7 @@ SceneUses pleiades_uses() {
             .work_precision = StepSweep{.horizon = {.time = 3}, .dt_min = 1e-4, .dt_max = 3e-3, .newton_dt_min = 1e-3},
             .portrait = Portrait{.a = "x7", .b = "y7", .a_label = "x of star 7", .b_label = "y of star 7",
                                  .dt = {.time = 1e-3}, .quick = {.time = 3}, .full = {.time = 3},
-                                 .equal_scale = true, .in_space = true}}};
+                                 .equal_scale = true, .in_space = true}}}};
 }
 
 }  // namespace solverlab

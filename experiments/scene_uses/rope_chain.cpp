@@ -61,7 +61,7 @@ SceneUses rope_chain_uses() {
                          {"masses=16", "stiffness=1e4", "damping=0"}, {"masses=32", "stiffness=1e4", "damping=0"}},
                 .quick = {{"masses=4", "stiffness=1e2", "damping=0"}, {"masses=16", "stiffness=1e2", "damping=0"},
                           {"masses=4", "stiffness=1e4", "damping=0"}, {"masses=16", "stiffness=1e4", "damping=0"}}},
-}};
+}}};
 }
 
 }  // namespace solverlab

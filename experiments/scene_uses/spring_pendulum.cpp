@@ -2,6 +2,7 @@
 // and steps of the experiments it is in (experiments/suite_use.h).
 #include <cmath>
 #include "experiments/scene_uses.h"
+#include "problems/problem.h"
 
 namespace solverlab {
 
@@ -21,7 +22,7 @@ SceneUses spring_pendulum_uses() {
                                  .coordinates = [](const Problem& p, const Eigen::VectorXd& s) {
                                    return std::pair{std::atan2(s[0], -s[1]),
                                                     std::hypot(s[0], s[1]) - p.parameters().get("rest_length")};
-                                 }}}};
+                                 }}}}};
 }
 
 }  // namespace solverlab

@@ -3,7 +3,7 @@
 // The first step after every reset is one runge_kutta4 step through
 //   initialize(runge_kutta4<State>(), std::ref(f), x, t, dt)   (4 f-evaluations),
 // never odeint's default starter, which in 1.74 makes stepping in place first order
-// (docs/library-traps.md, "adams_bashforth<N> is first order by default"; guarded by
+// (docs/library-traps.md, "Default-started adams_bashforth<2> is first order"; guarded by
 // tests/reference_traps_test.cpp). The history assumes a constant h, so reset() (start,
 // after a constraint, before a shortened last step) re-initialises it.
 // Source: odeint docs, "Multistep methods"; Hairer, Norsett & Wanner I, III.1.

@@ -1,5 +1,5 @@
 // Glue between the harness's System and Boost.Odeint. odeint copies systems, steppers and
-// observers by value (docs/library-traps.md, "Everything is passed by value"), so the wrappers
+// observers by value (docs/library-traps.md, "Systems, steppers and observers are copied"), so the wrappers
 // hold a pointer to the System, whose counters are the only ones (the library counts
 // nothing), and are passed with std::ref anyway so that their buffers are not copied.
 #pragma once
