@@ -12,12 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "experiments/scene_uses.h"
 #include "experiments/suite.h"
 #include "problems/registry.h"
 #include "tests/suite_helpers.h"
 
 namespace solverlab {
 ProblemEntry planar_pendulum_problem();  // examples/planar_pendulum/planar_pendulum.cpp
+SceneUses planar_pendulum_uses();        // examples/planar_pendulum/planar_pendulum_uses.cpp
 
 namespace {
 
@@ -156,8 +158,10 @@ TEST(CaseOrder, EachExperimentsMedianAndTheOverallOneForAnUnrecordedExperiment) 
 // scene tests too) never leaves its cases unordered or the ETA unweighed.
 TEST(CaseOrder, EveryCaseOfTheBuiltInSuiteHasACostAfterASceneIsRegistered) {
   if (std::none_of(problem_registry().begin(), problem_registry().end(),
-                   [](const auto& e) { return e.name == "planar-pendulum"; }))
+                   [](const auto& e) { return e.name == "planar-pendulum"; })) {
     register_problem(planar_pendulum_problem());
+    register_suite_uses(planar_pendulum_uses());
+  }
   for (const bool quick : {false, true}) {
     SuiteConfig config;
     config.quick = quick;

@@ -1,5 +1,5 @@
-// How the suite runs harmonic (problems/harmonic.cpp): its class, what it is for, and the horizons
-// and steps of the experiments it is in (experiments/suite_use.h).
+// How the suite runs harmonic (problems/harmonic.cpp): its class, what it is for, and
+// the horizons and steps of the experiments it is in (experiments/suite_use.h).
 #include "experiments/scene_uses.h"
 
 namespace solverlab {

@@ -1,6 +1,7 @@
-// How the suite runs spring-pendulum (problems/spring_pendulum.cpp): its class, what it is for, and the horizons
-// and steps of the experiments it is in (experiments/suite_use.h).
+// How the suite runs spring-pendulum (problems/spring_pendulum.cpp): its class, what it is for, and
+// the horizons and steps of the experiments it is in (experiments/suite_use.h).
 #include <cmath>
+
 #include "experiments/scene_uses.h"
 #include "problems/problem.h"
 
