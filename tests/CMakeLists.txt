@@ -25,7 +25,9 @@ gtest_discover_tests(solverlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Browser*"
   PROPERTIES LABELS browser TIMEOUT 900)
 # Every unit test again, in one process with a twin (the same entry under another name) of
 # solvers the experiments choose by kind registered at start-up (tests/twin_solver_test.cpp):
-# a solver with the same properties as another must not break a test about that other.
+# a solver with the same properties as another must not break a test about that other. (In
+# one process the tests share one working folder, tests/cli_helpers.h: each writes its own
+# file names there.) About 5 minutes on one core.
 add_test(NAME TwinSolvers.EveryUnitTestPassesWithTwinsRegistered
   COMMAND solverlab_tests --gtest_filter=-Suite*:Browser*)
 set_tests_properties(TwinSolvers.EveryUnitTestPassesWithTwinsRegistered PROPERTIES

@@ -45,21 +45,21 @@ bool contains(const std::string& text, const std::string& part) { return text.fi
 constexpr int grid_nx = 8 * 10 + 1, grid_ny = 12 * 10 + 1;
 
 TEST(CheckCard, EulerCardDrawsItsRegionWithTheDeclaredBoundary) {
-  const auto r = run_cli("check euler --quick --out cards");
+  const auto r = run_cli("check euler --quick --out euler_card");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string html = read_file("cards/euler.html"), md = read_file("cards/euler.md");
+  const std::string html = read_file("euler_card/euler.html"), md = read_file("euler_card/euler.md");
   ASSERT_FALSE(html.empty());
   ASSERT_FALSE(md.empty());
   // The card the report has: its formula from solvers/euler.cpp's header.
   EXPECT_TRUE(contains(html, "s2 = s1 + h f(t, s1)")) << html;
   EXPECT_TRUE(contains(html, "src=\"stability-regions/euler-region.png\"")) << html;
   EXPECT_TRUE(contains(md, "(stability-regions/euler-region.png)")) << md;
-  EXPECT_TRUE(is_complete_png("cards/stability-regions/euler-region.png"));
-  EXPECT_TRUE(contains(read_file("cards/stability-regions/euler-region.svg"), "</svg>"));
+  EXPECT_TRUE(is_complete_png("euler_card/stability-regions/euler-region.png"));
+  EXPECT_TRUE(contains(read_file("euler_card/stability-regions/euler-region.svg"), "</svg>"));
   // The declared boundary is a series of the figure, and its data lie on |1 + z| = 1.
-  const std::string script = read_file("cards/stability-regions/euler-region.gp");
+  const std::string script = read_file("euler_card/stability-regions/euler-region.gp");
   EXPECT_TRUE(contains(script, "'stability-regions-boundary.csv' using 2:(strcol(1) eq 'euler' ? $3 : NaN)")) << script;
-  std::ifstream boundary("cards/stability-regions/stability-regions-boundary.csv");
+  std::ifstream boundary("euler_card/stability-regions/stability-regions-boundary.csv");
   std::string line;
   std::getline(boundary, line);
   EXPECT_EQ(line, "solver,re,im");
