@@ -177,6 +177,42 @@ TEST(SceneDeclarations, ThePendulumsPeriodIsThePhysicalOne) {
   EXPECT_NEAR(crossings[1] - crossings[0], p->period()->value, 1e-6);
 }
 
+// A scene's anchor and contact planes are physics, not drawing: the spring pendulum's force
+// (no gravity) lies along the line from its anchor to the bob, and the ball's constraint
+// reflects a state past each declared plane that moves out through it, and leaves the same
+// state alone when it moves back in.
+TEST(SceneDeclarations, AnchorsAndContactPlanesAreWhereTheForcesAndTheBouncesAre) {
+  const auto pendulum = make_problem("spring-pendulum", {"gravity=0"});
+  const auto anchor = pendulum->anchor();
+  ASSERT_TRUE(anchor);
+  for (const auto& [x, y] : {std::pair{0.3, -0.4}, std::pair{-1.2, 0.5}}) {
+    State q(2), v = State::Zero(2), a(2);
+    q << x, y;
+    pendulum->acceleration(0, q, v, a);
+    EXPECT_GT(a.norm(), 0);
+    EXPECT_NEAR(a[0] * (y - anchor->y) - a[1] * (x - anchor->x), 0, 1e-12) << x << ", " << y;
+  }
+  EXPECT_FALSE(make_problem("rope-chain", {"pinned=false", "masses=2"})->anchor());
+  EXPECT_TRUE(make_problem("rope-chain")->anchor());
+
+  const auto ball = make_problem("bouncing-ball");
+  const auto planes = ball->contact_planes();
+  ASSERT_EQ(planes.size(), 3u);
+  for (const auto& plane : planes) {
+    SCOPED_TRACE(plane.kind);
+    // 1 mm past the plane, 1 m above the floor along the plane where it is a wall.
+    const double px = plane.point.x - 1e-3 * plane.normal.x;
+    const double py = plane.point.y - 1e-3 * plane.normal.y + (plane.normal.x != 0 ? 1.0 : 0.0);
+    for (const double sign : {-1.0, 1.0}) {  // moving out through the plane, then back in
+      State s(4);
+      s << px, py, sign * plane.normal.x, sign * plane.normal.y;
+      const bool changed = ball->do_constraints(0, s, nullptr);
+      EXPECT_EQ(changed, sign < 0);
+      EXPECT_GT(s[2] * plane.normal.x + s[3] * plane.normal.y, 0);  // moving in afterwards
+    }
+  }
+}
+
 // The README shows the example file as it is, so that what a reader copies is what is tested.
 TEST(SceneDeclarations, TheReadmeShowsThePendulumFileAsItIs) {
   const std::string root = SOLVERLAB_SOURCE_DIR;
