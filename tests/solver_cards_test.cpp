@@ -93,6 +93,8 @@ std::string opening_comment(const std::string& path) {
   return text;
 }
 
+// The header layout held here is the one README.md documents under "Add your own integrator"
+// (name and title, the indented formula, the notes).
 TEST(SolverCards, FormulaAndNotesAreTheSolversOwnHeader) {
   for (const auto& entry : solver_registry()) {
     if (entry.name.rfind("registered-", 0) == 0) continue;  // registered at run time by the tests
