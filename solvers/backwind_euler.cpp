@@ -50,7 +50,6 @@ SolverProperties properties() {
           },
           .f_evals_per_step = [](const Parameters& p) { return 1 + int(p.get_integer("iterations")); },
           .stability_function = stability_function,
-          .trajectory_panel = true,
           .iteration = FixedPointIteration{.option = "iterations",
                                            .limit = "backward Euler, R = 1/(1 - z) (order 1)",
                                            .contraction = "|1 + z| < 2",

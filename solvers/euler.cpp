@@ -14,8 +14,6 @@ SolverProperties properties() {
   return {.order = 1,
           .f_evals_per_step = 1,
           .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(1)}; },
-          .showcase = 1,
-          .trajectory_panel = true,
           .state_passes = 5};  // f 2 + (s2 = s1 + h k1) 3
 }
 

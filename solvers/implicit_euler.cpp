@@ -17,8 +17,7 @@ SolverProperties properties() {
           .iterates_to_convergence = true,
           .implicit = true,
           .a_stable = true,
-          .stability_function = [](const Parameters&) { return RationalFunction{{{1.0}}, {{1.0, -1.0}}}; },
-          .trajectory_panel = true};
+          .stability_function = [](const Parameters&) { return RationalFunction{{{1.0}}, {{1.0, -1.0}}}; }};
 }
 
 }  // namespace

@@ -14,7 +14,6 @@ SolverProperties properties() {
   return {.order = 2,
           .f_evals_per_step = 2,
           .stability_function = [](const Parameters&) { return RationalFunction{taylor_exp(2)}; },
-          .trajectory_panel = true,
           .state_passes = 10};  // 2 f 4 + sM 3 + s2 3
 }
 

@@ -16,7 +16,7 @@ SolverProperties properties() {
           .f_evals_per_step = 1,
           .needs_mechanical = true,
           .symplectic = true,
-          .oscillator_trace = {{2.0, 0.0, -1.0}}, .showcase = 3, .trajectory_panel = true};
+          .oscillator_trace = {{2.0, 0.0, -1.0}}};
 }
 
 class SymplecticEuler final : public Solver {

@@ -1,19 +1,22 @@
-// Scenes declare how the suite runs them (problems/suite_use.h, issue 18): every registered
-// scene's declarations are complete for its class and valid for its parameters; no
-// experiment or report names a scene; and a scene registered with one entry (the README's
-// planar pendulum, examples/planar_pendulum/) reaches every experiment its declarations fit.
+// How the suite runs each scene is declared (experiments/suite_use.h, one file per scene in
+// experiments/scene_uses/): every registered scene's declarations are complete for its class
+// and valid for its parameters; no experiment or report names a scene; and a scene registered
+// with its problem entry and its uses (the README's planar pendulum, examples/planar_pendulum/)
+// reaches every experiment its declarations fit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "experiments/scene_uses.h"
 #include "experiments/suite.h"
 #include "problems/registry.h"
 #include "tests/source_scan.h"
 
 namespace solverlab {
 ProblemEntry planar_pendulum_problem();  // examples/planar_pendulum/planar_pendulum.cpp
+SceneUses planar_pendulum_uses();        // examples/planar_pendulum/planar_pendulum_uses.cpp
 
 namespace {
 
@@ -21,15 +24,17 @@ namespace {
 // scripts/example_scene_walk.sh, copies it into problems/ and lists it): registered once.
 void register_pendulum_once() {
   if (std::none_of(problem_registry().begin(), problem_registry().end(),
-                   [](const auto& e) { return e.name == "planar-pendulum"; }))
+                   [](const auto& e) { return e.name == "planar-pendulum"; })) {
     register_problem(planar_pendulum_problem());
+    register_suite_uses(planar_pendulum_uses());
+  }
 }
 
 TEST(SceneDeclarations, EveryRegisteredSceneDeclaresWhatItsClassNeeds) {
   for (const auto& entry : problem_registry()) {
     SCOPED_TRACE(entry.name);
-    ASSERT_FALSE(entry.suite.empty()) << "declares no suite use: no experiment runs it";
-    for (const auto& use : entry.suite) {
+    ASSERT_FALSE(suite_uses(entry.name).empty()) << "declares no suite use: no experiment runs it";
+    for (const auto& use : suite_uses(entry.name)) {
       const auto missing = missing_declarations(use);
       std::string words;
       for (const auto& m : missing) words += " " + m;
@@ -107,7 +112,7 @@ TEST(SceneDeclarations, NoSceneNameIsAStringLiteralOfTheExperimentsOrReports) {
   // which is defined on Dahlquist's test equation (one step on y' = z y, z = h lambda, set
   // through its parameters). The course demonstrations (bounces, verlet-start, backwind
   // iterations, phase error, animations) take their scenes from declarations
-  // (problems/suite_use.h), and a picture finds an anchor or a floor through the Problem.
+  // (experiments/suite_use.h), and a picture finds an anchor or a floor through the Problem.
   // And `solverlab check`'s battery (solver_check.cpp with its step-matrix and free-chain
   // measurements, step_map.cpp, momentum_drift.cpp): the checks a solver is held to are
   // defined on fixed test scenes (the oscillator's step matrix, Dahlquist's equation, the
@@ -172,6 +177,42 @@ TEST(SceneDeclarations, ThePendulumsPeriodIsThePhysicalOne) {
   EXPECT_NEAR(crossings[1] - crossings[0], p->period()->value, 1e-6);
 }
 
+// A scene's anchor and contact planes are physics, not drawing: the spring pendulum's force
+// (no gravity) lies along the line from its anchor to the bob, and the ball's constraint
+// reflects a state past each declared plane that moves out through it, and leaves the same
+// state alone when it moves back in.
+TEST(SceneDeclarations, AnchorsAndContactPlanesAreWhereTheForcesAndTheBouncesAre) {
+  const auto pendulum = make_problem("spring-pendulum", {"gravity=0"});
+  const auto anchor = pendulum->anchor();
+  ASSERT_TRUE(anchor);
+  for (const auto& [x, y] : {std::pair{0.3, -0.4}, std::pair{-1.2, 0.5}}) {
+    State q(2), v = State::Zero(2), a(2);
+    q << x, y;
+    pendulum->acceleration(0, q, v, a);
+    EXPECT_GT(a.norm(), 0);
+    EXPECT_NEAR(a[0] * (y - anchor->y) - a[1] * (x - anchor->x), 0, 1e-12) << x << ", " << y;
+  }
+  EXPECT_FALSE(make_problem("rope-chain", {"pinned=false", "masses=2"})->anchor());
+  EXPECT_TRUE(make_problem("rope-chain")->anchor());
+
+  const auto ball = make_problem("bouncing-ball");
+  const auto planes = ball->contact_planes();
+  ASSERT_EQ(planes.size(), 3u);
+  for (const auto& plane : planes) {
+    SCOPED_TRACE(plane.kind);
+    // 1 mm past the plane, 1 m above the floor along the plane where it is a wall.
+    const double px = plane.point.x - 1e-3 * plane.normal.x;
+    const double py = plane.point.y - 1e-3 * plane.normal.y + (plane.normal.x != 0 ? 1.0 : 0.0);
+    for (const double sign : {-1.0, 1.0}) {  // moving out through the plane, then back in
+      State s(4);
+      s << px, py, sign * plane.normal.x, sign * plane.normal.y;
+      const bool changed = ball->do_constraints(0, s, nullptr);
+      EXPECT_EQ(changed, sign < 0);
+      EXPECT_GT(s[2] * plane.normal.x + s[3] * plane.normal.y, 0);  // moving in afterwards
+    }
+  }
+}
+
 // The README shows the example file as it is, so that what a reader copies is what is tested.
 TEST(SceneDeclarations, TheReadmeShowsThePendulumFileAsItIs) {
   const std::string root = SOLVERLAB_SOURCE_DIR;
@@ -180,6 +221,10 @@ TEST(SceneDeclarations, TheReadmeShowsThePendulumFileAsItIs) {
   ASSERT_GT(file.size(), 1000u);
   EXPECT_NE(readme.find("```cpp\n" + file + "```"), std::string::npos)
       << "README.md's planar pendulum differs from examples/planar_pendulum/planar_pendulum.cpp";
+  const std::string uses = read_text(root + "/examples/planar_pendulum/planar_pendulum_uses.cpp");
+  ASSERT_GT(uses.size(), 500u);
+  EXPECT_NE(readme.find("```cpp\n" + uses + "```"), std::string::npos)
+      << "README.md's planar pendulum uses differ from examples/planar_pendulum/planar_pendulum_uses.cpp";
 }
 
 }  // namespace

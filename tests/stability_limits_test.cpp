@@ -2,8 +2,8 @@
 // limit is computed here, independently of the code's stability functions and theory
 // limits (stability_functions.cpp, stability_theory.cpp): from each method's update
 // formula (the solver files' headers), as the first s > 0 where the amplification along
-// the ray z = s d exceeds 1 (the library's grid-and-bisection search, first_failure). On the linear scenes a measured limit
-// must agree with it to 0.5 %; a method with no interval must say so, and an A-stable one
+// the ray z = s d exceeds 1 (the library's grid-and-bisection search, first_failure). On the linear
+// scenes a measured limit must agree with it to 0.5 %; a method with no interval must say so, and an A-stable one
 // must report no limit, with its reason.
 #include <gtest/gtest.h>
 
