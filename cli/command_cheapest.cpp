@@ -7,6 +7,8 @@
 // (a search's length is not known ahead, so the ETA comes from the solvers finished).
 #include <iostream>
 
+#include <algorithm>
+
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "support/format.h"
@@ -60,23 +62,32 @@ int command_cheapest(const Arguments& a) {
   std::ostream& o = out.stream();
   if (format == "csv") o << cheapest_csv_header() << "\n";
   if (format == "text")
-    o << "cheapest run per solver on " << requests.front().problem << " over T=" << format_number(h.t_end)
+    o << "cheapest run per solver on " << requests.front().problem << " over T=" << format_significant(h.t_end, 4)
       << " to " << (metric == "energy" ? "max_rel_energy_error" : "final_error")
       << " <= " << *a.value("target-error") << "\n";
   ProgressLine progress = command_progress(a, "cheapest");
   const long solvers = long(requests.size());
-  long done = 0;
+  long done = 0, runs_done = 0;  // solvers finished, and the runs they took
   ProgressReport report;
+  // Counted in runs, so the line moves within a solver's search: each solver still to come
+  // is expected to take as many runs as the finished ones did on average (the first, as
+  // many as it has taken so far).
   if (progress.live())
     report = [&](long runs, long, const std::string& doing) {
-      progress.update(done, solvers, requests[size_t(done)].solver + ": run " + std::to_string(runs + 1) + ", " + doing);
+      const long mean = done > 0 ? (runs_done + done - 1) / done : runs + 1;
+      const long total = runs_done + std::max(mean, runs + 1) + mean * (solvers - done - 1);
+      progress.update(runs_done + runs, total,
+                      "solver " + std::to_string(done + 1) + "/" + std::to_string(solvers) + ", " +
+                          requests[size_t(done)].solver + ": run " + std::to_string(runs + 1) + ", " + doing);
     };
   for (const auto& r : requests) {
     const Cheapest c = cheapest(r, report);
     progress.clear();  // the answer's line, on a terminal, starts at the margin
     o << (format == "json" ? cheapest_json(c) : format == "csv" ? cheapest_csv_row(c) : cheapest_text(c))
       << "\n" << std::flush;
-    progress.update(++done, solvers, r.solver);
+    runs_done += c.runs + 1;  // its probes and the timed answer
+    ++done;
+    progress.update(runs_done, runs_done + (runs_done / done) * (solvers - done), r.solver);
   }
   progress.finish();
   out.commit();

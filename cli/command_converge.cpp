@@ -95,27 +95,30 @@ int command_converge(const Arguments& a) {
   return 0;
 }
 
+// For a person: 4 significant digits (the CSV and JSON formats keep every digit).
+static std::string shown(double x) { return format_significant(x, 4); }
+
 static std::string convergence_text(const Convergence& c, const ConvergenceRequest& rq) {
   std::ostringstream out;
   const bool adaptive = !c.tols.empty();
-  out << c.solver << " on " << rq.problem << " at T=" << format_number(rq.t_end)
-            << " (truth: " << c.truth << ", error bar " << format_number(c.reference_error_bar)
+  out << c.solver << " on " << rq.problem << " at T=" << shown(rq.t_end)
+            << " (truth: " << c.truth << ", error bar " << shown(c.reference_error_bar)
             << (c.truth_sufficient ? "" : ", INSUFFICIENT") << ")\n";
   for (size_t i = 0; i < c.dts.size(); ++i)
-    out << (adaptive ? "  tol=" + format_number(c.tols[i]) + "  mean dt=" : "  dt=") << format_number(c.dts[i])
-        << "  error=" << format_number(c.errors[i]) << "  f-evals=" << c.f_evals[i]
+    out << (adaptive ? "  tol=" + shown(c.tols[i]) + "  mean dt=" : "  dt=") << shown(c.dts[i])
+        << "  error=" << shown(c.errors[i]) << "  f-evals=" << c.f_evals[i]
         << (c.failures[i].empty() ? "" : "  failed: " + c.failures[i]) << "\n";
-  out << "order " << (c.order ? format_number(*c.order) : "n/a (fewer than 2 points in the window)")
+  out << "order " << (c.order ? format_order(*c.order) : "n/a (fewer than 2 points in the window)")
             << " (declared " << (c.order_condition.empty() ? std::to_string(c.declared_order) : c.order_condition) << ")";
   if (c.window_dt_max)
-    out << (adaptive ? " over mean dt in [" : " over dt in [") << format_number(*c.window_dt_min) << ", "
-              << format_number(*c.window_dt_max) << "]";
+    out << (adaptive ? " over mean dt in [" : " over dt in [") << shown(*c.window_dt_min) << ", "
+              << shown(*c.window_dt_max) << "]";
   out << "\n";
   if (c.tolerance_slope)
-    out << "error against tolerance: slope " << format_number(*c.tolerance_slope) << " (1: proportional)\n";
+    out << "error against tolerance: slope " << shown(*c.tolerance_slope) << " (1: proportional)\n";
   if (c.roundoff_dt)
-    out << (adaptive ? "round-off from mean dt=" : "round-off from dt=") << format_number(*c.roundoff_dt)
-              << " down (floor " << format_number(*c.roundoff_floor) << ")\n";
+    out << (adaptive ? "round-off from mean dt=" : "round-off from dt=") << shown(*c.roundoff_dt)
+              << " down (floor " << shown(*c.roundoff_floor) << ")\n";
   return out.str();
 }
 

@@ -46,7 +46,7 @@ int command_describe(const Arguments& a) {
               << "; forces " << force_type_name(force_type(*problem))
               << "\n";
   if (const auto period = problem->period())
-    std::cout << "period: " << format_number(period->value) << " = " << period->formula
+    std::cout << "period: " << format_significant(period->value, 4) << " = " << period->formula
               << " (--periods N runs N of them)\n";
   else
     std::cout << "period: none with these parameters (give --t-end T)\n";

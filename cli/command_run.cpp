@@ -115,7 +115,7 @@ int command_run(const Arguments& a) {
     // Every 256th call: a clock read each step would slow the cheapest steps measurably.
     if (progress.live() && ++calls % 256 == 0)
       progress.update(adaptive ? long(1000 * t / options.t_end) : i, total,
-                      "t=" + format_significant(t, 4) + " of " + format_number(options.t_end));
+                      "t=" + format_significant(t, 4) + " of " + format_significant(options.t_end, 4));
   });
   progress.update(adaptive ? long(1000 * result.t_final / options.t_end) : result.steps, total);
   progress.finish();
@@ -133,9 +133,9 @@ int command_run(const Arguments& a) {
     contacts->commit();
   }
   if (result.failed) {
-    std::cerr << "solverlab: run stopped at t=" << format_number(result.failure_time) << ": "
+    std::cerr << "solverlab: run stopped at t=" << format_significant(result.failure_time, 4) << ": "
               << result.failure << " (the CSV ends at the last finite state, t="
-              << format_number(result.t_final) << ")\n";
+              << format_significant(result.t_final, 4) << ")\n";
     return exit_numerical_failure;
   }
   return 0;

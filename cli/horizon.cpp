@@ -28,8 +28,8 @@ Horizon horizon(const Arguments& a) {
 double whole_step(const Horizon& h, double dt, const std::string& command) {
   const double rounded = rounded_step(h, dt);
   if (std::isfinite(dt) && rounded != dt)  // (a NaN dt is refused later, unrounded)
-    std::cerr << command << ": --periods " << format_number(*h.periods) << " is T = " << format_number(h.t_end)
-              << "; dt " << format_number(dt) << " rounded to " << format_number(rounded) << " ("
+    std::cerr << command << ": --periods " << format_number(*h.periods) << " is T = " << format_significant(h.t_end, 4)
+              << "; dt " << format_number(dt) << " rounded to " << format_significant(rounded, 4) << " ("
               << format_number(std::round(h.t_end / rounded)) << " steps)\n";
   return rounded;
 }

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <set>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -145,8 +146,9 @@ double thread_cpu_seconds() {
 // line per finished experiment; nothing with --quiet.
 class Progress {
  public:
-  // weight: the cases' expected seconds together (the live line's ETA weighs each case).
-  Progress(const std::vector<ListedCase>& cases, const SuiteOptions& o, double weight)
+  // weight: the cases' expected seconds together (the live line's ETA weighs each case);
+  // figures: the expected seconds of drawing the figures after them (0: none drawn).
+  Progress(const std::vector<ListedCase>& cases, const SuiteOptions& o, double weight, double figures)
       : line_(o.progress), quiet_(o.quiet) {
     for (const auto& c : cases) {
       if (totals_.empty() || totals_.back().first != c.experiment->name)
@@ -154,7 +156,10 @@ class Progress {
       totals_.back().second++;
     }
     done_.assign(totals_.size(), 0);
-    if (line_) line_->add_total(long(cases.size()), weight);
+    if (line_) {
+      line_->stage("cases", long(cases.size()), weight);
+      if (figures > 0) line_->reserve(figures);
+    }
   }
   void finished(const std::string& experiment, double weight) {
     if (line_ && line_->live()) return line_->advance(experiment, weight);
@@ -317,7 +322,12 @@ int run_suite(const SuiteOptions& o) {
   for (const auto* c : mine) expected.push_back(case_seconds(c->item.id).value_or(1.0));
   std::vector<ListedCase> selected;
   for (const auto* c : listed) selected.push_back(*c);
-  Progress progress(selected, o, std::accumulate(expected.begin(), expected.end(), 0.0));
+  // The figures come after the cases, their number decided by the tables: reserved by the
+  // tables there will be (a shard draws none).
+  std::set<std::string> tables;
+  for (const auto* c : mine) tables.insert(c->item.table);
+  const double figures = o.shard_count == 1 ? double(tables.size()) * figures_per_table_estimate * figure_seconds_estimate : 0;
+  Progress progress(selected, o, std::accumulate(expected.begin(), expected.end(), 0.0), figures);
   std::atomic<int> errors{0};
   std::mutex error_mutex;
   std::vector<std::pair<double, double>> seconds(mine.size(), {0.0, 0.0});  // CPU, wall

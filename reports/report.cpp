@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 
 #include "support/output_file.h"
 #include "support/parallel.h"
+#include "experiments/case_seconds.h"
 #include "experiments/plan.h"
 #include "experiments/suite.h"
 #include "support/build_info.h"
@@ -18,6 +20,9 @@
 #include "reports/markup.h"
 #include "reports/performance.h"
 #include "reports/guide.h"
+#include "reports/key_findings.h"
+#include "reports/math_text.h"
+#include "reports/pages.h"
 #include "reports/solver_cards.h"
 #include "reports/summary.h"
 #include "support/errors.h"
@@ -68,22 +73,43 @@ struct Drawn {
 // Figures of one experiment that were drawn, by name.
 using DrawnFigures = std::set<std::string>;
 
+// A table cell: its text (reports/math_text.h) with a place to wrap after each '=', '/' and
+// ';' ("error=3.26e-15;dt=0.01" is one word otherwise), so a table fits the page by wrapping
+// between words and at these signs, never inside a word.
+std::string cell_html(const std::string& text) {
+  std::string marked;
+  for (char c : text) {
+    marked += c;
+    if (c == '=' || c == '/' || c == ';') marked += '\x1f';
+  }
+  std::string r;
+  for (char c : html_text(marked)) r += c == '\x1f' ? std::string("<wbr>") : std::string(1, c);
+  return r;
+}
+
 void write_report_table(std::ostream& html, std::ostream& md, const ReportTable& t,
                         const std::string& experiment, const DrawnFigures& drawn) {
   const bool with_figures = !t.row_figures.empty();
-  html << "<h3>" << html_escape(t.title) << "</h3>\n";
-  if (!t.caption.empty()) html << "<p>" << html_escape(t.caption) << "</p>\n";
+  // A long table folds: its title is the <summary> a reader opens; any table sorts by a
+  // click on a header (reports/pages.h).
+  const bool fold = t.rows.size() > fold_rows;
+  if (fold)
+    html << "<details><summary><b>" << html_text(t.title) << "</b> (" << t.rows.size()
+         << " rows: open to show, click a header to sort)</summary>\n";
+  else
+    html << "<h3>" << html_text(t.title) << "</h3>\n";
+  if (!t.caption.empty()) html << "<p>" << html_text(t.caption) << "</p>\n";
   // The figure column comes second, beside the row's name, where a reader looks first.
-  html << "<div class=\"table-wrap\"><table><thead><tr>";
+  html << "<div class=\"table-wrap\"><table class=\"sortable\"><thead><tr>";
   for (size_t j = 0; j < t.header.size(); ++j) {
-    html << "<th>" << html_escape(t.header[j]) << "</th>";
+    html << "<th>" << html_text(t.header[j]) << "</th>";
     if (j == 0 && with_figures) html << "<th>figure</th>";
   }
   html << "</tr></thead><tbody>\n";
   for (size_t i = 0; i < t.rows.size(); ++i) {
     html << "<tr>";
     for (size_t j = 0; j < t.rows[i].size(); ++j) {
-      html << "<td>" << html_escape(t.rows[i][j]) << "</td>";
+      html << "<td>" << cell_html(t.rows[i][j]) << "</td>";
       if (j != 0 || !with_figures) continue;
       const std::string& f = t.row_figures.at(i);
       html << "<td>";
@@ -96,19 +122,19 @@ void write_report_table(std::ostream& html, std::ostream& md, const ReportTable&
     }
     html << "</tr>\n";
   }
-  html << "</tbody></table></div>\n";
-  md << "### " << t.title << "\n\n";
-  if (!t.caption.empty()) md << t.caption << "\n\n";
+  html << "</tbody></table></div>\n" << (fold ? "</details>\n" : "");
+  md << "### " << plain_text(t.title) << "\n\n";
+  if (!t.caption.empty()) md << plain_text(t.caption) << "\n\n";
   md << "|";
   for (size_t j = 0; j < t.header.size(); ++j)
-    md << " " << md_cell(t.header[j]) << " |" << (j == 0 && with_figures ? " figure |" : "");
+    md << " " << md_cell(plain_text(t.header[j])) << " |" << (j == 0 && with_figures ? " figure |" : "");
   md << "\n|";
   for (size_t j = 0; j < t.header.size() + with_figures; ++j) md << " --- |";
   md << "\n";
   for (size_t i = 0; i < t.rows.size(); ++i) {
     md << "|";
     for (size_t j = 0; j < t.rows[i].size(); ++j) {
-      md << " " << md_cell(t.rows[i][j]) << " |";
+      md << " " << md_cell(plain_text(t.rows[i][j])) << " |";
       if (j != 0 || !with_figures) continue;
       const std::string& f = t.row_figures.at(i);
       md << " " << (drawn.count(f) ? "[" + f + "](" + experiment + "/" + f + ".png)" : f.empty() ? "none" : "not drawn")
@@ -131,13 +157,25 @@ std::string regenerate_command(const Manifest& m, const std::string& experiment,
          shell_word(folder.string() + "-" + experiment);
 }
 
-const char* style = R"(body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1180px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
-h1{margin-bottom:.2em}h2{border-bottom:2px solid #ccd;padding-bottom:.2em;margin-top:2em}
-table{border-collapse:collapse;margin:.6em 0 1.2em}td,th{border:1px solid #ccd;padding:.25em .6em;text-align:left;font-size:.92em}
-th{background:#eef}figure{margin:1.2em 0;border:1px solid #dde;padding:.6em;background:#fcfcff}
-figure img{max-width:100%;height:auto;display:block}figcaption{margin-top:.4em;font-size:.95em}
-.missing{color:#a00;font-weight:bold}nav a{margin-right:1em}.info td:first-child{font-weight:bold}
-img.thumb{width:160px;height:auto}.table-wrap{overflow-x:auto}.table-wrap table{width:100%}.table-wrap td{overflow-wrap:anywhere}.table-wrap td:first-child{overflow-wrap:normal;min-width:7em}footer{margin-top:3em;border-top:2px solid #ccd;padding-top:.6em;font-size:.9em}
+// Tables wrap their words but never break one (a quote column broken mid-word reads badly);
+// a table wider than the page scrolls inside its .table-wrap, the page itself never does.
+const char* style = R"(body{font-family:'DejaVu Sans',Arial,sans-serif;max-width:1180px;margin:0 auto 2em;padding:0 1em;color:#222;line-height:1.45}
+h1{margin:.4em 0 .2em}h2{border-bottom:2px solid #ccd;padding-bottom:.2em;margin-top:1.6em}
+nav.bar{position:sticky;top:0;z-index:2;background:#f4f4fb;border-bottom:1px solid #ccd;padding:.35em .5em;font-size:.85em;line-height:1.7}
+nav.bar a,nav.bar b{margin-right:.9em;white-space:nowrap}
+table{border-collapse:collapse;margin:.6em 0 1.2em}td,th{border:1px solid #ccd;padding:.25em .6em;text-align:left;font-size:.92em;vertical-align:top}
+th{background:#eef}table.sortable th{cursor:pointer}figure{margin:0;border:1px solid #dde;padding:.6em;background:#fcfcff}
+figure img{max-width:100%;height:auto;display:block}figcaption{margin-top:.4em;font-size:.85em}
+.figures{display:grid;grid-template-columns:repeat(auto-fill,minmax(520px,1fr));gap:1em;margin:1em 0}
+.missing{color:#a00;font-weight:bold}.info td:first-child{font-weight:bold}
+img.thumb{width:120px;height:auto}.table-wrap{overflow-x:auto;max-width:100%}.table-wrap td{overflow-wrap:normal;word-break:normal;hyphens:auto}
+.table-wrap td:first-child{min-width:7em}details{margin:.6em 0}summary{cursor:pointer}
+.findings{display:grid;grid-template-columns:repeat(4,1fr);gap:.7em}.finding{border:1px solid #dde;background:#fcfcff;padding:.4em;font-size:.8em;line-height:1.3}
+.finding img{width:100%;height:auto;max-height:190px;object-fit:contain;display:block}
+.finding.pair{grid-column:span 2}.finding .images{display:flex;gap:.3em}.finding .images a{flex:1}
+.figures.many{grid-template-columns:repeat(auto-fill,minmax(360px,1fr))}figcaption details{margin:.2em 0 0}.finding h3{font-size:1.05em;margin:.2em 0}.finding p{margin:.2em 0}
+dl.glossary dt{font-weight:bold;float:left;clear:left;width:13em}dl.glossary dd{margin:0 0 .3em 13.5em}
+.math{font-family:'DejaVu Serif',serif}footer{margin-top:3em;border-top:2px solid #ccd;padding-top:.6em;font-size:.9em}
 code{font-size:.9em}
 )";
 
@@ -149,20 +187,6 @@ std::string report_command(const ReportOptions& o) {
   return c;
 }
 
-// The README beside the sources this binary was built from, relative to the report's
-// folder; "" when it is not there (an installed binary without its sources).
-std::string readme_link(const std::string& out) {
-  const fs::path readme = fs::path(solverlab_source_dir()) / "README.md";
-  std::error_code ec;
-  if (!fs::exists(readme, ec)) return "";
-  const fs::path relative = fs::relative(readme, out, ec);
-  return ec || relative.empty() ? "" : relative.string();
-}
-
-// What one figure costs, roughly, in the seconds the suite's cases are weighed in on the
-// progress line (experiments/case_seconds.h): 35 s of gnuplot for the full suite's 110
-// figures, PNG and SVG, with --jobs 1 (this project's 2-core machine, 2026-12-22).
-constexpr double figure_seconds = 0.3;
 
 // A case file as the suite wrote it: as many data rows as its manifest records (a file
 // cut at a line boundary, or only its header, is refused), and in every column that holds
@@ -196,12 +220,12 @@ void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOpt
     fs::create_directories(out + "/" + d.experiment->name);
     for (size_t i = 0; i < d.figures.size(); ++i) figures.push_back({&d, i});
   }
-  if (o.progress) o.progress->add_total(long(figures.size()), double(figures.size()) * figure_seconds);
+  if (o.progress) o.progress->stage("figures", long(figures.size()), double(figures.size()) * figure_seconds_estimate);
   run_in_parallel(figures.size(), o.jobs, [&](size_t k) {
     auto& [d, i] = figures[k];
     auto& [figure, result] = d->figures[i];
     result = draw_figure(out + "/" + d->experiment->name, figure);
-    if (o.progress) o.progress->advance("drawing " + d->experiment->name + "/" + figure.name, figure_seconds);
+    if (o.progress) o.progress->advance("drawing " + d->experiment->name + "/" + figure.name, figure_seconds_estimate);
   });
   bool warned_gnuplot = false;
   for (const auto& [d, i] : figures) {
@@ -217,6 +241,221 @@ void draw_all(const std::string& out, std::vector<Drawn>& drawn, const ReportOpt
                 << " not drawn: " << r.error << "\n";
     }
   }
+}
+
+// The footer of every page: what made the report, its version, the way back to the top. It
+// links nowhere outside the report folder, so it reads the same wherever the folder is
+// copied; the README is named, not linked.
+std::string footer_html(const std::string& generated_by, const std::string& up) {
+  return "<footer>Generated by <code>" + html_escape(generated_by) + "</code> (solverlab " +
+         html_escape(solverlab_version()) + ") &middot; <a href=\"#top\">top</a> &middot; <a href=\"" + up +
+         "index.html\">key findings</a> &middot; what every experiment measures: README.md and docs/ of "
+         "solverlab's sources</footer>\n</body></html>\n";
+}
+
+// A caption cut after its first sentence when it is long (more than 240 characters): the
+// sentence, and the rest ("" when not cut).
+std::pair<std::string, std::string> first_sentence(const std::string& caption) {
+  if (caption.size() <= 240) return {caption, ""};
+  const size_t end = caption.find(". ", 20);
+  if (end == std::string::npos || end > 240) return {caption, ""};
+  return {caption.substr(0, end + 1), caption.substr(end + 2)};
+}
+
+// One figure of an experiment's page, in HTML and markdown.
+void write_figure(std::ostream& html, std::ostream& md, const std::string& name, const Figure& f,
+                  const DrawResult& r, const std::string& regenerate) {
+  const std::string base = name + "/" + f.name;
+  html << "<figure id=\"" << html_escape(f.name) << "\">";
+  if (r.ok && f.animation)  // the GIF itself, playing in the page
+    html << "<a href=\"" << base << ".gif\"><img src=\"" << base << ".gif\" alt=\"" << html_escape(f.title)
+         << " (animation)\"></a>";
+  else if (r.ok)
+    html << "<a href=\"" << base << ".svg\"><img src=\"" << base << ".png\" alt=\"" << html_escape(f.title)
+         << "\"></a>";
+  else
+    html << "<p class=\"missing\">Figure not drawn: " << html_escape(r.error) << "</p>";
+  // A long caption shows its first sentence; the rest opens on a click.
+  const auto [first, rest] = first_sentence(f.caption);
+  const std::string links = " (<a href=\"" + name + "/" + f.table + ".csv\">data</a>, <a href=\"" + base +
+                            ".gp\">gnuplot script</a>; its data again: <code>" + html_escape(regenerate) + "</code>)";
+  html << "<figcaption><b>" << html_text(f.title) << ".</b> ";
+  if (rest.empty())
+    html << html_text(first) << links;
+  else
+    html << "<details><summary>" << html_text(first) << "</summary>" << html_text(rest) << links << "</details>";
+  html << "</figcaption></figure>\n";
+  if (r.ok && f.animation)
+    md << "![" << plain_text(f.title) << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
+  else if (r.ok)
+    md << "![" << plain_text(f.title) << "](" << base << ".png)\n\n";
+  else
+    md << "**Figure not drawn:** " << r.error << "\n\n";
+  md << "*" << plain_text(f.title) << ".* " << plain_text(f.caption) << " ([data](" << name << "/" << f.table
+     << ".csv), [gnuplot script](" << base << ".gp); its data again: `" << regenerate << "`)\n\n";
+}
+
+// What the report is of, said first: the suite (quick or full, every experiment or some) or
+// a plan (its file and cases), never a plan called "full size".
+std::vector<std::pair<std::string, std::string>> run_info(const Manifest& m) {
+  auto items = build_info(m.quick, m.only).items;
+  if (!m.plan.empty())
+    for (auto& [label, value] : items)
+      if (label == "suite") {
+        label = "plan";
+        value = "a plan, not the suite: " + m.plan + ", " + std::to_string(m.case_ids.size()) + " cases";
+      }
+  return items;
+}
+
+// The index (key findings, how to read, contents, this run), the summary and guide pages,
+// one page per experiment, the solver cards' list; report.md holds all of it in one file.
+void write_pages(const std::string& out, const ReportOptions& o, const Manifest& manifest, const Tables& tables,
+                 const std::vector<Drawn>& drawn) {
+  const std::string generated_by = o.command.empty() ? report_command(o) : o.command;
+  const auto summary = summary_tables(tables);
+  const auto guide = guide_tables(tables);
+  std::vector<PageLink> pages = {{"index.html", "Key findings"}};
+  if (!summary.empty()) pages.push_back({"summary.html", "Summary"});
+  if (!guide.empty()) pages.push_back({"which-solver.html", "Which solver"});
+  for (const auto& d : drawn) pages.push_back({d.experiment->name + ".html", d.experiment->name});
+  pages.push_back({"solvers.html", "Solver cards"});
+  std::set<std::string> drawn_figures;
+  for (const auto& d : drawn)
+    for (const auto& [f, r] : d.figures) {
+      if (r.ok) drawn_figures.insert(f.name);
+    }
+  const bool plan = !manifest.plan.empty();
+  const std::string title = plan ? "solverlab report of a plan" : "solverlab report";
+
+  OutputFile md_file(out + "/report.md");
+  std::ostream& md = md_file.stream();
+  md << "# " << title << "\n\nThe particle-systems course's integrators, written by hand, against "
+        "Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.\n\n";
+
+  // --- index.html: what this run shows, how to read it, where everything is.
+  OutputFile index_file(out + "/index.html");
+  std::ostream& index = index_file.stream();
+  index << page_start(title, style, nav_bar(pages, "index.html", "")) << "<h1 id=\"top\">" << title
+        << "</h1>\n<p>The particle-systems course's integrators, written by hand, against Boost.Odeint and GSL "
+           "on the course's scenes: error, energy, stability and cost."
+        << (plan ? " This report is of a plan (" + html_escape(manifest.plan) + "), not of the suite." : "")
+        << "</p>\n";
+  std::vector<Headline> headlines;
+  for (auto& h : key_findings(tables)) {
+    std::vector<std::string> shown;
+    for (const auto& f : h.figures)
+      if (drawn_figures.count(f)) shown.push_back(f);
+    if (shown.empty() && !h.figures.empty()) continue;  // its figure was not drawn (--only, a plan)
+    if (std::none_of(pages.begin(), pages.end(), [&](const PageLink& p) { return p.file == h.experiment + ".html"; }))
+      continue;  // its experiment did not run
+    h.figures = shown;
+    headlines.push_back(std::move(h));
+  }
+  if (!headlines.empty()) {
+    index << "<h2 id=\"findings\">What this run shows</h2>\n<div class=\"findings\">\n";
+    md << "## What this run shows\n\n";
+    for (const auto& h : headlines) {
+      const std::string page = h.experiment + ".html";
+      const std::string anchor = h.figures.empty() ? "" : "#" + h.figures.front();
+      index << "<div class=\"finding" << (h.figures.size() > 1 ? " pair" : "") << "\"><h3><a href=\""
+            << html_escape(page + anchor) << "\">" << html_text(h.title) << "</a></h3><div class=\"images\">";
+      for (const auto& f : h.figures)
+        index << "<a href=\"" << html_escape(page + "#" + f) << "\"><img src=\"" << html_escape(h.experiment + "/" + f)
+              << ".png\" alt=\"" << html_escape(f) << "\"></a>";
+      index << "</div><p>" << html_text(h.sentence) << "</p></div>\n";  // its $t^{2}$ as t²
+      md << "- **" << h.title << "** (" << h.experiment << "): " << plain_text(h.sentence)
+         << "\n";
+    }
+    index << "</div>\n";
+    md << "\n";
+  }
+  index << "<h2 id=\"how-to-read\">How to read this</h2>\n<p>Each experiment has a page of its own (the bar at the "
+           "top); a figure's caption says what it plots and what its data show, its numbers computed from the "
+           "CSV beside it. The terms the tables use:</p>\n<dl class=\"glossary\">\n";
+  md << "## How to read this\n\n";
+  for (const auto& [term, meaning] : glossary()) {
+    index << "<dt>" << html_escape(term) << "</dt><dd>" << html_escape(meaning) << "</dd>\n";
+    md << "- **" << term << "**: " << meaning << "\n";
+  }
+  index << "</dl>\n<h2 id=\"contents\">Contents</h2>\n<ul>\n";
+  md << "\n";
+  for (size_t i = 1; i < pages.size(); ++i) {
+    std::string what;
+    for (const auto& d : drawn)
+      if (d.experiment->name + ".html" == pages[i].file) what = ": " + d.experiment->title;
+    index << "<li><a href=\"" << pages[i].file << "\">" << html_escape(pages[i].label) << "</a>" << html_text(what)
+          << "</li>\n";
+  }
+  index << "</ul>\n<details><summary><b>This run</b>: version, build, machine</summary>\n<table class=\"info\">\n";
+  md << "| | |\n| --- | --- |\n";
+  for (const auto& [label, value] : run_info(manifest)) {
+    index << "<tr><td>" << html_escape(label) << "</td><td>" << html_escape(value) << "</td></tr>\n";
+    md << "| " << label << " | " << md_cell(value) << " |\n";
+  }
+  index << "</table></details>\n" << footer_html(generated_by, "");
+  md << "\n";
+
+  // --- summary.html and which-solver.html
+  if (!summary.empty()) {
+    OutputFile f(out + "/summary.html");
+    f.stream() << page_start("Summary - " + title, style, nav_bar(pages, "summary.html", ""))
+               << "<h1 id=\"top\">Summary</h1>\n";
+    md << "## Summary\n\n";
+    for (const auto& t : summary) write_report_table(f.stream(), md, t, "", {});
+    f.stream() << footer_html(generated_by, "");
+    f.commit();
+  }
+  if (!guide.empty()) {
+    OutputFile f(out + "/which-solver.html");
+    const std::string how = guide_decision_paragraph(tables);
+    f.stream() << page_start("Which solver - " + title, style, nav_bar(pages, "which-solver.html", ""))
+               << "<h1 id=\"top\">Which solver for which scene</h1>\n<p>" << html_text(how) << "</p>\n";
+    md << "## Which solver for which scene\n\n" << plain_text(how) << "\n\n";
+    for (const auto& t : guide) write_report_table(f.stream(), md, t, "", {});
+    f.stream() << footer_html(generated_by, "");
+    f.commit();
+  }
+
+  // --- one page per experiment
+  for (const auto& d : drawn) {
+    const std::string& name = d.experiment->name;
+    DrawnFigures drawn_here;
+    for (const auto& [f, r] : d.figures)
+      if (r.ok) drawn_here.insert(f.name);
+    const std::string regenerate = regenerate_command(manifest, name, out);
+    OutputFile page(out + "/" + name + ".html");
+    std::ostream& html = page.stream();
+    html << page_start(d.experiment->title + " - " + title, style, nav_bar(pages, name + ".html", ""))
+         << "<h1 id=\"top\">" << html_text(d.experiment->title) << "</h1>\n<p>" << html_text(d.experiment->summary)
+         << "</p>\n";
+    md << "## " << plain_text(d.experiment->title) << "\n\n" << plain_text(d.experiment->summary) << "\n\n";
+    // Tables first when they decide rows by a figure (the claims): the figures they point to follow.
+    // Many figures: three to a row rather than two, so the page stays within its screens.
+    if (!d.figures.empty()) html << "<div class=\"figures" << (d.figures.size() > 12 ? " many" : "") << "\">\n";
+    for (const auto& [f, r] : d.figures) write_figure(html, md, name, f, r, regenerate);
+    if (!d.figures.empty()) html << "</div>\n";
+    for (const auto& t : d.tables) write_report_table(html, md, t, name, drawn_here);
+    html << footer_html(generated_by, "");
+    page.commit();
+  }
+
+  // --- the solver cards: solvers.html lists them, solvers/NAME.html each
+  std::vector<CardFigure> card_figures;
+  for (const auto& d : drawn)
+    for (const auto& [f, r] : d.figures) card_figures.push_back({d.experiment->name, f, r.ok});
+  OutputFile cards(out + "/solvers.html");
+  cards.stream() << page_start("Solver cards - " + title, style, nav_bar(pages, "solvers.html", ""))
+                 << "<h1 id=\"top\">Solver cards</h1>\n";
+  write_solver_cards(out, tables, card_figures, style, cards.stream(), md, nav_bar(pages, "", "../"));
+  cards.stream() << footer_html(generated_by, "");
+  cards.commit();
+
+  md << "---\n\nGenerated by `" << generated_by << "` (solverlab " << solverlab_version()
+     << ") · [top](#" << (plan ? "solverlab-report-of-a-plan" : "solverlab-report")
+     << ") · what every experiment measures: README.md and docs/ of solverlab's sources\n";
+  index_file.commit();
+  md_file.commit();
 }
 
 }  // namespace
@@ -331,89 +570,7 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
   // --- end of performance hook
   draw_all(out, drawn, o);  // every figure, the performance section's too
 
-  // index.html and report.md, the same content.
-  OutputFile html_file(out + "/index.html"), md_file(out + "/report.md");
-  std::ostream& html = html_file.stream();
-  std::ostream& md = md_file.stream();
-  const BuildInfo info = build_info(manifest.quick, manifest.only);
-  html << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-       << "<title>solverlab report</title><style>" << style << "</style></head><body>\n"
-       << "<h1 id=\"top\">solverlab report</h1>\n<p>The particle-systems course's integrators, written by hand, "
-          "against Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.</p>\n"
-       << "<table class=\"info\">\n";
-  md << "# solverlab report\n\nThe particle-systems course's integrators, written by hand, against "
-        "Boost.Odeint and GSL on the course's scenes: error, energy, stability and cost.\n\n"
-        "| | |\n| --- | --- |\n";
-  for (const auto& [label, value] : info.items) {
-    html << "<tr><td>" << html_escape(label) << "</td><td>" << html_escape(value) << "</td></tr>\n";
-    md << "| " << label << " | " << md_cell(value) << " |\n";
-  }
-  const auto guide = guide_tables(tables);
-  html << "</table>\n<nav><a href=\"#summary\">Summary</a>" << (guide.empty() ? "" : "<a href=\"#guide\">Which solver</a>");
-  for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
-  html << "<a href=\"#solver-cards\">Solver cards</a>";
-  html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
-  md << "\n## Summary\n\n";
-  for (const auto& t : summary_tables(tables)) write_report_table(html, md, t, "", {});
-  if (!guide.empty()) {
-    html << "<h2 id=\"guide\">Which solver for which scene</h2>\n";
-    md << "## Which solver for which scene\n\n";
-    const std::string how = guide_decision_paragraph(tables);
-    html << "<p>" << html_escape(how) << "</p>\n";
-    md << how << "\n\n";
-  }
-  for (const auto& t : guide) write_report_table(html, md, t, "", {});
-  for (const auto& d : drawn) {
-    const std::string& name = d.experiment->name;
-    DrawnFigures drawn_here;
-    for (const auto& [f, r] : d.figures)
-      if (r.ok) drawn_here.insert(f.name);
-    const std::string regenerate = regenerate_command(manifest, name, out);
-    html << "<h2 id=\"" << name << "\">" << html_escape(d.experiment->title) << "</h2>\n<p>"
-         << html_escape(d.experiment->summary) << "</p>\n";
-    md << "## " << d.experiment->title << "\n\n" << d.experiment->summary << "\n\n";
-    for (const auto& [f, r] : d.figures) {
-      const std::string base = name + "/" + f.name;
-      html << "<figure id=\"" << html_escape(f.name) << "\">";
-      if (r.ok && f.animation)  // the GIF itself, playing in the page
-        html << "<a href=\"" << base << ".gif\"><img src=\"" << base << ".gif\" alt=\""
-             << html_escape(f.title) << " (animation)\"></a>";
-      else if (r.ok)
-        html << "<a href=\"" << base << ".svg\"><img src=\"" << base << ".png\" alt=\""
-             << html_escape(f.title) << "\"></a>";
-      else
-        html << "<p class=\"missing\">Figure not drawn: " << html_escape(r.error) << "</p>";
-      html << "<figcaption><b>" << html_escape(f.title) << ".</b> " << html_escape(f.caption)
-           << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
-           << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate)
-           << "</code>)</figcaption></figure>\n";
-      if (r.ok && f.animation)
-        md << "![" << f.title << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
-      else if (r.ok)
-        md << "![" << f.title << "](" << base << ".png)\n\n";
-      else
-        md << "**Figure not drawn:** " << r.error << "\n\n";
-      md << "*" << f.title << ".* " << f.caption << " ([data](" << name << "/" << f.table
-         << ".csv), [gnuplot script](" << base << ".gp); its data again: `" << regenerate << "`)\n\n";
-    }
-    for (const auto& t : d.tables) write_report_table(html, md, t, name, drawn_here);
-  }
-  std::vector<CardFigure> card_figures;
-  for (const auto& d : drawn)
-    for (const auto& [f, r] : d.figures) card_figures.push_back({d.experiment->name, f, r.ok});
-  write_solver_cards(out, tables, card_figures, style, html, md);
-  // Footer: how this report was made, and the way back.
-  const std::string generated_by = o.command.empty() ? report_command(o) : o.command;
-  const std::string readme = readme_link(out);
-  html << "<footer>Generated by <code>" << html_escape(generated_by) << "</code> (solverlab "
-       << html_escape(solverlab_version()) << ") &middot; <a href=\"#top\">top</a>";
-  if (!readme.empty()) html << " &middot; <a href=\"" << html_escape(readme) << "\">README</a>";
-  html << "</footer>\n</body></html>\n";
-  md << "---\n\nGenerated by `" << generated_by << "` (solverlab " << solverlab_version() << ") · [top](#solverlab-report)";
-  if (!readme.empty()) md << " · [README](" << readme << ")";
-  md << "\n";
-  html_file.commit();
-  md_file.commit();
+  write_pages(out, o, manifest, tables, drawn);
   bool missing_figures = false;
   for (const auto& d : drawn)
     for (const auto& [f, r] : d.figures) missing_figures = missing_figures || !r.ok;

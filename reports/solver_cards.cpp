@@ -12,6 +12,7 @@
 #include "experiments/metrics/stability_theory.h"
 #include "reports/guide.h"
 #include "reports/markup.h"
+#include "reports/math_text.h"
 #include "reports/summary.h"
 #include "solvers/registry.h"
 #include "solvers/source_headers.h"
@@ -253,33 +254,34 @@ std::vector<std::pair<std::string, std::string>> facts(const SolverCard& c) {
 
 }  // namespace
 
-std::string card_html(const SolverCard& c, const std::string& style, const StandaloneCard* standalone) {
+std::string card_html(const SolverCard& c, const std::string& style, const StandaloneCard* standalone,
+                      const std::string& nav) {
   const std::string up = standalone ? "" : "../";  // from the page to the figures' folders
   std::ostringstream h;
   h << "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html_escape(c.name)
     << " - solverlab solver card</title><style>" << style
     << "pre{background:#f6f6fb;border:1px solid #dde;padding:.6em;overflow-x:auto;font-size:.9em}"
        "img.region{width:560px;max-width:100%;height:auto}</style></head><body>\n"
-    << (standalone ? "" : "<p><a href=\"../index.html#solver-cards\">&larr; report</a></p>\n") << "<h1 id=\"top\">"
+    << (standalone ? "" : !nav.empty() ? nav : "<p><a href=\"../solvers.html\">&larr; report</a></p>\n") << "<h1 id=\"top\">"
     << html_escape(c.name)
-    << "</h1>\n<p>" << html_escape(c.title.empty() ? c.summary : c.title) << "</p>\n<table class=\"info\">\n";
+    << "</h1>\n<p>" << html_text(c.title.empty() ? c.summary : c.title) << "</p>\n<table class=\"info\">\n";
   for (const auto& [k, v] : facts(c)) h << "<tr><td>" << k << "</td><td>" << html_escape(v) << "</td></tr>\n";
   h << "</table>\n";
   for (const auto& [title, lines] : {std::pair{"Use it for", &c.use_for}, std::pair{"Avoid it for", &c.avoid_for}}) {
     h << "<h2>" << title << "</h2>\n";
     if (lines->empty()) h << "<p>Nothing measured in this run says so.</p>\n";
     else h << "<ul>\n";
-    for (const auto& line : *lines) h << "<li>" << html_escape(line) << "</li>\n";
+    for (const auto& line : *lines) h << "<li>" << html_text(line) << "</li>\n";
     if (!lines->empty()) h << "</ul>\n";
   }
   h << "<h2>Formula</h2>\n";
   if (!c.formula.empty())
-    h << "<pre class=\"formula\">" << html_escape(c.formula) << "</pre>\n";
+    h << "<pre class=\"formula\">" << html_text(c.formula) << "</pre>\n";
   else
     h << "<p>The header writes no formula lines; its description:</p>\n";
   if (!c.notes.empty())
     h << "<p>From <code>" << html_escape(c.source_file) << "</code>:</p>\n<pre class=\"notes\">"
-      << html_escape(c.notes) << "</pre>\n";
+      << html_text(c.notes) << "</pre>\n";
   h << "<h2>Stability region</h2>\n<table><tr><th></th><th>measured (grid)</th><th>theory (declared R(z))</th></tr>\n"
     << "<tr><td>negative real axis</td><td>" << html_escape(c.extents.real) << "</td><td>"
     << html_escape(c.extents.theory_real) << "</td></tr>\n<tr><td>imaginary axis</td><td>"
@@ -304,7 +306,7 @@ std::string card_html(const SolverCard& c, const std::string& style, const Stand
   if (c.figures.empty()) h << "<p>None.</p>\n";
   else h << "<ul>\n";
   for (const auto& f : c.figures)
-    h << "<li><a href=\"" << html_escape(standalone ? figure_href(f, up) : "../index.html#" + f.figure.name) << "\">"
+    h << "<li><a href=\"" << html_escape(standalone ? figure_href(f, up) : "../" + f.experiment + ".html#" + f.figure.name) << "\">"
       << html_escape(f.figure.title)
       << "</a> (" << html_escape(f.experiment) << (f.drawn ? "" : ", not drawn") << ")</li>\n";
   if (!c.figures.empty()) h << "</ul>\n";
@@ -346,9 +348,10 @@ std::string card_markdown(const SolverCard& c, const StandaloneCard* standalone)
 }
 
 void write_solver_cards(const std::string& out, const Tables& tables, const std::vector<CardFigure>& figures,
-                        const std::string& style, std::ostream& index_html, std::ostream& report_md) {
+                        const std::string& style, std::ostream& index_html, std::ostream& report_md,
+                        const std::string& nav) {
   fs::create_directories(out + "/solvers");
-  index_html << "<h2 id=\"solver-cards\">Solver cards</h2>\n<p>One page per registered solver: its formula, "
+  index_html << "<p id=\"solver-cards\">One page per registered solver: its formula, "
                 "order and cost from its source, its stability region, its results on every scene and "
                 "the figures it appears in.</p>\n<ul>\n";
   report_md << "## Solver cards\n\nOne card per registered solver (also as solvers/NAME.html): its formula, "
@@ -358,7 +361,7 @@ void write_solver_cards(const std::string& out, const Tables& tables, const std:
   for (const auto& entry : solver_registry()) {
     const SolverCard card = solver_card(entry, tables, figures);
     OutputFile page(out + "/solvers/" + entry.name + ".html");
-    page.stream() << card_html(card, style);
+    page.stream() << card_html(card, style, nullptr, nav);
     page.commit();
     index_html << "<li><a href=\"solvers/" << html_escape(entry.name) << ".html\">" << html_escape(entry.name)
                << "</a>: " << html_escape(entry.summary) << "</li>\n";

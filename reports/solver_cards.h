@@ -77,7 +77,9 @@ struct StandaloneCard {
 // The card as a page of its own (links relative to DIR/solvers/) and as a markdown
 // subsection of report.md (links relative to DIR); with `standalone`, both relative to
 // the folder they are in.
-std::string card_html(const SolverCard& card, const std::string& style, const StandaloneCard* standalone = nullptr);
+// `nav`: the report's navigation bar for the page (reports/pages.h), "" for a link back.
+std::string card_html(const SolverCard& card, const std::string& style, const StandaloneCard* standalone = nullptr,
+                      const std::string& nav = "");
 std::string card_markdown(const SolverCard& card, const StandaloneCard* standalone = nullptr);
 
 // Writes DIR/solvers/NAME.html for every registered solver (atomically, support/output_file.h)
@@ -85,6 +87,6 @@ std::string card_markdown(const SolverCard& card, const StandaloneCard* standalo
 // cards" section.
 void write_solver_cards(const std::string& out, const Tables& tables,
                         const std::vector<CardFigure>& figures, const std::string& style,
-                        std::ostream& index_html, std::ostream& report_md);
+                        std::ostream& index_html, std::ostream& report_md, const std::string& nav = "");
 
 }  // namespace solverlab

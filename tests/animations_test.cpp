@@ -20,6 +20,7 @@
 #include "experiments/animation.h"
 #include "experiments/experiment.h"
 #include "tests/cli_helpers.h"
+#include "tests/suite_helpers.h"
 
 namespace solverlab {
 namespace {
@@ -86,7 +87,7 @@ TEST(Animations, TheGifParserCountsFramesAndRefusesABrokenFile) {
 TEST(Animations, TheSuiteDrawsThreeGifsOfFortyFramesUnderThreeMegabytesEmbedded) {
   const auto r = testing::run_cli("suite --quick --only animations --out anim --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string html = testing::read_file("anim/index.html"), md = testing::read_file("anim/report.md");
+  const std::string html = testing::report_html("anim"), md = testing::read_file("anim/report.md");
   for (const std::string name : {"animation-kepler", "animation-rope-chain", "animation-bouncing-ball"}) {
     const std::string path = "anim/animations/" + name + ".gif";
     ASSERT_TRUE(fs::is_regular_file(path)) << path;

@@ -188,7 +188,7 @@ TEST(OutputPaths, ReportOverItsOwnReportNeedsForce) {
   EXPECT_EQ(read_file("out/own/index.html"), before);
   const auto forced = run_cli("report --from out/own --out out/own --force");
   EXPECT_EQ(forced.exit_code, 0) << forced.err;
-  EXPECT_EQ(read_file("out/own/index.html").find("not drawn"), std::string::npos);
+  EXPECT_EQ(testing::report_html("out/own").find("not drawn"), std::string::npos);
 }
 
 // A hint an error message gives, applied: each `--name=value` or `--name VALUE` it suggests

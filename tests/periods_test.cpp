@@ -68,8 +68,8 @@ TEST(Periods, DahlquistHasAPeriodOnlyOnTheImaginaryAxis) {
 
 TEST(Periods, DescribeShowsThePeriodOrThatThereIsNone) {
   const auto with = run_cli("describe harmonic --set omega=4");
-  EXPECT_NE(with.out.find("period: " + std::to_string(2 * std::numbers::pi / 4).substr(0, 6)), std::string::npos)
-      << with.out;
+  // 2 pi / 4 = 1.5708, shown to 4 significant digits for a person.
+  EXPECT_NE(with.out.find("period: 1.571 "), std::string::npos) << with.out;
   EXPECT_NE(run_cli("describe rope-chain").out.find("period: none"), std::string::npos);
 }
 

@@ -37,8 +37,9 @@ struct CapturedStderr {
 // elapsed / weight done x weight left. Two long cases of 10 s done of 20 s in all after
 // 10 s: 10 s left, where counting the 2 of 10 cases alone would say 40 s.
 TEST(ProgressLine, WeighedUnitsGiveTheEtaByWeight) {
+  // The percentage is by weight too: 10 s of 20 s is half the work, though 2 of 10 cases.
   EXPECT_EQ(ProgressLine::line("suite", 2, 10, 10, "work-precision", 0, 10, 20),
-            "suite: 2/10 (20%), 10.0 s elapsed, ETA 10 s: work-precision");
+            "suite: 2/10 (50%), 10.0 s elapsed, ETA 10 s: work-precision");
   EXPECT_EQ(ProgressLine::line("suite", 2, 10, 10, "work-precision"),
             "suite: 2/10 (20%), 10.0 s elapsed, ETA 40 s: work-precision");
   // The line object keeps the weights it is given.
@@ -48,8 +49,33 @@ TEST(ProgressLine, WeighedUnitsGiveTheEtaByWeight) {
   line.add_total(3, 12.0);  // a 10 s case and two of 1 s
   now = 10;
   line.advance("long", 10.0);
-  EXPECT_NE(captured.text.str().find("1/3 (33%), 10.0 s elapsed, ETA 2 s: long"), std::string::npos)
+  EXPECT_NE(captured.text.str().find("1/3 (83%), 10.0 s elapsed, ETA 2 s: long"), std::string::npos)  // 10/12
       << captured.text.str();
+}
+
+// Stages (the suite's cases, then its figures): each counted on its own, the percentage of
+// the whole by weight. The figures' reserve, made before the cases start, is what they weigh
+// when they come, so the whole is known from the start and the percentage never falls;
+// without the reserve the figures join the total and it falls (the flip).
+TEST(ProgressLine, AReservedStageKeepsTheWholeAndThePercentageNeverFalls) {
+  for (const bool reserved : {true, false}) {
+    SCOPED_TRACE(reserved ? "reserved" : "not reserved");
+    CapturedStderr err;
+    double now = 0;
+    ProgressLine line("suite", 0, true, 0, [&] { return now; });
+    line.stage("cases", 2, 8.0);  // two cases of 4 s
+    if (reserved) line.reserve(2.0);  // the figures: 2 s expected
+    now = 4, line.advance("a", 4.0);
+    now = 8, line.advance("b", 4.0);
+    const std::string after_cases = err.text.str();
+    EXPECT_NE(after_cases.find(reserved ? "2/2 cases (80%)" : "2/2 cases (100%)"), std::string::npos) << after_cases;
+    line.stage("figures", 4, 4 * 0.3);  // four figures, estimated 0.3 s each
+    now = 9, line.advance("f1", 0.3);
+    const std::string after_figure = err.text.str().substr(after_cases.size());
+    // Reserved: each figure weighs 2 s / 4 of the whole 10 s (85%); not: 0.3 of 9.2 s (90%) after 100%.
+    EXPECT_NE(after_figure.find(reserved ? "1/4 figures (85%)" : "1/4 figures (90%)"), std::string::npos)
+        << after_figure;
+  }
 }
 
 // A single command's line waits for its delay (command_progress_delay): nothing before,
@@ -109,7 +135,18 @@ TEST(SuiteProgress, ATerminalGetsOneLiveLineWithAnEta) {
   ASSERT_EQ(tty.exit_code, 0) << tty.out;
   const std::string& out = tty.out;
   EXPECT_NE(out.find("\r\033[Ksuite: "), std::string::npos) << out;   // redrawn in place
-  EXPECT_TRUE(std::regex_search(out, std::regex(R"(suite: \d+/\d+ \(\d+%\), [0-9.]+ s elapsed, ETA \d+)"))) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(suite: \d+/\d+ (cases|figures) \(\d+%\), [0-9.]+ s elapsed, ETA \d+)")))
+      << out;
+  // A line from the start, before any case is done (the ticker), with the cases' total.
+  EXPECT_TRUE(std::regex_search(out, std::regex(R"(suite: 0/\d+ cases \(0%\), 0\.\d s elapsed)"))) << out;
+  // The percentage of the whole never falls, from the first case to the last figure.
+  long last = -1;
+  const std::regex percent(R"(\((\d+)%\))");
+  for (auto it = std::sregex_iterator(out.begin(), out.end(), percent); it != std::sregex_iterator(); ++it) {
+    const long p = std::stol((*it)[1]);
+    EXPECT_GE(p, last) << out;
+    last = p;
+  }
   EXPECT_NE(out.find(": drawing backwind-iterations/"), std::string::npos) << "the figures are not counted: " << out;
   EXPECT_NE(out.find("(100%)"), std::string::npos) << out;
   EXPECT_EQ(out.find("cases done"), std::string::npos) << "a terminal got the pipe's lines: " << out;

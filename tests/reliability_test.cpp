@@ -234,7 +234,7 @@ TEST(Figures, AFailingGnuplotIsReportedPerFigureAndTheDataStay) {
   EXPECT_GT(figures, 0);
   EXPECT_NE(r.err.find("simulated failure"), std::string::npos) << "gnuplot's reason is passed on";
   EXPECT_EQ(testing::data_tables(out), testing::data_tables(reference.dir));
-  EXPECT_NE(testing::read_file(out + "/index.html").find("Figure not drawn"), std::string::npos);
+  EXPECT_NE(testing::report_html(out).find("Figure not drawn"), std::string::npos);
 }
 
 // Numerical failure is a result: Newton's failure is the run's recorded failure (exit 3),

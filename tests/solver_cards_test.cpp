@@ -160,7 +160,7 @@ TEST(SolverCards, LinksEveryFigureThatShowsTheSolverAndNoOther) {
   EXPECT_EQ(card.extents.theory_real, "2.79");       // 1 + z + ... + z^4/24 = -1 at z = -2.785
   EXPECT_EQ(card.extents.theory_imaginary, "2.83");  // 2 sqrt 2
   const std::string html = card_html(card, "");
-  EXPECT_NE(html.find("<a href=\"../index.html#orders\">orders title</a>"), std::string::npos) << html;
+  EXPECT_NE(html.find("<a href=\"../exp.html#orders\">orders title</a>"), std::string::npos) << html;
   EXPECT_NE(html.find("<img class=\"region\" src=\"../exp/regions.png\""), std::string::npos) << html;
   EXPECT_EQ(html.find("euler-only"), std::string::npos);
   const SolverCard odeint = solver_card(find_solver("odeint-rk4"), tables, figures);
@@ -196,11 +196,11 @@ TEST(SolverCards, EveryRegisteredSolverHasACardAndALink) {
   EXPECT_TRUE(saw_added);
 }
 
-// The report of a suite run as a user runs it has the cards, linked from index.html.
+// The report of a suite run as a user runs it has the cards, linked from solvers.html.
 TEST(SuiteReport, HasASolverCardForEveryCompiledInSolver) {
   const auto& r = testing::cached_suite("claims", "--quick --only claims");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string index = testing::read_file(r.dir + "/index.html");
+  const std::string index = testing::read_file(r.dir + "/solvers.html");
   const std::string md = testing::read_file(r.dir + "/report.md");
   for (const auto& entry : solver_registry()) {
     if (entry.name.rfind("registered-", 0) == 0) continue;  // registered in this test process only

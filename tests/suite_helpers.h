@@ -170,4 +170,38 @@ inline std::string xml_problem(const std::string& text) {
   return "";
 }
 
+// The tables of one experiment as the report assembled them (DIR/<experiment>/*.csv).
+inline Tables tables_of(const std::string& dir, const Experiment& e) {
+  Tables tables;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir + "/" + e.name, ec))
+    if (entry.path().extension() == ".csv") {
+      CsvTable t = read_csv(entry.path().string());
+      tables[t.name] = t;
+    }
+  return tables;
+}
+
+// The report's HTML pages (reports/pages.h): the index, the summary, one page per
+// experiment, the cards' list and every card (solvers/NAME.html), as paths relative to DIR,
+// sorted.
+inline std::vector<std::string> report_pages(const std::string& dir) {
+  std::vector<std::string> pages;
+  for (const std::string folder : {"", "solvers/"}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir + "/" + folder, ec))
+      if (e.is_regular_file() && e.path().extension() == ".html") pages.push_back(folder + e.path().filename().string());
+  }
+  std::sort(pages.begin(), pages.end());
+  return pages;
+}
+
+// The report's top-level pages, one after the other (the text a test searches).
+inline std::string report_html(const std::string& dir) {
+  std::string all;
+  for (const auto& page : report_pages(dir))
+    if (page.find('/') == std::string::npos) all += read_file(dir + "/" + page);
+  return all;
+}
+
 }  // namespace solverlab::testing

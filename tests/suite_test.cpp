@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "experiments/experiment.h"
 #include "support/interrupt.h"
@@ -28,16 +31,7 @@ const SuiteOutput& quick_suite() {
   return r;
 }
 
-// The tables of one experiment as the report assembled them.
-Tables tables_of(const std::string& dir, const Experiment& e) {
-  Tables tables;
-  for (const auto& entry : fs::directory_iterator(dir + "/" + e.name))
-    if (entry.path().extension() == ".csv") {
-      CsvTable t = read_csv(entry.path().string());
-      tables[t.name] = t;
-    }
-  return tables;
-}
+using testing::tables_of;
 
 TEST(SuiteQuick, FinishesWithExitCodeZero) {
   const auto& s = quick_suite();
@@ -48,7 +42,7 @@ TEST(SuiteQuick, FinishesWithExitCodeZero) {
 // not drawn shows here with gnuplot's own message.
 TEST(SuiteQuick, IndexReportsNoFigureNotDrawn) {
   const auto& s = quick_suite();
-  const std::string html = testing::read_file(s.dir + "/index.html");
+  const std::string html = testing::report_html(s.dir);
   ASSERT_FALSE(html.empty());
   const auto at = html.find("not drawn");
   EXPECT_EQ(at, std::string::npos) << html.substr(at == std::string::npos ? 0 : at, 600) << "\n" << s.err;
@@ -103,14 +97,16 @@ TEST(SuiteQuick, EveryCsvHasTheHeaderItPromisesAndNoNonFiniteValue) {
   EXPECT_FALSE(checked.empty());
 }
 
-TEST(SuiteQuick, EveryLinkAndImageInIndexResolves) {
+// Every page of the report (reports/pages.h): each link and image resolves, from the page's
+// own folder, to a file inside the report folder (a report copied elsewhere still reads),
+// and each anchor to an id of the page it names.
+TEST(SuiteQuick, EveryLinkAndImageOfEveryPageResolves) {
   const auto& s = quick_suite();
-  const std::string html = testing::read_file(s.dir + "/index.html");
-  ASSERT_FALSE(html.empty());
-  EXPECT_NE(html.find("</html>"), std::string::npos);
+  const auto pages = testing::report_pages(s.dir);
+  ASSERT_GT(pages.size(), experiment_registry().size()) << "one page per experiment, the index and the cards";
   // The values of an attribute (` name="value"`), in order; std::regex would do but
   // draws a false -Wmaybe-uninitialized from libstdc++ 12 in sanitizer builds.
-  auto values = [&](const std::string& name) {
+  auto values = [](const std::string& html, const std::string& name) {
     std::vector<std::string> found;
     const std::string key = " " + name + "=\"";
     for (size_t at = html.find(key); at != std::string::npos; at = html.find(key, at + 1)) {
@@ -119,18 +115,28 @@ TEST(SuiteQuick, EveryLinkAndImageInIndexResolves) {
     }
     return found;
   };
-  std::set<std::string> ids;
-  for (const auto& id : values("id")) ids.insert(id);
+  std::map<std::string, std::set<std::string>> ids;  // page -> its ids
+  for (const auto& page : pages)
+    for (const auto& id : values(testing::read_file(s.dir + "/" + page), "id")) ids[page].insert(id);
   int links = 0;
-  for (const char* attribute : {"href", "src"}) {
-    for (const auto& target : values(attribute)) {
-      ++links;
-      if (target.rfind("http://", 0) == 0 || target.rfind("https://", 0) == 0) continue;
-      if (!target.empty() && target[0] == '#') {
-        EXPECT_TRUE(ids.count(target.substr(1))) << "anchor " << target;
-        continue;
+  for (const auto& page : pages) {
+    SCOPED_TRACE(page);
+    const std::string html = testing::read_file(s.dir + "/" + page);
+    EXPECT_NE(html.find("</html>"), std::string::npos);
+    EXPECT_NE(html.find("<nav class=\"bar\">"), std::string::npos) << "every page has the bar";
+    const fs::path folder = fs::path(page).parent_path();
+    for (const char* attribute : {"href", "src"}) {
+      for (const auto& target : values(html, attribute)) {
+        ++links;
+        if (target.rfind("http://", 0) == 0 || target.rfind("https://", 0) == 0) continue;
+        const size_t hash = target.find('#');
+        const std::string file = target.substr(0, hash);
+        const std::string in_report = file.empty() ? page : (folder / file).lexically_normal().string();
+        EXPECT_NE(in_report.rfind("..", 0), 0u) << target << " leaves the report folder";
+        EXPECT_TRUE(fs::is_regular_file(s.dir + "/" + in_report)) << target;
+        if (hash != std::string::npos)
+          EXPECT_TRUE(ids[in_report].count(target.substr(hash + 1))) << "anchor " << target;
       }
-      EXPECT_TRUE(fs::is_regular_file(s.dir + "/" + target)) << target;
     }
   }
   EXPECT_GT(links, 0);
@@ -222,6 +228,64 @@ TEST(BrowserReport, OpensInHeadlessChromium) {
   EXPECT_TRUE(testing::is_png(shot));
   EXPECT_GT(fs::file_size(shot), 20000u) << "a blank page compresses to a few kB";
   fs::remove_all(profile);
+}
+
+// The height a page may have: 15 screens of a 1280 x 800 window.
+constexpr int kScreen = 800, kScreensPerPage = 15;
+
+// Every page of the quick suite's report, opened in headless Chromium at 1280 px wide, inside
+// one harness page (frames of file:// pages, read with --allow-file-access-from-files): its
+// height is at most 15 screens, its rendered text shows no TeX (no dollar sign, no \frac,
+// \mathbf, \text or other backslash command), every image has loaded, and no table is wider
+// than its place on the page.
+TEST(BrowserReport, EveryPageFitsShowsNoTexAndLoadsEveryImage) {
+  const char* chromium = "/usr/bin/chromium";
+  if (::access(chromium, X_OK) != 0) GTEST_SKIP() << chromium << " is not installed";
+  const auto& s = quick_suite();
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const std::string dir = fs::absolute(s.dir).string();
+  const auto pages = testing::report_pages(s.dir);
+  ASSERT_GT(pages.size(), experiment_registry().size());
+  const std::string work = fs::absolute(testing::fresh_dir("browser_pages")).string();
+  std::ofstream harness(work + "/harness.html");
+  harness << "<!doctype html><html><body>";
+  for (const auto& p : pages)
+    harness << "<iframe src=\"file://" << dir << "/" << p << "\" width=\"1280\" height=\"" << kScreen << "\"></iframe>";
+  harness << R"(<script>window.addEventListener('load',function(){var out=[];
+document.querySelectorAll('iframe').forEach(function(f){var d=f.contentDocument;var name=f.src.substr(f.src.indexOf('://')+3);
+if(!d||!d.body){out.push(name+' unreadable');return;}
+var bad=0;for(var i=0;i<d.images.length;i++){var m=d.images[i];if(!(m.complete&&m.naturalWidth>0))bad++;}
+var t=d.body.innerText,tex=/\$|\\[a-zA-Z]+/.exec(t);var wide=0;
+d.querySelectorAll('table').forEach(function(tb){if(tb.scrollWidth>tb.parentElement.clientWidth+1)wide++;});
+out.push(name+'|'+d.documentElement.scrollHeight+'|'+d.images.length+'|'+bad+'|'+wide+'|'+(tex?t.substr(Math.max(0,tex.index-30),70).replace(/\s+/g,' '):''));});
+var p=document.createElement('pre');p.id='result';p.textContent=out.join('\n');document.body.appendChild(p);});</script></body></html>)";
+  harness.close();
+  const std::string dom = work + "/dom.html";
+  const std::string command = std::string(chromium) +
+                              " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+                              "--disable-background-networking --disable-component-update --disable-sync "
+                              "--allow-file-access-from-files --virtual-time-budget=10000 --user-data-dir=" +
+                              work + "/profile --dump-dom file://" + work + "/harness.html >" + dom + " 2>" + work +
+                              "/log";
+  ASSERT_EQ(std::system(command.c_str()), 0) << testing::read_file(work + "/log");
+  const std::string out = testing::read_file(dom);
+  const size_t at = out.find("<pre id=\"result\">");
+  ASSERT_NE(at, std::string::npos) << out.substr(0, 2000);
+  std::istringstream lines(out.substr(at + 17, out.find("</pre>", at) - at - 17));
+  size_t seen = 0;
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, '|');) f.push_back(x);
+    ASSERT_GE(f.size(), 5u) << line;
+    SCOPED_TRACE(f[0]);
+    ++seen;
+    EXPECT_LE(std::stoi(f[1]), kScreen * kScreensPerPage) << "page height in px";
+    EXPECT_EQ(f[3], "0") << "images not loaded, of " << f[2];
+    EXPECT_EQ(f[4], "0") << "tables wider than the page";
+    EXPECT_TRUE(f.size() == 5 || f[5].empty()) << "raw TeX in the text: " << f[5];
+  }
+  EXPECT_EQ(seen, pages.size()) << "every page measured";
 }
 
 }  // namespace
