@@ -83,7 +83,8 @@ int command_cheapest(const Arguments& a) {
   for (const auto& r : requests) {
     const Cheapest c = cheapest(r, report);
     progress.clear();  // the answer's line, on a terminal, starts at the margin
-    o << (format == "json" ? cheapest_json(c) : format == "csv" ? cheapest_csv_row(c) : cheapest_text(c))
+    // The text is for a person: 4 significant digits (csv and json keep every digit).
+    o << (format == "json" ? cheapest_json(c) : format == "csv" ? cheapest_csv_row(c) : round_numbers_in(cheapest_text(c), 4))
       << "\n" << std::flush;
     runs_done += c.runs + 1;  // its probes and the timed answer
     ++done;

@@ -12,6 +12,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "support/format.h"
 #include "experiments/metrics/check_card_tables.h"
 #include "experiments/metrics/solver_check.h"
 #include "reports/check_card.h"
@@ -64,7 +65,7 @@ int command_check(const Arguments& a) {
   ProgressLine progress = command_progress(a, "check " + spec);
   const SolverCheck result = check_solver(spec, a.has("quick"));
   progress.finish();
-  std::cout << (format == "json" ? solver_check_json(result) + "\n" : solver_check_text(result));
+  std::cout << (format == "json" ? solver_check_json(result) + "\n" : round_numbers_in(solver_check_text(result), 4));
   if (out) {
     const CheckCardResult card = write_check_card(*out, result, check_card_tables(result));
     std::cerr << "card: " << card.html << ", " << card.markdown << "\n";

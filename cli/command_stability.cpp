@@ -60,7 +60,7 @@ int command_stability(const Arguments& a) {
     return 0;
   }
   out << s.solver << " on " << rq.problem << ", " << s.steps << " steps per run\n"
-            << s.verdict << "\n";
+            << round_numbers_in(s.verdict, 4) << "\n";  // for a person: 4 significant digits
   if (s.omega_max_dt_per_f_eval)
     out << "per f-evaluation: omega_max dt / " << *s.f_evals_per_step << " = "
         << format_significant(*s.omega_max_dt_per_f_eval, 4) << "\n";
@@ -71,7 +71,7 @@ int command_stability(const Arguments& a) {
   if (s.theory)
     out << "from " << s.theory->source << ": "
               << (std::isinf(s.theory->value) ? "no limit (stable on the whole ray)"
-                                              : "omega_max dt = " + format_significant(s.theory->value, 7))
+                                              : "omega_max dt = " + format_significant(s.theory->value, 4))
               << "\n";
   out << "criterion: " << s.criterion << "\n";
   file.commit();

@@ -168,7 +168,7 @@ th{background:#eef}table.sortable th{cursor:pointer}figure{margin:0;border:1px s
 figure img{max-width:100%;height:auto;display:block}figcaption{margin-top:.4em;font-size:.85em}
 .figures{display:grid;grid-template-columns:repeat(auto-fill,minmax(520px,1fr));gap:1em;margin:1em 0}
 .missing{color:#a00;font-weight:bold}.info td:first-child{font-weight:bold}
-img.thumb{width:120px;height:auto}.table-wrap{overflow-x:auto;max-width:100%}.table-wrap td{overflow-wrap:normal;word-break:normal;hyphens:auto}
+img.thumb{width:96px;height:auto}.table-wrap{overflow-x:auto;max-width:100%}.table-wrap td{overflow-wrap:normal;word-break:normal;hyphens:auto}
 .table-wrap td:first-child{min-width:7em}details{margin:.6em 0}summary{cursor:pointer}
 .findings{display:grid;grid-template-columns:repeat(4,1fr);gap:.7em}.finding{border:1px solid #dde;background:#fcfcff;padding:.4em;font-size:.8em;line-height:1.3}
 .finding img{width:100%;height:auto;max-height:190px;object-fit:contain;display:block}

@@ -46,6 +46,14 @@ TEST(SuitePlan, HarmonicPlanDrawsItsFiguresAndMatchesTheory) {
                         "case1/case1-stability.png"})
     EXPECT_TRUE(fs::exists("out/h/" + std::string(f))) << f;
   EXPECT_NE(read_file("out/h/suite.manifest").find("\nplan=plan.json\n"), std::string::npos);
+  // The report says it is of a plan, not the suite's size, and has no empty Summary.
+  const std::string md = read_file("out/h/report.md");
+  EXPECT_NE(md.find("# solverlab report of a plan\n"), std::string::npos);
+  EXPECT_NE(md.find("| plan | a plan, not the suite: plan.json, "), std::string::npos) << md.substr(0, 2000);
+  EXPECT_EQ(md.find("full size"), std::string::npos);
+  if (const size_t summary = md.find("## Summary\n\n"); summary != std::string::npos) {
+    EXPECT_NE(md.compare(summary + 12, 3, "## "), 0) << "an empty Summary";
+  }
   const CsvTable energy = read_csv("out/h/case1/case1-energy.csv");
   const auto euler = rows_of(energy, "euler"), verlet = rows_of(energy, "velocity-verlet");
   ASSERT_FALSE(euler.empty());

@@ -134,8 +134,9 @@ TEST(SuiteQuick, EveryLinkAndImageOfEveryPageResolves) {
         const std::string in_report = file.empty() ? page : (folder / file).lexically_normal().string();
         EXPECT_NE(in_report.rfind("..", 0), 0u) << target << " leaves the report folder";
         EXPECT_TRUE(fs::is_regular_file(s.dir + "/" + in_report)) << target;
-        if (hash != std::string::npos)
+        if (hash != std::string::npos) {
           EXPECT_TRUE(ids[in_report].count(target.substr(hash + 1))) << "anchor " << target;
+        }
       }
     }
   }
