@@ -67,7 +67,8 @@ class TexReader {
     if (c == '_' || c == '^') {
       const std::string a = argument();
       if (out_ == Out::html) return (c == '_' ? "<sub>" : "<sup>") + a + (c == '_' ? "</sub>" : "</sup>");
-      return std::string(1, c) + (a.size() > 1 && !simple(a) ? "(" + a + ")" : a);
+      const bool grouped = a.size() > 1 && a.front() == '(' && a.back() == ')';  // ^{(0)}: already
+      return std::string(1, c) + (a.size() > 1 && !simple(a) && !grouped ? "(" + a + ")" : a);
     }
     if (c != '\\') return escape(c);
     std::string word;
