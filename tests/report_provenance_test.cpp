@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 
+#include "reports/math_text.h"
 #include "experiments/experiment.h"
 #include "tests/suite_helpers.h"
 
@@ -124,7 +125,8 @@ TEST(SuiteReport, ClaimsTableShowsTheClaimItsVerdictsAndEvidenceTo3DigitsWithIts
     const std::string id = c.text("id");
     EXPECT_EQ(row[0], id);
     for (const auto& cell : row) EXPECT_EQ(long_numbers(cell, 3), std::vector<std::string>{}) << id << ": " << cell;
-    EXPECT_NE(row[2].find(c.text("quote")), std::string::npos) << id << ": the notes' words";
+    // The notes' words, their TeX formulas as plain text (reports/math_text.h).
+    EXPECT_NE(row[2].find(plain_text(c.text("quote"))), std::string::npos) << id << ": the notes' words";
     EXPECT_NE(row[2].find(c.text("slide")), std::string::npos) << id;
     EXPECT_NE(row[4].find("expected " + c.text("expected")), std::string::npos) << id << ": " << row[4];
     EXPECT_NE(row[4].find("observed " + c.text("observed")), std::string::npos) << id << ": " << row[4];
