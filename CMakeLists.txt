@@ -24,6 +24,48 @@ endif()
 
 include(GNUInstallDirs)
 
+# The layers, one static library each, linked only downward (docs/architecture.md):
+#   support <- problems <- solvers <- experiments <- reports <- cli
+# A layer compiles against its own folder and the layers below it, and nothing else: its
+# include path is a folder of links made here (build/layers/<layer>/<folder> -> the source
+# folder), so an upward #include is "No such file or directory", a build error.
+# Globbing keeps 'add a solver' to one new file plus one registration line.
+set(SOLVERLAB_LAYERS)
+function(solverlab_layer layer)
+  cmake_parse_arguments(L "" "" "SOURCES;BELOW;EXCLUDE" ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${root})
+  if(NOT EXISTS ${root}/${layer})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
+  endif()
+  set(globs)
+  foreach(pattern ${L_SOURCES})
+    list(APPEND globs ${CMAKE_SOURCE_DIR}/${pattern})
+  endforeach()
+  file(GLOB sources CONFIGURE_DEPENDS ${globs})
+  list(FILTER sources EXCLUDE REGEX ".*/cli/main\\.cpp$|.*/support/counting_new\\.cpp$")
+  foreach(pattern ${L_EXCLUDE})  # regular expressions of files left out (the wasm build's)
+    list(FILTER sources EXCLUDE REGEX "${pattern}")
+  endforeach()
+  add_library(solverlab_${layer} STATIC ${sources})
+  # Installed, every layer's headers sit in one folder, include/solverlab/<folder>/, so
+  # `#include "solvers/solver.h"` reads the same in a program built against the package.
+  target_include_directories(solverlab_${layer} PUBLIC $<BUILD_INTERFACE:${root}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/solverlab>)
+  target_link_libraries(solverlab_${layer} PUBLIC ${L_BELOW} PRIVATE $<BUILD_INTERFACE:solverlab_warnings>)
+  set_target_properties(solverlab_${layer} PROPERTIES EXPORT_NAME ${layer})
+  set(SOLVERLAB_LAYERS ${SOLVERLAB_LAYERS} solverlab_${layer} PARENT_SCOPE)
+endfunction()
+
+# The WebAssembly build of the lab (preset wasm, Emscripten's toolchain): the same sources
+# of support/, problems/, solvers/ and the experiments the lab needs, compiled into the
+# lab page; GSL and SUNDIALS stay native-only (cmake/wasm.cmake says which files).
+if(EMSCRIPTEN)
+  include(cmake/wasm.cmake)
+  return()
+endif()
+
+
 # Every dependency comes from Debian's packages (scripts/setup.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -64,35 +106,6 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_G
   target_compile_options(solverlab_warnings INTERFACE ${SOLVERLAB_GCC12_QUIET})
 endif()
 
-# The layers, one static library each, linked only downward (docs/architecture.md):
-#   support <- problems <- solvers <- experiments <- reports <- cli
-# A layer compiles against its own folder and the layers below it, and nothing else: its
-# include path is a folder of links made here (build/layers/<layer>/<folder> -> the source
-# folder), so an upward #include is "No such file or directory", a build error.
-# Globbing keeps 'add a solver' to one new file plus one registration line.
-set(SOLVERLAB_LAYERS)
-function(solverlab_layer layer)
-  cmake_parse_arguments(L "" "" "SOURCES;BELOW" ${ARGN})
-  set(root ${CMAKE_BINARY_DIR}/layers/${layer})
-  file(MAKE_DIRECTORY ${root})
-  if(NOT EXISTS ${root}/${layer})
-    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
-  endif()
-  set(globs)
-  foreach(pattern ${L_SOURCES})
-    list(APPEND globs ${CMAKE_SOURCE_DIR}/${pattern})
-  endforeach()
-  file(GLOB sources CONFIGURE_DEPENDS ${globs})
-  list(FILTER sources EXCLUDE REGEX ".*/cli/main\\.cpp$|.*/support/counting_new\\.cpp$")
-  add_library(solverlab_${layer} STATIC ${sources})
-  # Installed, every layer's headers sit in one folder, include/solverlab/<folder>/, so
-  # `#include "solvers/solver.h"` reads the same in a program built against the package.
-  target_include_directories(solverlab_${layer} PUBLIC $<BUILD_INTERFACE:${root}>
-                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/solverlab>)
-  target_link_libraries(solverlab_${layer} PUBLIC ${L_BELOW} PRIVATE $<BUILD_INTERFACE:solverlab_warnings>)
-  set_target_properties(solverlab_${layer} PROPERTIES EXPORT_NAME ${layer})
-  set(SOLVERLAB_LAYERS ${SOLVERLAB_LAYERS} solverlab_${layer} PARENT_SCOPE)
-endfunction()
 solverlab_layer(support SOURCES support/*.cpp)
 target_link_libraries(solverlab_support PUBLIC Eigen3::Eigen Boost::headers GSL::gsl)
 solverlab_layer(problems SOURCES problems/*.cpp BELOW solverlab_support)
@@ -120,6 +133,12 @@ target_link_libraries(solverlab_experiments PRIVATE $<BUILD_INTERFACE:nlohmann_j
 solverlab_layer(reports SOURCES reports/*.cpp BELOW solverlab_experiments)
 solverlab_layer(cli SOURCES cli/*.cpp BELOW solverlab_reports)
 target_link_libraries(solverlab_cli PUBLIC CLI11::CLI11)
+# `solverlab lab` copies the lab page that the wasm build (preset wasm, cmake/wasm.cmake) made;
+# it looks beside the binary when installed (share/solverlab/) and then here.
+set(SOLVERLAB_LAB_PAGE ${CMAKE_SOURCE_DIR}/build/wasm/lab-page.html CACHE FILEPATH
+    "The wasm build's lab page, for `solverlab lab`")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/cli/command_lab.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SOLVERLAB_LAB_PAGE=\"${SOLVERLAB_LAB_PAGE}\"")
 # Boost 1.74's uBLAS (rosenbrock4's state and Jacobian types) calls std::allocator::construct,
 # removed in C++20: that one file is compiled as C++17 (same libstdc++ ABI).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/solvers/references/odeint_rosenbrock4.cpp
@@ -204,6 +223,7 @@ endif()
 # another project (examples/consumer/, which CI builds against a scratch prefix).
 set(SOLVERLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/solverlab)
 install(TARGETS solverlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${SOLVERLAB_LAB_PAGE} DESTINATION ${CMAKE_INSTALL_DATADIR}/solverlab OPTIONAL)
 install(TARGETS ${SOLVERLAB_LAYERS} solverlab_core EXPORT solverlabTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(layer ${SOLVERLAB_LAYERS})

@@ -34,6 +34,7 @@ const std::vector<Command>& commands() {
       {"report", "the report again from a suite's CSVs (merges shards)", define_report, command_report},
       {"check", "every check the built-in solvers pass, on one solver: PASS/FAIL (exit 1 on a failure)",
        define_check, command_check},
+      {"lab", "the lab: lab.html, the solvers live in a browser (needs the wasm build)", define_lab, command_lab},
   };
   return table;
 }

@@ -25,6 +25,7 @@ SOLVERLAB_COMMAND(report)
 SOLVERLAB_COMMAND(claims)
 SOLVERLAB_COMMAND(animate)
 SOLVERLAB_COMMAND(check)
+SOLVERLAB_COMMAND(lab)
 #undef SOLVERLAB_COMMAND
 
 // A single command's live progress line on stderr (support/progress.h): on a terminal,

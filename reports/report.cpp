@@ -18,6 +18,7 @@
 #include "reports/markup.h"
 #include "reports/performance.h"
 #include "reports/guide.h"
+#include "reports/lab_link.h"
 #include "reports/solver_cards.h"
 #include "reports/summary.h"
 #include "support/errors.h"
@@ -352,7 +353,10 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
   html << "</table>\n<nav><a href=\"#summary\">Summary</a>" << (guide.empty() ? "" : "<a href=\"#guide\">Which solver</a>");
   for (const auto& d : drawn) html << "<a href=\"#" << d.experiment->name << "\">" << html_escape(d.experiment->title) << "</a>";
   html << "<a href=\"#solver-cards\">Solver cards</a>";
-  html << "</nav>\n<h2 id=\"summary\">Summary</h2>\n";
+  html << "<a href=\"lab.html\">The lab</a>";  // lab.html beside this report (`solverlab lab`)
+  html << "</nav>\n<p>The lab (<a href=\"lab.html\">lab.html</a>) replays a figure's settings live in a "
+          "browser, with the same solvers compiled to WebAssembly (each trajectory figure's \"open in the lab\"); "
+          "write it beside this report with <code>solverlab lab --out " << html_escape(out) << "</code>.</p>\n<h2 id=\"summary\">Summary</h2>\n";
   md << "\n## Summary\n\n";
   for (const auto& t : summary_tables(tables)) write_report_table(html, md, t, "", {});
   if (!guide.empty()) {
@@ -385,8 +389,9 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
         html << "<p class=\"missing\">Figure not drawn: " << html_escape(r.error) << "</p>";
       html << "<figcaption><b>" << html_escape(f.title) << ".</b> " << html_escape(f.caption)
            << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
-           << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate)
-           << "</code>)</figcaption></figure>\n";
+           << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate) << "</code>"
+           << (f.lab ? "; <a class=\"lab-link\" href=\"" + html_escape(lab_href(*f.lab)) + "\">open in the lab</a>" : "")
+           << ")</figcaption></figure>\n";
       if (r.ok && f.animation)
         md << "![" << f.title << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
       else if (r.ok)

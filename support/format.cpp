@@ -3,6 +3,7 @@
 #include "support/errors.h"
 
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -14,8 +15,19 @@ std::string format_number(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buffer[64];
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 170000
+  // libc++ before 17 (Emscripten 3.1's, the lab's wasm build) has no floating-point
+  // to_chars: the fewest %g digits that read back to x, the same value as to_chars's
+  // shortest form (the style may differ: 1e+05 for 100000).
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+    if (std::strtod(buffer, nullptr) == x) break;
+  }
+  return buffer;
+#else
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, end);
+#endif
 }
 
 std::string format_significant(double x, int digits) {
@@ -88,8 +100,21 @@ std::optional<double> parse_number(const std::string& text) {
   double x;
   const char* first = text.data();
   if (!text.empty() && *first == '+') ++first;
+#if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 200000
+  // libc++ before 20 (Emscripten 3.1's, the lab's wasm build) has no floating-point
+  // from_chars. musl's strtod rounds correctly too; what from_chars refuses is refused here
+  // as well: white space or a sign after the optional '+', hexadecimal, and out of range.
+  if (text.empty() || std::isspace(static_cast<unsigned char>(*first)) || *first == '+') return std::nullopt;
+  const char* digits = first + (*first == '-');
+  if (digits[0] == '0' && (digits[1] == 'x' || digits[1] == 'X')) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  x = std::strtod(first, &end);
+  if (errno == ERANGE || end != text.data() + text.size()) return std::nullopt;
+#else
   auto [end, ec] = std::from_chars(first, text.data() + text.size(), x);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+#endif
   return x;
 }
 

@@ -83,11 +83,9 @@ std::string Parameters::echo() const {
 }
 
 static bool parse_double(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  const char* first = text.data();
-  if (*first == '+') ++first;
-  auto [end, ec] = std::from_chars(first, text.data() + text.size(), out);
-  return ec == std::errc() && end == text.data() + text.size();
+  const auto x = parse_number(text);
+  if (x) out = *x;
+  return x.has_value();
 }
 
 void Parameters::set(const std::string& name, const std::string& text, const std::string& owner) {

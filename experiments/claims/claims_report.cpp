@@ -114,6 +114,9 @@ std::string claims_json(const std::vector<ClaimResult>& results) {
       beyond += one.str();
     }
     beyond += "]";
+    std::string solvers = "[";  // the solvers the decision runs (the lab shows a solver's claims)
+    for (const auto& name : c.solvers) solvers += (solvers.size() > 1 ? "," : "") + json_string(name);
+    solvers += "]";
     JsonObject o;
     o.text("id", c.id).text("slide", c.slide).text("quote", c.quote).text("scope", c.scope)
         .text("statement", c.statement)
@@ -122,7 +125,7 @@ std::string claims_json(const std::vector<ClaimResult>& results) {
         .text("verdict", verdict_name(r.observed.verdict)).text("observed", verdict_name(r.observed.verdict))
         .text("detail", r.observed.detail).raw("beyond", beyond).text("teacher_sentence", teacher_sentence(r))
         .boolean("passed", r.passed()).boolean("substituted", r.substituted)
-        .raw("evidence", evidence).raw("cases", cases);
+        .raw("evidence", evidence).raw("cases", cases).raw("solvers", solvers);
     if (s.size() > 1) s += ",\n ";
     s += o.str();
   }
