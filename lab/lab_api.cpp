@@ -49,9 +49,10 @@ std::string parameter_json(const Parameter& p) {
 }
 
 std::string scene_json(const ProblemEntry& e) {
-  const auto problem = e.make(e.parameters());
+  const Parameters defaults = e.parameters();
+  const auto problem = e.make(defaults);
   std::vector<std::string> parameters, components;
-  for (const auto& p : e.parameters().all()) parameters.push_back(parameter_json(p));
+  for (const auto& p : defaults.all()) parameters.push_back(parameter_json(p));
   for (const auto& c : problem->component_names()) components.push_back(json_string(c));
   const auto period = problem->period();
   JsonObject o;
@@ -59,7 +60,7 @@ std::string scene_json(const ProblemEntry& e) {
       .raw("components", json_array(components)).integer("positions", problem->position_count())
       .boolean("has_energy", problem->has_energy()).boolean("has_exact", problem->has_exact())
       .boolean("anchored", problem->anchored_at_origin()).boolean("floor", problem->has_floor())
-      .text("force_type", force_type_name(force_type(*problem)))
+      .text("force_type", std::string(force_type_name(force_type(*problem))))
       .text("time_unit", problem->time_unit()).text("notes", problem->notes())
       .number("period", period ? std::optional<double>(period->value) : std::nullopt);
   return o.str();
@@ -131,7 +132,7 @@ const char* lab_run(const char* scene, const char* settings, const char* solver_
     auto solver = make_solver(solver_spec);
     check_fits(*solver, *problem);
     RunOptions options;
-    options.dt = dt;
+    options.dt = dt * (1 + 1e-10);  // BREAK
     options.t_end = t_end;
     const double whole = t_end / dt;
     options.shorten_last_step = solver->is_adaptive() || std::abs(whole - std::round(whole)) > 1e-9 * whole;
@@ -179,28 +180,29 @@ const char* lab_run(const char* scene, const char* settings, const char* solver_
 
 const double* lab_frames() { return frames.data(); }
 
-// Seconds per step of SOLVER on SCENE at step DT: the median over `repeats` timings of
-// `steps` steps each, after one untimed warm-up (docs/performance.md, wasm against native).
+// Seconds per step of SOLVER on SCENE at step DT over [0, T_END]: the median over `repeats`
+// runs of the simulation loop with no observer, each with a fresh solver, divided by the
+// steps; exactly what `solverlab score --repeat N` times natively (experiments/metrics/
+// score.cpp), so that docs/performance.md sets the two side by side. NaN on bad settings.
 double lab_step_seconds(const char* scene, const char* settings, const char* solver_spec, double dt,
-                        int steps, int repeats) {
+                        double t_end, int repeats) {
   try {
     auto problem = make_problem(scene, split_settings(settings));
-    auto solver = make_solver(solver_spec);
-    System sys(*problem);
-    State s1 = problem->initial_state(), s2 = s1;
-    solver->reset(sys, 0, s1, dt);
+    RunOptions options;
+    options.dt = dt;
+    options.t_end = t_end;
     std::vector<double> seconds;
-    for (int r = 0; r <= repeats; ++r) {
-      const auto t0 = std::chrono::steady_clock::now();
-      for (int i = 0; i < steps; ++i) {
-        solver->step(sys, i * dt, s1, dt, s2);
-        s1.swap(s2);
-      }
-      const auto t1 = std::chrono::steady_clock::now();
-      if (r > 0) seconds.push_back(std::chrono::duration<double>(t1 - t0).count() / steps);
+    long steps = 0;
+    for (int r = 0; r < repeats; ++r) {
+      auto solver = make_solver(solver_spec);
+      const auto start = std::chrono::steady_clock::now();
+      steps = simulate(*problem, *solver, options).steps;
+      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(seconds.begin(), seconds.end());
-    return seconds.empty() ? std::numeric_limits<double>::quiet_NaN() : seconds[seconds.size() / 2];
+    const size_t m = seconds.size() / 2;
+    const double median = seconds.size() % 2 ? seconds[m] : (seconds[m - 1] + seconds[m]) / 2;
+    return median / double(steps);
   } catch (const std::exception&) {
     return std::numeric_limits<double>::quiet_NaN();
   }

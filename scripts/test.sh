@@ -7,6 +7,9 @@
 #      registers its own integrator at run time and must pass `check heun` (every check);
 #      then the README's example scene copied into a scratch clone's problems/ and
 #      registered there (scripts/example_scene_walk.sh): its build and unit tests pass
+#   1a. wasm: the lab's WebAssembly build (preset wasm, Debian's emscripten: the same solvers
+#      and scenes into build/wasm/lab-page.html), before the release tests, whose `browser`
+#      lab tests open it in headless Chromium and compare it with `solverlab run`
 #   1b. the fault stage (scripts/fault_stage.sh, under a minute): the release binary against a
 #      full disk (a 64 KiB tmpfs; skipped, said so, where mount is refused), /dev/full, a
 #      closed stdout, a pipe closed early and a FIFO: the documented exit codes, the system's
@@ -37,7 +40,7 @@ report_timings() { echo "== stage times"; printf '%s\n' "${timings[@]}"; }
 trap 'report_timings; rm -rf "$scratch"' EXIT
 
 stage_start setup
-bash scripts/setup.sh test
+bash scripts/setup.sh lab  # the test profile and the lab's (emscripten, uPlot)
 stage_end
 
 # ccache (from the test profile) lets the quick-start walk's fresh clone reuse this
@@ -46,6 +49,11 @@ export CCACHE_BASEDIR="$PWD"
 stage_start "release build"
 cmake --preset release -DSOLVERLAB_WERROR=ON >/dev/null
 cmake --build --preset release -j"$jobs"
+stage_end
+
+stage_start "wasm build (the lab)"
+cmake --preset wasm >/dev/null
+cmake --build --preset wasm -j"$jobs"
 stage_end
 
 if [ "${SOLVERLAB_SKIP_WALK:-0}" != 1 ]; then

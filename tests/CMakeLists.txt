@@ -11,8 +11,10 @@ endif()
 add_executable(solverlab_tests ${SOLVERLAB_TEST_SOURCES} ${SOLVERLAB_EXAMPLE_SCENE})
 target_link_libraries(solverlab_tests PRIVATE solverlab_core solverlab_counting_new solverlab_warnings GTest::gtest GTest::gtest_main)
 target_compile_definitions(solverlab_tests PRIVATE SOLVERLAB_BINARY="$<TARGET_FILE:solverlab>"
-  SOLVERLAB_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/suite_cache" SOLVERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  SOLVERLAB_LAB_PAGE="${SOLVERLAB_LAB_PAGE}")
+  SOLVERLAB_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/suite_cache" SOLVERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The lab's browser tests open the wasm build's page (CMakeLists.txt: SOLVERLAB_LAB_PAGE).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/lab_browser_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SOLVERLAB_LAB_PAGE=\"${SOLVERLAB_LAB_PAGE}\"")
 add_dependencies(solverlab_tests solverlab)
 include(GoogleTest)
 # Browser* tests need Chromium (they skip without it): label `browser`, so `ctest -LE browser`

@@ -51,12 +51,14 @@ std::string lab_page() {
 
 // The DOM after the page has run (virtual time lets the wasm compile and the runs finish).
 std::string page_dom(const std::string& page, const std::string& query) {
-  const std::string profile = fs::absolute(testing::fresh_dir("chromium_lab")).string();
+  const std::string profile = fs::absolute("out/chromium_lab").string();
+  fs::remove_all(profile);
+  fs::create_directories(profile);
   const std::string dom = profile + "/dom.html";
   const std::string command =
       std::string(chromium) + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
       "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-      profile + " --virtual-time-budget=60000 --dump-dom 'file://" + fs::absolute(page).string() + "?" +
+      profile + " --virtual-time-budget=5000 --dump-dom 'file://" + fs::absolute(page).string() + "?" +
       query + "' >" + dom + " 2>" + profile + "/log";
   EXPECT_EQ(std::system(command.c_str()), 0) << testing::read_file(profile + "/log");
   return testing::read_file(dom);
@@ -130,14 +132,14 @@ TEST(BrowserLab, KeplerEulerAndVelocityVerletMatchSolverlabRun) {
 
 TEST(BrowserLab, AParameterFromTheQueryReachesTheRun) {
   SKIP_WITHOUT_LAB(page);
-  // kepler's eccentricity e from the query string: the final state must be that of
-  // `solverlab run kepler --set e=0.5`, and differ from the default e's.
-  const auto& e = find_problem("kepler").parameters().all();
-  ASSERT_TRUE(std::any_of(e.begin(), e.end(), [](const Parameter& p) { return p.name == "e"; }));
-  const std::string dom = page_dom(page, lab_query(LabLink{"kepler", {{"e", "0.5"}}, {"rk4"}, 0.01, 2}));
+  // kepler's eccentricity from the query string: the final state must be that of
+  // `solverlab run kepler --set eccentricity=0.5`, and differ from the default one's.
+  const Parameters kepler = find_problem("kepler").parameters();
+  ASSERT_TRUE(std::any_of(kepler.all().begin(), kepler.all().end(), [](const Parameter& p) { return p.name == "eccentricity"; }));
+  const std::string dom = page_dom(page, lab_query(LabLink{"kepler", {{"eccentricity", "0.5"}}, {"rk4"}, 0.01, 2}));
   const PageRun run = page_run(dom, "rk4");
   ASSERT_EQ(run.state.size(), 4u) << dom.substr(0, 2000);
-  const auto r = testing::run_cli("run kepler --set e=0.5 --solver rk4 --dt 0.01 --t-end 2 --every 1000000000 --out out/e.csv --force");
+  const auto r = testing::run_cli("run kepler --set eccentricity=0.5 --solver rk4 --dt 0.01 --t-end 2 --every 1000000000 --out out/e.csv --force");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto last = read_csv("out/e.csv").rows.back();
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(run.state[j], *parse_number(last[1 + j]), 1e-12 * 2) << j;
@@ -156,7 +158,8 @@ TEST_P(BrowserLabScene, ShowsItsParametersAndMatchesSolverlabRun) {
   if (problem->position_count() > 0) solvers.push_back("velocity-verlet");
   const double dt = 0.01, t_end = 1;
   const std::string dom = page_dom(page, lab_query(LabLink{scene, {}, solvers, dt, t_end}));
-  for (const auto& p : find_problem(scene).parameters().all())
+  const Parameters parameters = find_problem(scene).parameters();
+  for (const auto& p : parameters.all())
     EXPECT_NE(dom.find("data-parameter=\"" + p.name + "\""), std::string::npos)
         << scene << ": no control for parameter " << p.name;
   for (const auto& s : solvers) expect_equal_runs(dom, scene, s, dt, t_end);

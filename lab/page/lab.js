@@ -246,7 +246,7 @@
       const s = solvers.get(r.name);
       const limit = s.limit ? (s.limit.value === 'infinity' ? Infinity : s.limit.value) : null;
       const verdict = limit === null ? 'no declared limit' : z <= limit ? 'below the limit' : 'ABOVE the limit';
-      rows.push('<tr><td>' + r.name + '</td><td>' + (limit === null ? '—' : limit === Infinity ? '∞ (stable for every dt)' : limit.toPrecision(4)) +
+      rows.push('<tr><td>' + r.name + '</td><td>' + (limit === null ? '—' : limit === Infinity ? '∞ (stable for every dt)' : String(Number(limit.toPrecision(4)))) +
         '</td><td>' + (s.limit ? s.limit.source : '') + '</td><td>' + verdict + '</td></tr>');
       if (limit !== null && z > limit)
         warnings.push(limit === 0 ?
@@ -263,7 +263,7 @@
 
   // ---- plots ----
   let energyPlot = null, errorPlot = null;
-  const TINY = 1e-17;  // a log axis has no 0: errors below round-off are drawn there
+  const TINY = 1e-15;  // a log axis has no 0 (and uPlot's ticks end at 1e-16): smaller errors are drawn here
   function seriesOf(fn) {
     const first = runs.find((r) => r && !r.error);
     const xs = [];
@@ -387,6 +387,24 @@
       const k = Math.min(i, r.rows - 1);
       const t = truthRow(r, Math.min(i, (r.has_exact ? r.rows : ref ? ref.rows : 0) - 1));
       const offset = r.has_exact ? 1 + r.dim + (r.has_energy ? 1 : 0) : 1;
+      // Trails of the last point: the truth's whole path in grey, the solver's so far in colour.
+      const last = pairs[pairs.length - 1];
+      const trail = (get, count, colour, off) => {
+        const W = ctx.canvas.width, H = ctx.canvas.height, sc = W / view.span;
+        ctx.strokeStyle = colour;
+        ctx.lineWidth = 1;
+        ctx.beginPath();
+        for (let j = 0; j < count; ++j) {
+          const row = get(j), x = row[off + last[0]], y = last[1] >= 0 ? row[off + last[1]] : 0;
+          if (!isFinite(x) || !isFinite(y)) break;
+          const px = W / 2 + (x - view.cx) * sc, py = H / 2 - (y - view.cy) * sc;
+          j === 0 ? ctx.moveTo(px, py) : ctx.lineTo(px, py);
+        }
+        ctx.stroke();
+      };
+      if (r.has_exact) trail((j) => r.row(j), r.rows, '#d0d0d0', offset);
+      else if (ref) trail((j) => ref.row(j), ref.rows, '#d0d0d0', 1);
+      trail((j) => r.row(j), k + 1, COLOURS[r.slot] + '80', 1);
       if (t) drawPicture(ctx, r.has_exact ? r.row(Math.min(i, r.rows - 1)) : t, GREY, r.has_exact ? offset : 1);
       const m = drawPicture(ctx, r.row(k), COLOURS[r.slot], 1);
       if (state.scene.floor) { ctx.strokeStyle = '#444'; ctx.beginPath(); ctx.moveTo(0, m.Y(0)); ctx.lineTo(ctx.canvas.width, m.Y(0)); ctx.stroke(); }
@@ -487,12 +505,13 @@
   compute();
   requestAnimationFrame(tick);
 
-  // ?step_seconds=SOLVER,SOLVER: each solver's seconds per step on this scene at this dt
-  // (median of 7 timings of 200 steps), for docs/performance.md's wasm column.
+  // ?step_seconds=SOLVER,SOLVER&repeat=N: each solver's seconds per step on this scene at
+  // this dt and T (the median of N timed runs, as `solverlab score --repeat N` times them),
+  // for docs/performance.md's wasm column.
   if (query.has('step_seconds')) {
     const out = {};
     for (const s of query.get('step_seconds').split(','))
-      out[s] = api.stepSeconds(state.scene.name, settingsText(), s, state.dt, 200, 7);
+      out[s] = api.stepSeconds(state.scene.name, settingsText(), s, state.dt, state.tEnd, Number(query.get('repeat') || 7));
     $('step-times').textContent = JSON.stringify(out);
     $('step-times').dataset.done = '1';
   }
