@@ -132,7 +132,7 @@ const char* lab_run(const char* scene, const char* settings, const char* solver_
     auto solver = make_solver(solver_spec);
     check_fits(*solver, *problem);
     RunOptions options;
-    options.dt = dt * (1 + 1e-10);  // BREAK
+    options.dt = dt;
     options.t_end = t_end;
     const double whole = t_end / dt;
     options.shorten_last_step = solver->is_adaptive() || std::abs(whole - std::round(whole)) > 1e-9 * whole;
