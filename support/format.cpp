@@ -2,6 +2,7 @@
 
 #include "support/errors.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
@@ -17,13 +18,20 @@ std::string format_number(double x) {
   char buffer[64];
 #if defined(_LIBCPP_VERSION) && _LIBCPP_VERSION < 170000
   // libc++ before 17 (Emscripten 3.1's, the lab's wasm build) has no floating-point
-  // to_chars: the fewest %g digits that read back to x, the same value as to_chars's
-  // shortest form (the style may differ: 1e+05 for 100000).
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, x);
+  // to_chars. Its shortest form, rebuilt: the fewest significant digits that read back to x
+  // (musl's printf and strtod round correctly), written fixed or scientific, whichever is
+  // shorter, fixed on a tie ([charconv.to.chars]: 100, 0.001, 1e-05, 1e+16).
+  int digits = 1;
+  for (; digits < 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, x);
     if (std::strtod(buffer, nullptr) == x) break;
   }
-  return buffer;
+  std::snprintf(buffer, sizeof buffer, "%.*e", digits - 1, x);
+  const std::string scientific = buffer;
+  const int exponent = std::atoi(scientific.c_str() + scientific.find('e') + 1);
+  std::snprintf(buffer, sizeof buffer, "%.*f", std::max(0, digits - 1 - exponent), x);
+  const std::string fixed = buffer;
+  return fixed.size() <= scientific.size() ? fixed : scientific;
 #else
   auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, end);

@@ -168,7 +168,7 @@
       if (!name) return;
       const div = document.createElement('div');
       div.className = 'panel';
-      div.innerHTML = '<h3 style="color:' + COLOURS[k] + '"></h3><canvas width="300" height="300"></canvas><div class="facts"></div>';
+      div.innerHTML = '<h3 style="color:' + COLOURS[k] + '"></h3><canvas width="270" height="270"></canvas><div class="facts"></div>';
       div.querySelector('h3').textContent = name;
       div.dataset.slot = k;
       box.append(div);
@@ -263,7 +263,7 @@
 
   // ---- plots ----
   let energyPlot = null, errorPlot = null;
-  const TINY = 1e-15;  // a log axis has no 0 (and uPlot's ticks end at 1e-16): smaller errors are drawn here
+  const TINY = 1e-14;  // a log axis has no 0, and uPlot 1.6's log ticks stop at 1e-16: smaller errors are drawn at 1e-14
   function seriesOf(fn) {
     const first = runs.find((r) => r && !r.error);
     const xs = [];
@@ -281,8 +281,13 @@
     if (old) old.destroy();
     target.innerHTML = '';
     return new uPlot({ width: 420, height: 260, series: d.series, legend: { live: false },
-      scales: { x: { time: false }, y: { distr: 3 } },
-      axes: [{ label: 't (' + state.scene.time_unit + ')' }, { label: ylabel, size: 70 }] }, d.data, target);
+      scales: { x: { time: false }, y: { distr: 3, range: (u, lo, hi) => {
+        // Whole decades, never below TINY (the axis' ticks need it), at least one decade tall.
+        const a = Math.max(TINY, Math.pow(10, Math.floor(Math.log10(lo || TINY))));
+        return [a, Math.max(a * 10, Math.pow(10, Math.ceil(Math.log10(hi || TINY))))];
+      } } },
+      axes: [{ label: 't (' + state.scene.time_unit + ')' },
+        { label: ylabel, size: 60, values: (u, ticks) => ticks.map((v) => v === null ? '' : v.toExponential(0)) }] }, d.data, target);
   }
   function maxDiff(a, b, dim) {
     let m = 0;
