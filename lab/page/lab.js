@@ -177,7 +177,9 @@
   function buildAll() { buildSceneSelect(); buildParameters(); buildSolverChoice(); buildTimeControls(); buildPanels(); }
 
   // ---- runs ----
-  let runs = [], ref = null, pending = false;
+  let runs = [], ref = null, pending = false, lastComputeMs = 0;
+  // The run with the most rows (one that stopped early has fewer): the time axis and the frames.
+  const longest = () => runs.filter((r) => r && !r.error).reduce((a, r) => (!a || r.rows > a.rows ? r : a), null);
   function schedule() {
     if (pending) return;
     pending = true;
@@ -200,15 +202,21 @@
     $('share').href = '?' + queryString();
     const t0 = performance.now();
     runs = state.solvers.map((name, k) => name ? Object.assign(runOne(name, state.dt, state.tEnd), { slot: k, name }) : null);
-    ref = null;
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (first && !first.has_exact && reference && first.rows > 1) {
-      // The reference: the declared truth solver at a tight tolerance, sampled at the runs' frames.
+      // The reference: the declared truth solver at a tight tolerance, sampled at the runs'
+      // frames; computed again only when the scene, its settings, the frames or T change.
       const interval = first.row(1)[0] - first.row(0)[0];
-      const r = runOne(reference.name + ':rtol=1e-10,atol=1e-10', interval, state.tEnd);
-      if (!r.error && !r.failed) ref = Object.assign(r, { name: reference.name });
+      const key = [state.scene.name, settingsText(), interval, state.tEnd].join('|');
+      if (!ref || ref.key !== key) {
+        const r = runOne(reference.name + ':rtol=1e-10,atol=1e-10', interval, state.tEnd);
+        ref = !r.error && !r.failed ? Object.assign(r, { name: reference.name, key }) : null;
+      }
+    } else {
+      ref = null;
     }
     const ms = performance.now() - t0;
+    lastComputeMs = ms;
     const errors = runs.filter((r) => r && r.error);
     status(errors.length ? errors.map((r) => r.name + ': ' + r.error).join(' · ') :
       'computed in ' + ms.toFixed(0) + ' ms' + (ref ? '; reference: ' + ref.name + ' at tolerance 1e-10' :
@@ -218,6 +226,11 @@
     drawPlots();
     drawClaims();
     frame = 0;
+    if (query.has('at') && first && first.rows > 1) {  // ?at=T: start paused at time T (a still for a slide)
+      frame = Math.min(first.rows - 1, Math.max(0, Math.round(Number(query.get('at')) / (first.row(1)[0] - first.row(0)[0]))));
+      playing = false;
+      $('play').textContent = 'play';
+    }
     fitView();
   }
   function writeFinalStates() {
@@ -232,7 +245,7 @@
   function drawStability() {
     const box = $('stability');
     box.innerHTML = '';
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (!first) return;
     const w = first.omega_max;
     if (w === null || w === undefined) {
@@ -251,7 +264,7 @@
       if (limit !== null && z > limit)
         warnings.push(limit === 0 ?
           r.name + ' is unstable on an undamped oscillation at every dt (its limit is 0): the amplitude grows each step; a smaller dt only slows the growth.' :
-          r.name + ': ω_max·dt = ' + z.toPrecision(3) + ' is above its limit ' + limit.toPrecision(4) +
+          r.name + ': ω_max·dt = ' + z.toPrecision(3) + ' is above its limit ' + Number(limit.toPrecision(4)) +
           ': the fastest oscillation grows every step. Take dt below ' + (limit / w).toPrecision(3) + '.');
     }
     box.innerHTML = warnings.map((t) => '<p class="warning"></p>').join('') +
@@ -265,7 +278,7 @@
   let energyPlot = null, errorPlot = null;
   const TINY = 1e-14;  // a log axis has no 0, and uPlot 1.6's log ticks stop at 1e-16: smaller errors are drawn at 1e-14
   function seriesOf(fn) {
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     const xs = [];
     for (let i = 0; i < first.rows; ++i) xs.push(first.row(i)[0]);
     const data = [xs], series = [{ label: 't' }];
@@ -282,9 +295,9 @@
     target.innerHTML = '';
     return new uPlot({ width: 420, height: 260, series: d.series, legend: { live: false },
       scales: { x: { time: false }, y: { distr: 3, range: (u, lo, hi) => {
-        // Whole decades, never below TINY (the axis' ticks need it), at least one decade tall.
+        // Whole decades from TINY (the ticks need it) to at most 1e20 (a blow-up runs off the top), at least one tall.
         const a = Math.max(TINY, Math.pow(10, Math.floor(Math.log10(lo || TINY))));
-        return [a, Math.max(a * 10, Math.pow(10, Math.ceil(Math.log10(hi || TINY))))];
+        return [a, Math.min(1e20, Math.max(a * 10, Math.pow(10, Math.ceil(Math.log10(hi || TINY)))))];
       } } },
       axes: [{ label: 't (' + state.scene.time_unit + ')' },
         { label: ylabel, size: 60, values: (u, ticks) => ticks.map((v) => v === null ? '' : v.toExponential(0)) }] }, d.data, target);
@@ -299,7 +312,7 @@
     return ref && i < ref.rows ? ref.row(i) : null;
   }
   function drawPlots() {
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (!first) return;
     if (first.has_energy) {
       energyPlot = makePlot(energyPlot, $('energy-plot'), seriesOf((r, i) => {
@@ -351,7 +364,7 @@
         hi = [Math.max(hi[0], x), Math.max(hi[1], y)];
       }
     };
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (!first) return;
     // The view is the truth's (or the first run's) extent: a solver that leaves it has left the motion.
     for (let i = 0; i < first.rows; ++i) {
@@ -420,7 +433,7 @@
   function drawPhase(i) {
     const c = $('phase'), ctx = c.getContext('2d');
     ctx.clearRect(0, 0, c.width, c.height);
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (!first) return;
     const n = state.scene.positions;
     const a = 0, b = n > 0 ? n : Math.min(1, first.dim - 1);
@@ -484,7 +497,7 @@
   const measure = Number(query.get('measure_frames') || 0);
   function tick(now) {
     const t0 = performance.now();
-    const first = runs.find((r) => r && !r.error);
+    const first = longest();
     if (first) {
       drawPanels(frame);
       drawPhase(frame);
@@ -496,7 +509,7 @@
       if (frameTimes.length === measure) {
         const median = (a) => a.slice().sort((x, y) => x - y)[Math.floor(a.length / 2)];
         $('frame-times').textContent = JSON.stringify({ frames: measure, median_work_ms: median(frameTimes),
-          max_work_ms: Math.max(...frameTimes), median_interval_ms: median(frameIntervals) });
+          max_work_ms: Math.max(...frameTimes), median_interval_ms: median(frameIntervals), compute_ms: lastComputeMs });
         $('frame-times').dataset.done = '1';
       }
     }
