@@ -6,7 +6,7 @@
 // which ones it lacks. The page is looked for installed beside the binary
 // (<prefix>/share/solverlab/lab-page.html) and then in the wasm build this binary was
 // configured with (SOLVERLAB_LAB_PAGE, CMakeLists.txt); without one, exit 5 saying how to
-// build it.
+// build it. Written into a suite's folder (out/suite), the report's lab links open it.
 #include <unistd.h>
 
 #include <filesystem>
@@ -82,8 +82,8 @@ std::string page_data() {
 void define_lab(CLI::App& c) {
   add_required(c, "--out", "DIR", "the folder to write lab.html into (made if missing)");
   add_switch(c, "--force", "replace an existing DIR/lab.html");
-  add_examples(c, {"solverlab lab --out lab && xdg-open lab/lab.html",
-                   "solverlab lab --out out/report   # beside a suite's index.html, whose links open it"});
+  add_examples(c, {"solverlab lab --out lab",
+                   "solverlab lab --out out/suite --force"});
 }
 
 int command_lab(const Arguments& a) {

@@ -93,7 +93,8 @@ TEST_P(EveryCommand, ExamplesParseAsThisCommand) {
 // named on stderr). (suite, claims and report run for minutes or need a suite's output; their
 // runs are tested in suite_test and claims tests.)
 TEST_P(EveryCommand, QuickExamplesRun) {
-  if (GetParam() == "suite" || GetParam() == "claims" || GetParam() == "report") GTEST_SKIP();
+  // lab runs every claim too (its page shows them); the lab's browser tests run it.
+  if (GetParam() == "suite" || GetParam() == "claims" || GetParam() == "report" || GetParam() == "lab") GTEST_SKIP();
   for (const auto& example : examples_of(command_app(*make_command_line(), GetParam()))) {
     const auto r = run_cli(example);
     const bool shows_a_blow_up = r.exit_code == 3 && r.err.find(" stopped at t = ") != std::string::npos;
