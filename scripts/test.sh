@@ -9,7 +9,9 @@
 #      registered there (scripts/example_scene_walk.sh): its build and unit tests pass
 #   1a. wasm: the lab's WebAssembly build (preset wasm, Debian's emscripten: the same solvers
 #      and scenes into build/wasm/lab-page.html), before the release tests, whose `browser`
-#      lab tests open it in headless Chromium and compare it with `solverlab run`
+#      lab tests open it in headless Chromium and compare it with `solverlab run` (from scratch:
+#      111 s of CPU, 103 user + 8 system, on this project's machine on 2026-12-24; 12 min wall
+#      there under a load average of 20)
 #   1b. the fault stage (scripts/fault_stage.sh, under a minute): the release binary against a
 #      full disk (a 64 KiB tmpfs; skipped, said so, where mount is refused), /dev/full, a
 #      closed stdout, a pipe closed early and a FIFO: the documented exit codes, the system's

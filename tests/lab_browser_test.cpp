@@ -49,19 +49,26 @@ std::string lab_page() {
   const std::string page = lab_page();                                                             \
   ASSERT_FALSE(page.empty()) << "solverlab lab failed"
 
-// The DOM after the page has run (virtual time lets the wasm compile and the runs finish).
+// The DOM after the page has run: virtual time lets the wasm compile and the runs finish
+// (the page marks #final-states data-done). On a loaded machine the first budget may end
+// before the module is compiled; a longer one is tried then.
 std::string page_dom(const std::string& page, const std::string& query) {
   const std::string profile = fs::absolute("out/chromium_lab").string();
-  fs::remove_all(profile);
-  fs::create_directories(profile);
-  const std::string dom = profile + "/dom.html";
-  const std::string command =
-      std::string(chromium) + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-      "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
-      profile + " --virtual-time-budget=5000 --dump-dom 'file://" + fs::absolute(page).string() + "?" +
-      query + "' >" + dom + " 2>" + profile + "/log";
-  EXPECT_EQ(std::system(command.c_str()), 0) << testing::read_file(profile + "/log");
-  return testing::read_file(dom);
+  std::string text;
+  for (const char* budget : {"10000", "60000"}) {
+    fs::remove_all(profile);
+    fs::create_directories(profile);
+    const std::string dom = profile + "/dom.html";
+    const std::string command =
+        std::string(chromium) + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
+        profile + " --virtual-time-budget=" + budget + " --dump-dom 'file://" + fs::absolute(page).string() +
+        "?" + query + "' >" + dom + " 2>" + profile + "/log";
+    EXPECT_EQ(std::system(command.c_str()), 0) << testing::read_file(profile + "/log");
+    text = testing::read_file(dom);
+    if (text.find("data-done=\"1\"") != std::string::npos) break;
+  }
+  return text;
 }
 
 struct PageRun {
