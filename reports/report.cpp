@@ -21,6 +21,7 @@
 #include "reports/performance.h"
 #include "reports/guide.h"
 #include "reports/key_findings.h"
+#include "reports/lab_link.h"
 #include "reports/math_text.h"
 #include "reports/pages.h"
 #include "reports/solver_cards.h"
@@ -263,8 +264,10 @@ std::pair<std::string, std::string> first_sentence(const std::string& caption) {
 }
 
 // One figure of an experiment's page, in HTML and markdown.
+// `lab_here`: the lab (lab.html, `solverlab lab --out DIR`) is in the report's folder, so a
+// figure with its settings (Figure::lab) links there, replayed live.
 void write_figure(std::ostream& html, std::ostream& md, const std::string& name, const Figure& f,
-                  const DrawResult& r, const std::string& regenerate) {
+                  const DrawResult& r, const std::string& regenerate, bool lab_here) {
   const std::string base = name + "/" + f.name;
   html << "<figure id=\"" << html_escape(f.name) << "\">";
   if (r.ok && f.animation)  // the GIF itself, playing in the page
@@ -278,7 +281,11 @@ void write_figure(std::ostream& html, std::ostream& md, const std::string& name,
   // A long caption shows its first sentence; the rest opens on a click.
   const auto [first, rest] = first_sentence(f.caption);
   const std::string links = " (<a href=\"" + name + "/" + f.table + ".csv\">data</a>, <a href=\"" + base +
-                            ".gp\">gnuplot script</a>; its data again: <code>" + html_escape(regenerate) + "</code>)";
+                            ".gp\">gnuplot script</a>; its data again: <code>" + html_escape(regenerate) + "</code>" +
+                            (f.lab && lab_here ? "; <a class=\"lab-link\" href=\"" + html_escape(lab_href(*f.lab)) +
+                                                     "\">open in the lab</a>"
+                                               : std::string()) +
+                            ")";
   html << "<figcaption><b>" << html_text(f.title) << ".</b> ";
   if (rest.empty())
     html << html_text(first) << links;
@@ -320,12 +327,14 @@ void write_pages(const std::string& out, const ReportOptions& o, const Manifest&
   if (!guide.empty()) pages.push_back({"which-solver.html", "Which solver"});
   for (const auto& d : drawn) pages.push_back({d.experiment->name + ".html", d.experiment->name});
   pages.push_back({"solvers.html", "Solver cards"});
+  if (std::filesystem::exists(out + "/lab.html")) pages.push_back({"lab.html", "The lab"});
   std::set<std::string> drawn_figures;
   for (const auto& d : drawn)
     for (const auto& [f, r] : d.figures) {
       if (r.ok) drawn_figures.insert(f.name);
     }
   const bool plan = !manifest.plan.empty();
+  const bool lab_here = std::filesystem::exists(out + "/lab.html");
   const std::string title = plan ? "solverlab report of a plan" : "solverlab report";
 
   OutputFile md_file(out + "/report.md");
@@ -373,6 +382,13 @@ void write_pages(const std::string& out, const ReportOptions& o, const Manifest&
   index << "<h2 id=\"how-to-read\">How to read this</h2>\n<p>Each experiment has a page of its own (the bar at the "
            "top); a figure's caption says what it plots and what its data show, its numbers computed from the "
            "CSV beside it. The terms the tables use:</p>\n<dl class=\"glossary\">\n";
+  index << "<p>" << (lab_here ? "<a href=\"lab.html\">The lab</a> (lab.html, beside this report) replays a "
+                                 "trajectory figure's settings live in the browser (its \"open in the lab\" link)."
+                               : "The lab replays a trajectory figure's settings live in the browser: write it "
+                                 "beside this report with <code>solverlab lab --out " + html_escape(out) +
+                                     "</code>, then rebuild the pages (<code>solverlab report --from " +
+                                     html_escape(out) + "</code>) for the figures' links.")
+        << "</p>\n";
   md << "## How to read this\n\n";
   for (const auto& [term, meaning] : glossary()) {
     index << "<dt>" << html_escape(term) << "</dt><dd>" << html_escape(meaning) << "</dd>\n";
@@ -433,7 +449,7 @@ void write_pages(const std::string& out, const ReportOptions& o, const Manifest&
     // Tables first when they decide rows by a figure (the claims): the figures they point to follow.
     // Many figures: three to a row rather than two, so the page stays within its screens.
     if (!d.figures.empty()) html << "<div class=\"figures" << (d.figures.size() > 12 ? " many" : "") << "\">\n";
-    for (const auto& [f, r] : d.figures) write_figure(html, md, name, f, r, regenerate);
+    for (const auto& [f, r] : d.figures) write_figure(html, md, name, f, r, regenerate, lab_here);
     if (!d.figures.empty()) html << "</div>\n";
     for (const auto& t : d.tables) write_report_table(html, md, t, name, drawn_here);
     html << footer_html(generated_by, "");
