@@ -14,6 +14,7 @@
 //     |R| <= 1 + 1e-12, 1 + 1e-15 at the first point, on a grid of 0.01, refined to 1e-6), with the contraction limits as
 //     reference lines: backwind-euler |1 + z| < 2 gives 3 (real) and sqrt 3 (imaginary);
 //     backwind-midpoint gives sqrt 7 - 1 (real) and sqrt(2 sqrt 7 - 4) (imaginary).
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -142,6 +143,13 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return all;
 }
 
+// k = 0 .. max_iterations, every other one named.
+Axis iterations_axis() {
+  Axis a;
+  a.label = "backwind iterations k", a.min = -0.5, a.max = max_iterations + 0.5, a.tic_step = 2;
+  return a;
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& s : scenes()) {
@@ -154,36 +162,32 @@ std::vector<Figure> figures(const Tables& tables) {
     f.title = "Backwind methods on " + s.scene.label() + ": global error at T against iterations k";
     f.caption = "Error at T (max norm, against the exact solution) against the number of backwind "
                 "corrections k, one curve per method and step size." + theory_sentence();
-    std::string plot;
+    Panel p;
+    p.x = iterations_axis();
+    p.y.label = "global error at T, max norm", p.y.scale = Scale::log;
     std::vector<Curve> drawn;  // the figure's curves, for the caption's measured sentence
-    const char* colours[] = {palette_style(0).colour, palette_style(1).colour, palette_style(2).colour};
     const auto studied = methods();
-    for (const auto& method : studied) {
+    for (size_t m = 0; m < studied.size(); ++m) {
+      const std::string& method = studied[m];
       for (size_t i = 0; i < s.dts.size(); ++i) {
         // The dt as converge() rounded it, read back from the table.
         std::string dt;
         for (const auto& r : t.records())
           if (r.text("solver") == method && std::abs(r.number("dt") / s.dts[i] - 1) < 0.05) dt = r.text("dt");
         if (dt.empty()) continue;
-        plot += std::string(plot.empty() ? "plot " : ", \\\n     ") +
-                "data using 3:(strcol(2) eq " + gnuplot_quote(method) + " && strcol(4) eq " +
-                gnuplot_quote(dt) + " ? $5 : NaN) with linespoints lw 2 pt " +
-                (method == studied[0] ? "7" : "5 dt 2") + " lc rgb '" + colours[i] + "' title " +
-                gnuplot_quote(method + ", dt = " + format_number(s.dts[i]));
-        Curve c{method + ", dt = " + format_number(s.dts[i]), {}};
+        const std::string title = method + ", dt = " + format_number(s.dts[i]);
+        p.series.push_back({.title = title, .mark = Mark::line_and_points, .look = slot_look(int(m * s.dts.size() + i)),
+                            .where = {{"solver", method}, {"dt", dt}}, .x = "iterations", .y = "error"});
+        Curve c{title, {}};
         for (const auto& r : t.records())
           if (r.text("solver") == method && r.text("dt") == dt && r.text("error") != missing_value)
             c.points.emplace_back(r.number("iterations"), r.number("error"));
         drawn.push_back(std::move(c));
       }
     }
+    p.lines.push_back({.vertical = true, .at = 1, .title = "k = 1: one correction"});
     f.caption += range_sentence(drawn, true) + coincidence_sentence(drawn);
-    f.script = "set logscale y\nset format y '10^{%L}'\nset xlabel 'backwind iterations k'\n"
-               "set ylabel 'global error at T, max norm'\nset xrange [-0.5:" +
-               std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset mxtics 2\n"
-               "set arrow from 1, graph 0 to 1, graph 1 nohead dt 3 lc rgb '#888888'\n"
-               "set label 'k = 1' at 1.2, graph 0.96 tc rgb '#555555'\n" +
-               (plot.empty() ? std::string("plot NaN notitle") : plot);
+    f.panels = {p};
     all.push_back(f);
   }
   if (auto it = tables.find("backwind-iterations-extent"); it != tables.end()) {
@@ -191,37 +195,35 @@ std::vector<Figure> figures(const Tables& tables) {
     f.name = "backwind-iterations-extent";
     f.table = it->second.name;
     f.title = "Stability intervals of the backwind methods against iterations k";
-    // The dashed lines' colours, named in the caption from the same table the script uses.
     const auto studied = methods();
-    std::vector<std::string> coloured, contracting;
-    for (size_t m = 0; m < studied.size(); ++m) {
-      coloured.push_back(studied[m] + " " + palette_colour_name(m));
-      contracting.push_back(studied[m] + " " + iteration_of(studied[m]).contraction);
-    }
+    std::vector<std::string> contracting;
+    for (const auto& m : studied) contracting.push_back(m + " " + iteration_of(m).contraction);
     f.caption = "Largest |z| such that |R| <= 1 on the whole segment from 0 along the negative real "
                 "axis (left) and the imaginary axis (right), measured from one step of the code, "
-                "against k. Dashed lines, in each method's colour (" + comma_list(coloured) +
-                "): where the fixed-point iteration stops contracting (" + comma_list(contracting) +
-                "): past it the iteration diverges, so large k cannot be stable there.";
-    std::string script = "set multiplot layout 1,2 title " + gnuplot_quote(f.title) +
-                         " font ',14' noenhanced\nset xlabel 'backwind iterations k'\nset xrange [-0.5:" +
-                         std::to_string(max_iterations) + ".5]\nset xtics 0,2\nset key inside bottom right box opaque font ',10'\n";
-    const std::vector<std::pair<std::string, int>> axes = {{"negative real axis", 3}, {"imaginary axis", 4}};
-    for (const auto& [axis, column] : axes) {
-      script += "set title " + gnuplot_quote(axis) + "\nset ylabel " +
-                gnuplot_quote("largest stable |z| along the " + axis) + "\nset yrange [0:3.4]\nplot ";
+                "against k. Dashed lines, in each method's look: where the fixed-point iteration stops "
+                "contracting (" + comma_list(contracting) + "): past it the iteration diverges, so large k "
+                "cannot be stable there.";
+    const CsvTable& t = it->second;
+    const std::vector<std::array<std::string, 3>> axes = {{"negative real axis", "real_extent", "contraction_real"},
+                                                          {"imaginary axis", "imaginary_extent", "contraction_imaginary"}};
+    for (const auto& [axis, extent, limit] : axes) {
+      Panel p;
+      p.title = axis;
+      p.x = iterations_axis();
+      p.y.label = "largest stable |z| along the " + axis, p.y.min = 0, p.y.max = 3.4;
       for (size_t m = 0; m < studied.size(); ++m) {
-        const std::string select = "strcol(1) eq " + gnuplot_quote(studied[m]);
-        const std::string colour = std::string("lc rgb '") + palette_style(m).colour + "'";
-        script += std::string(m ? ", \\\n     " : "") + "data using 2:(" + select + " ? $" +
-                  std::to_string(column) + " : NaN) with linespoints lw 2 pt 7 " + colour + " title " +
-                  gnuplot_quote(studied[m]) + ", \\\n     data using 2:(" + select + " ? $" +
-                  std::to_string(column + 2) + " : NaN) with lines lw 1.5 dt 2 " + colour + " title " +
-                  gnuplot_quote(studied[m] + ": contraction limit");
+        p.series.push_back({.title = studied[m], .mark = Mark::line_and_points, .look = slot_look(int(m)),
+                            .where = {{"solver", studied[m]}}, .x = "iterations", .y = extent});
+        for (const auto& r : t.records())
+          if (r.text("solver") == studied[m]) {
+            p.lines.push_back({.at = r.number(limit), .title = studied[m] + ": contraction limit", .look = slot_look(int(m))});
+            break;
+          }
       }
-      script += "\n";
+      p.key = KeyPlace::below;
+      f.panels.push_back(std::move(p));
     }
-    f.script = script + "unset multiplot";
+    f.columns = 2;
     all.push_back(f);
   }
   return all;

@@ -36,8 +36,8 @@ std::vector<Case> cases(const SuiteConfig&) {
                    }});
     if (c->plot.xlabel.empty()) continue;
     all.push_back({"claims-evidence/" + c->id, "claims-evidence", evidence_header, [c] {
-                     // Each series' points together, in their order: gnuplot draws a line only
-                     // between consecutive rows of one series (interleaved, it draws lone markers).
+                     // Each series' points together, in their order: a curve joins consecutive rows
+                     // of one series (interleaved, a renderer draws lone markers).
                      std::vector<std::string> order;
                      std::vector<CsvRow> rows;
                      for (const auto& p : cached_observation(*c, {}).points) {
@@ -53,9 +53,11 @@ std::vector<Case> cases(const SuiteConfig&) {
   return all;
 }
 
-// A series named after a solver ("midpoint", "kepler midpoint", "harmonic rk4 e=0.6") is drawn
-// in that solver's colour, as in every other figure; others take the palette in order.
-LineStyle series_line(const std::string& series, size_t index) {
+// A series named after one solver ("midpoint", "kepler midpoint", "harmonic rk4 e=0.6") has
+// that solver's look, as in every other figure, unless another series of the figure names the
+// same solver (two series of one look would read as one): those, and the others, take the
+// figure's palette in order. "" when it names none.
+std::string solver_named_in(const std::string& series) {
   std::string solver;
   for (const auto& e : solver_registry()) {
     const std::string& n = e.name;
@@ -65,10 +67,36 @@ LineStyle series_line(const std::string& series, size_t index) {
       if (starts && ends && n.size() > solver.size()) solver = n;
     }
   }
-  if (solver.empty()) return palette_style(index);
-  LineStyle line = solver_line(solver);
-  line.point = palette_style(index).point;  // two series of one solver: told apart by marker
-  return line;
+  return solver;
+}
+
+std::vector<Look> series_looks(const std::vector<std::string>& series) {
+  std::vector<std::string> solvers;
+  for (const auto& s : series) solvers.push_back(solver_named_in(s));
+  std::vector<Look> looks;
+  for (size_t i = 0; i < series.size(); ++i) {
+    const bool alone = !solvers[i].empty() && std::count(solvers.begin(), solvers.end(), solvers[i]) == 1;
+    looks.push_back(alone ? solver_look(solvers[i]) : slot_look(int(i)));
+  }
+  return looks;
+}
+
+// A claim's plot as a figure: one panel, a curve per series of its evidence, the axes the claim
+// declares (ClaimPlot), the legend beside the plot.
+Panel claim_panel(const Claim& claim, const CsvTable& part) {
+  Panel p;
+  p.x.label = claim.plot.xlabel, p.x.scale = claim.plot.logx ? Scale::log : Scale::linear;
+  p.y.label = claim.plot.ylabel, p.y.scale = claim.plot.logy ? Scale::log : Scale::linear;
+  const auto names = distinct(part, "series");
+  const auto looks = series_looks(names);
+  for (size_t i = 0; i < names.size(); ++i)
+    p.series.push_back({.title = names[i],
+                        .mark = Mark::line_and_points,
+                        .look = looks[i],
+                        .where = {{"id", claim.id}, {"series", names[i]}},
+                        .x = "x",
+                        .y = "y"});
+  return p;
 }
 
 std::vector<Figure> figures(const Tables& tables) {
@@ -85,24 +113,7 @@ std::vector<Figure> figures(const Tables& tables) {
     f.title = "Claim " + claim.id + ": " + claim.slide;
     const auto curves = curves_of(part, "series", "x", "y");
     f.caption = claim.plot.caption + range_sentence(curves, claim.plot.logy) + coincidence_sentence(curves);
-    std::string script = "set xlabel " + gnuplot_quote(claim.plot.xlabel) + "\nset ylabel " +
-                         gnuplot_quote(claim.plot.ylabel) + "\n";
-    if (claim.plot.logx) script += "set logscale x\nset format x '10^{%L}'\n";
-    if (claim.plot.logy) script += "set logscale y\nset format y '10^{%L}'\n";
-    script += "plot ";
-    int i = 0;
-    for (const auto& series : distinct(part, "series")) {
-      // x and y both NaN outside this claim and series, so autoscale sees only its points.
-      const std::string of_claim = gnuplot_column_is(1, claim.id), of_series = gnuplot_column_is(2, series);
-      const std::string in = "(" + of_claim + " && " + of_series + ")";
-      const long n = std::count_if(part.rows.begin(), part.rows.end(),
-                                   [&](const CsvRow& r) { return part.record(r).text("series") == series; });
-      script += std::string(i ? ", \\\n     " : "") + "data using (" + in + " ? $3 : NaN):(" + in +
-                " ? $4 : NaN) with linespoints lw 2 " + gnuplot_style(series_line(series, size_t(i))) +
-                (n > 40 ? " pi " + std::to_string(n / 12) : std::string()) + " title " + gnuplot_quote(series);
-      ++i;
-    }
-    f.script = script;
+    f.panels = {claim_panel(claim, part)};
     all.push_back(f);
   }
   return all;

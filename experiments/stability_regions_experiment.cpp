@@ -52,18 +52,44 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return all;
 }
 
-// One panel: the measured map of log10 |R| and, when known, the analytic |R| = 1 curve.
-std::string panel(const std::string& solver, bool known, bool colorbox) {
-  return "set title " + gnuplot_quote(solver) + " font ',12' offset 0,-0.6\n" +
-         (colorbox ? "set colorbox user origin screen 0.9, screen 0.2 size screen 0.022, screen 0.6\n"
-                   : "unset colorbox\n") +
-         "plot " +
-         gnuplot_quote(grid_table(solver) + ".csv") + " using 1:2:4 with image notitle" +
-         (known ? ", \\\n     'stability-regions-boundary.csv' using 2:(strcol(1) eq " +
-                      gnuplot_quote(solver) + " ? $3 : NaN) with points pt 7 ps 0.25 lc rgb "
-                      "'black' notitle"
-                : std::string()) +
-         "\n";
+// The colour scale of log10 |R|, clipped to [-2, 2] (stability_map_rows): blues where |R| < 1,
+// reds where |R| > 1, the break at |R| = 1 (ColorBrewer's Blues and Reds, colorbrewer2.org).
+ColourMap abs_r_map(const std::string& solver, bool bar) {
+  return {.table = grid_table(solver),
+          .x = "re",
+          .y = "im",
+          .value = "log10_abs_R_clipped",
+          .label = "|R(z)|",
+          .min = -2,
+          .max = 2,
+          .tics = {{-2, "0.01"}, {-1, "0.1"}, {0, "1"}, {1, "10"}, {2, "100"}},
+          .stops = {{-2, "#08306b"}, {-1, "#4292c6"}, {-0.001, "#c6dbef"}, {0.001, "#fcbba1"}, {1, "#ef3b2c"},
+                    {2, "#67000d"}},
+          .bar = bar};
+}
+
+// One panel: the measured map of log10 |R| and, when known, the analytic |R| = 1 curve as
+// points (the boundary locus gives them in theta order, one closed curve or several).
+Panel region_panel(const std::string& solver, bool known, bool bar) {
+  Panel p;
+  p.title = solver;
+  p.x.label = "Re z", p.x.min = box.re_min, p.x.max = box.re_max, p.x.tic_step = 2;
+  p.y.label = "Im z", p.y.min = box.im_min, p.y.max = box.im_max, p.y.tic_step = 2;
+  p.equal_aspect = true;
+  p.colour_map = abs_r_map(solver, bar);
+  if (known) {
+    Look dots = highlight_look();
+    dots.point_size = 0.25;
+    p.series.push_back({.title = "",
+                        .mark = Mark::points,
+                        .look = dots,
+                        .table = "stability-regions-boundary",
+                        .where = {{"solver", solver}},
+                        .x = "re",
+                        .y = "im"});
+  }
+  p.key = KeyPlace::none;
+  return p;
 }
 
 // Where the measured map and the method's formula agree, counted over the grid: the
@@ -131,22 +157,11 @@ std::vector<Figure> figures(const Tables& tables) {
                    " two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2.";
     f.caption += agreement_sentence(tables, group);
     f.height = 130 + 470 * rows;  // panels are 8 x 12 (Re x Im) at equal scale: no blank band
-    f.script =
-        "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
-        " margins 0.05, 0.86, 0.08, 0.9 spacing 0.07, 0.12 title " + gnuplot_quote(f.title) +
-        " font ',13' noenhanced\nunset title\nunset key\n"
-        "set size ratio -1\nset xrange [" + std::to_string(box.re_min) + ":" +
-        std::to_string(box.re_max) + "]\nset yrange [" + std::to_string(box.im_min) + ":" +
-        std::to_string(box.im_max) + "]\nset xtics 2\nset ytics 2\nset xlabel 'Re z' offset 0,0.5\n"
-        "set ylabel 'Im z' offset 1,0\nset cbrange [-2:2]\nset cbtics ('0.01' -2, '0.1' -1, '1' 0, "
-        "'10' 1, '100' 2)\nset cblabel '|R(z)|'\n"
-        "set palette defined (-2 '#08306b', -1 '#4292c6', -0.001 '#c6dbef', 0.001 '#fcbba1', "
-        "1 '#ef3b2c', 2 '#67000d')\n";
+    f.columns = columns;
     for (size_t i = 0; i < group.size(); ++i) {
       const bool is_known = std::find(known.begin(), known.end(), group[i]) != known.end();
-      f.script += panel(group[i], is_known, i + 1 == group.size());
+      f.panels.push_back(region_panel(group[i], is_known, i + 1 == group.size()));
     }
-    f.script += "unset multiplot";
     all.push_back(f);
   }
   return all;

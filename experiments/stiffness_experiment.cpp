@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/cheapest.h"
@@ -221,9 +222,19 @@ Figure ringing_figure(const Scene& s, const CsvTable& t) {
               " x the floor: damps the fast modes; above it: keeps them ringing. " +
               verdicts + ". An L-stable method (R(z) -> 0 as z -> -inf) damps what it cannot resolve; an A-stable one "
               "with |R(-inf)| = 1 keeps it, undamped, at the wrong frequency.";
-  f.script = "set logscale y\nset format y '10^{%L}'\nset xlabel 'time t (s)'\n"
-             "set ylabel '|q_{n+1} - 2 q_n + q_{n-1}|_{inf} (m)'\nset key outside right top box opaque font ',10'\n" +
-             plot_per_value(t, "solver", "2", "$3", "linespoints");
+  Panel p;
+  p.x.label = "time t (s)";
+  p.y.label = "|q_(n+1) - 2 q_n + q_(n-1)|_∞ (m)", p.y.scale = Scale::log;
+  for (const auto& solver : distinct(t, "solver"))
+    p.series.push_back({.title = solver, .mark = Mark::line_and_points, .look = solver_look(solver),
+                        .where = {{"solver", solver}}, .x = "t", .y = "jump"});
+  if (!t.rows.empty()) {  // the floor and the verdict's margin over it
+    const double floor = t.row(0).number("floor");
+    p.lines.push_back({.at = floor, .title = "floor g dt² (the slow swing)"});
+    p.lines.push_back({.at = ringing_margin * floor, .title = format_number(ringing_margin) + " × floor: damped below",
+                       .look = highlight_look()});
+  }
+  f.panels = {p};
   return f;
 }
 
@@ -254,48 +265,91 @@ std::string cost_sentence(const CsvTable& t, const std::string& parameter) {
   return text;
 }
 
+// [10^floor(log10 lo), 10^ceil(log10 hi)] of the values of `column` in the rows that met the
+// target: every panel of a figure on the same range, so that panels compare at a glance.
+std::pair<double, double> decades_of(const CsvTable& t, const std::string& column) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& r : t.records())
+    if (r.text("met") == "1" && r.text(column) != missing_value && r.number(column) > 0)
+      lo = std::min(lo, r.number(column)), hi = std::max(hi, r.number(column));
+  if (!(lo <= hi)) return {1, 10};
+  return {std::pow(10.0, std::floor(std::log10(lo))), std::pow(10.0, std::ceil(std::log10(hi)))};
+}
+
+// One figure of cost (`column`: f-evaluations or wall time) against the parameter, a panel per
+// family group (family_groups), each solver's met runs a curve in its own look, the crossover
+// (when there is one by this cost) a vertical line in every panel.
+Figure cost_figure(const StiffScene& s, const CsvTable& t, const std::string& column, const std::string& what) {
+  const std::string& k = s.use.parameter;
+  const auto [y_lo, y_hi] = decades_of(t, column);
+  const auto sides = side_costs(t, column);
+  const Crossover c = crossover(sides);
+  Figure f;
+  f.table = t.name;
+  for (const auto& g : family_groups(t)) {
+    Panel p;
+    p.title = g.title;
+    p.x.label = k, p.x.scale = Scale::log;
+    if (!sides.empty()) p.x.min = sides.front().value, p.x.max = sides.back().value;
+    p.y.label = what, p.y.scale = Scale::log, p.y.min = y_lo, p.y.max = y_hi;
+    for (const auto& solver : g.solvers)
+      p.series.push_back({.title = solver,
+                          .mark = Mark::line_and_points,
+                          .look = solver_look(solver),
+                          .where = {{"solver", solver}, {"met", "1"}},
+                          .x = "value",
+                          .y = column});
+    if (c.value)
+      p.lines.push_back({.vertical = true, .at = *c.value, .title = "crossover, " + k + " = " + format_significant(*c.value, 2)});
+    p.key = KeyPlace::below;
+    f.panels.push_back(std::move(p));
+  }
+  f.columns = std::min<int>(4, std::max<int>(1, int(f.panels.size())));
+  const int rows = (int(f.panels.size()) + f.columns - 1) / f.columns;
+  f.width = 100 + 420 * f.columns;
+  f.height = 140 + 520 * rows;
+  return f;
+}
+
 Figure figure_of(const StiffScene& s, const CsvTable& t) {
   const std::string& k = s.use.parameter;
-  std::string fevals, wall;
-  for (const auto& solver : distinct(t, "solver")) {
-    bool met = false;  // a solver with no point is left out of the plot and named in the caption
-    for (const auto& r : t.records()) met = met || (r.text("solver") == solver && r.text("met") == "1");
-    if (!met) continue;
-    const std::string select = "strcol(3) eq " + gnuplot_quote(solver) + " && strcol(6) eq '1'";
-    const std::string style = " with linespoints lw 2 ps 1.3 " + solver_style(solver) + " title " + gnuplot_quote(solver);
-    fevals += std::string(fevals.empty() ? "plot " : ", \\\n     ") + "data using 2:(" + select + " ? $10 : NaN)" + style;
-    wall += std::string(wall.empty() ? "plot " : ", \\\n     ") + "data using 2:(" + select + " ? $12 : NaN)" + style;
-  }
-  if (fevals.empty()) fevals = wall = "plot NaN notitle";  // no solver met the target anywhere
   std::vector<std::string> unmet;
   for (const auto& r : t.records())
     if (r.text("met") != "1") unmet.push_back(r.text("solver") + " at " + k + " = " + format_number(r.number("value")));
-  Figure f;
+  Figure f = cost_figure(s, t, "rhs_evals", "f-evaluations");
   f.name = t.name;
-  f.table = t.name;
-  f.title = "Cost of the cheapest run to error " + format_number(s.use.target_error) + " against " + k + ", " +
-            unswept(s).label() + ", T = " + s.use.horizon.text(*make_scene(s.scene));
+  f.title = "f-evaluations of the cheapest run to error " + format_number(s.use.target_error) + " against " + k +
+            ", " + unswept(s).label() + ", T = " + s.use.horizon.text(*make_scene(s.scene));
   f.caption = "Per solver, its cheapest run (largest dt or loosest tolerance, checked against its neighbour) whose "
-              "final error is at most " + format_number(s.use.target_error) + ", against " + k + ", log-log. Top: "
-              "f-evaluations (Jacobian evaluations not added); bottom: wall time, the median of 3 timed repeats. The "
-              "cheapest explicit and implicit runs by f-evaluations: " + cost_sentence(t, k) +
-              ". Crossover (implicit cheaper than explicit), by f-evaluations: " +
-              crossover_text(side_costs(t, "rhs_evals"), k) + "; by wall time: " +
-              crossover_text(side_costs(t, "wall_seconds_median"), k) + "." +
+              "final error is at most " + format_number(s.use.target_error) + ", against " + k + ", log-log, in "
+              "f-evaluations (Jacobian evaluations not added; wall time in the next figure), one panel per family of "
+              "solvers on the same axes. The cheapest explicit and implicit runs by f-evaluations: " +
+              cost_sentence(t, k) + ". Crossover (implicit cheaper than explicit, the vertical line), by "
+              "f-evaluations: " + crossover_text(side_costs(t, "rhs_evals"), k) + "." +
               (unmet.empty() ? std::string(" Every solver met the target.")
                              : " Missed the target within the step budget (no point there): " + join_words(unmet) + ".");
-  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) +
-             " font ',13' noenhanced margins 0.07,0.62,0.08,0.92 spacing 0,0.08\nunset title\nset logscale xy\n"
-             "set format x '10^{%L}'\nset format y '10^{%L}'\nset key at screen 0.99,0.92 right top box opaque font ',9' maxrows 15\n"
-             "set ylabel 'f-evaluations'\nunset xlabel\n" + fevals + "\nunset key\nset xlabel " +
-             gnuplot_quote(k) + "\nset ylabel 'wall time (s)'\n" + wall + "\nunset multiplot";
-  f.height = 900;
-  f.width = 1300;  // room for the key of every solver, in two columns
+  return f;
+}
+
+Figure wall_figure_of(const StiffScene& s, const CsvTable& t) {
+  const std::string& k = s.use.parameter;
+  Figure f = cost_figure(s, t, "wall_seconds_median", "wall time (s)");
+  f.name = t.name + "-wall";
+  f.title = "Wall time of the cheapest run to error " + format_number(s.use.target_error) + " against " + k + ", " +
+            unswept(s).label();
+  f.caption = "The runs of the previous figure, in wall time: the median of 3 timed repeats of each cheapest run, "
+              "log-log, one panel per family of solvers on the same axes. Crossover (implicit cheaper than explicit, "
+              "the vertical line), by wall time: " + crossover_text(side_costs(t, "wall_seconds_median"), k) + ".";
   return f;
 }
 
 std::vector<Figure> figures(const Tables& tables) {
-  auto all = figure_per_table(scenes(), tables, table_of, figure_of);
+  std::vector<Figure> all;
+  for (const auto& s : scenes())
+    if (auto it = tables.find(table_of(s)); it != tables.end()) {
+      all.push_back(figure_of(s, it->second));
+      all.push_back(wall_figure_of(s, it->second));
+    }
   for (auto& f : figure_per_table(stiff_scenes(), tables, ringing_table_of, ringing_figure)) all.push_back(std::move(f));
   return all;
 }
@@ -325,6 +379,41 @@ std::vector<Ringing> ringing_of(const CsvTable& table) {
 
 std::string ringing_verdict(const Ringing& r) {
   return r.late <= ringing_margin * r.floor ? "damps the fast modes" : "keeps them ringing";
+}
+
+std::vector<SolverGroup> family_groups(const CsvTable& table) {
+  // (family, implicit) of each solver drawn, in first-seen order.
+  std::vector<std::string> families;
+  std::vector<std::tuple<std::string, std::string, bool>> solvers;
+  for (const auto& r : table.records()) {
+    const std::string solver = r.text("solver");
+    if (r.text("met") != "1") continue;  // a solver with no point is named in the caption, not drawn
+    if (std::any_of(solvers.begin(), solvers.end(), [&](const auto& s) { return std::get<0>(s) == solver; })) continue;
+    solvers.push_back({solver, r.text("family"), r.text("implicit") == "1"});
+    if (std::find(families.begin(), families.end(), r.text("family")) == families.end()) families.push_back(r.text("family"));
+  }
+  std::vector<SolverGroup> out;
+  const auto chunk = [&](const std::string& title, const std::vector<std::string>& part) {
+    const size_t n = (part.size() + max_curves_per_panel - 1) / max_curves_per_panel;
+    for (size_t i = 0, from = 0; i < n; ++i) {
+      const size_t to = from + (part.size() - from + n - i - 1) / (n - i);  // equal chunks, the larger first
+      out.push_back({n == 1 ? title : title + " (" + std::to_string(i + 1) + " of " + std::to_string(n) + ")",
+                     {part.begin() + long(from), part.begin() + long(to)}});
+      from = to;
+    }
+  };
+  for (const auto& family : families) {
+    std::vector<std::string> all, sides[2];
+    for (const auto& [solver, f, implicit] : solvers)
+      if (f == family) all.push_back(solver), sides[implicit].push_back(solver);
+    if (all.size() <= max_curves_per_panel) {
+      out.push_back({family, all});
+      continue;
+    }
+    for (const bool implicit : {false, true})
+      if (!sides[implicit].empty()) chunk(family + (implicit ? ", implicit" : ", explicit"), sides[implicit]);
+  }
+  return out;
 }
 
 Experiment stiffness_experiment() {

@@ -137,7 +137,7 @@ std::string order_text(const Convergence& c) {
 namespace {
 
 const CsvRow trace_header = {"scene", "solver", "dt", "step", "t", "error", "position_error",
-                             "energy_error", "failure"};
+                             "energy_error", "energy_error_size", "failure"};
 const CsvRow convergence_header = {"scene", "solver", "dt", "error", "in_window", "fitted_order",
                                    "order_text", "failure"};
 
@@ -154,7 +154,7 @@ std::vector<Case> cases(const SuiteConfig& config) {
                    for (const auto& p : tr.samples)
                      rows.push_back({s.scene.label(), solver, csv_number(s.dt), std::to_string(p.step),
                                      csv_number(p.t), csv_number(p.error), csv_number(p.position_error),
-                                     csv_number(p.energy_error), &p == &tr.samples.back() ? tr.run.failure : ""});
+                                     csv_number(p.energy_error), csv_number(std::abs(p.energy_error)), &p == &tr.samples.back() ? tr.run.failure : ""});
                    return rows;
                  }};
       Case sweep{"verlet-start/convergence/" + s.scene.id() + "/" + solver,
@@ -183,27 +183,15 @@ const StartScene& scene_of(const std::string& table) {
   return all.front();
 }
 
-// The one-step twin is the reference: thick black dashes, under start=extrapolate, which
-// coincides with it; the starts take the palette in their option's order.
-std::string start_style(const std::string& solver) {
-  if (is_reference(solver)) return "lw 4 dt 2 lc rgb '#000000' pt 6";
-  size_t slot = 0;
-  for (const auto& s : start_solvers()) {
-    if (s == solver) break;
-    if (!is_reference(s)) ++slot;
-  }
-  return "lw 2 " + gnuplot_style(palette_style(slot));
-}
-
-std::string plot_starts(const std::string& x, const std::string& y, const std::string& with,
-                        const std::vector<std::string>& titles) {
-  std::string plot;
+// One series per solver of start_solvers(), each in its own look, from the figure's table.
+std::vector<Series> start_series(const std::string& x, const std::string& y, Mark mark,
+                                 const std::vector<std::string>& titles) {
+  std::vector<Series> all;
   const auto solvers = start_solvers();
   for (size_t i = 0; i < solvers.size(); ++i)
-    plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + "data using " + x + ":(strcol(2) eq " +
-            gnuplot_quote(solvers[i]) + " ? " + y + " : NaN) with " + with + " " + start_style(solvers[i]) +
-            " title " + gnuplot_quote(i < titles.size() ? titles[i] : solvers[i]);
-  return plot;
+    all.push_back({.title = i < titles.size() ? titles[i] : solvers[i], .mark = mark, .look = solver_look(solvers[i]),
+                   .where = {{"solver", solvers[i]}}, .x = x, .y = y});
+  return all;
 }
 
 Figure trace_figure(const std::string& name, const CsvTable& table) {
@@ -216,19 +204,29 @@ Figure trace_figure(const std::string& name, const CsvTable& table) {
             ": error and energy error against time";
   f.caption = "Top: max-norm error of the state against the exact solution; bottom: relative energy error "
               "|E - E0|/E_scale, both on a log axis; " + start_names(true) +
-              ", the reference, in thick black dashes. start=extrapolate takes the position before the first from a Taylor step, start=motionless "
+              " is the reference. start=extrapolate takes the position before the first from a Taylor step, start=motionless "
               "takes the first position itself (velocity 0 before t = 0)." +
               range_sentence(curves_of(table, "solver", "t", "error"), true) +
               coincidence_sentence(curves_of(table, "solver", "t", "error"));
-  f.script = "set multiplot layout 2,1 title " + gnuplot_quote(f.title) + " font ',14' noenhanced margins 0.09,0.68,0.09,0.91 "
-             "spacing 0,0.08\nunset title\nset logscale y\nset format y '10^{%L}'\n"
-             "set key outside right top box opaque font ',10'\nset ylabel 'state error, max norm'\nunset xlabel\n" +
-             plot_starts("5", "$6", "lines", {}) + "\nset ylabel '|E - E_0| / E_{scale}'\nset xlabel " +
-             gnuplot_quote("t (time units" + (period ? "; period = " + period->formula + " = " +
-                                                           format_significant(period->value, 4) : std::string()) + ")") +
-             "\nunset key\n" + plot_starts("5", "abs($8)", "lines", {}) +
-             "\nunset multiplot";
+  Panel error, energy;
+  error.y.label = "state error, max norm", error.y.scale = Scale::log;
+  error.series = start_series("t", "error", Mark::line, {});
+  energy.x.label = "t (time units" + (period ? "; period = " + period->formula + " = " +
+                                                   format_significant(period->value, 4) : std::string()) + ")";
+  error.x.label = energy.x.label;
+  energy.y.label = "|E - E_0| / E_scale", energy.y.scale = Scale::log;
+  energy.series = start_series("t", "energy_error_size", Mark::line, {});
+  energy.key = KeyPlace::none;  // the same curves as above, named there
+  f.panels = {error, energy};
+  f.height = 900;
   return f;
+}
+
+// A slope guide through (dt, 3 error) over the sweep's dts, so as not to hide that point.
+Series slope_guide(int slope, double dt, double error, double dt_min, double dt_max, Look look) {
+  Series g{.title = "slope " + std::to_string(slope), .mark = Mark::line, .look = look};
+  for (const double x : {dt_min, dt_max}) g.points.push_back({x, 3 * error * std::pow(x / dt, slope)});
+  return g;
 }
 
 Figure convergence_figure(const std::string& name, const CsvTable& table) {
@@ -239,14 +237,6 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
       if (r.text("solver") == solver) order = r.text("order_text").substr(0, r.text("order_text").find(" ("));
     titles.push_back(solver + " (p = " + order + ")");
   }
-  // Slope guides, 3x above velocity Verlet's coarsest point so as not to hide it.
-  std::string anchor_dt = "1", anchor_error = "1";
-  for (const auto& r : table.records())
-    if (is_reference(r.text("solver")) && r.text("error") != missing_value) {
-      anchor_dt = r.text("dt"), anchor_error = r.text("error");
-      break;
-    }
-  const std::string guide = "3*" + anchor_error + "*(x/" + anchor_dt + ")";
   const StartScene& s = scene_of(name);
   Figure f;
   f.name = name;
@@ -255,13 +245,21 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
             s.t_converge_text;
   f.caption = "Final error against the exact solution at the horizon, against dt, log-log; the legend gives "
               "the order fitted over errors below 1e-1 ('none' when no error is that small; points missing "
-              "where a run blew up). Grey: slopes 1 and 2." +
+              "where a run blew up). Guides: slopes 1 and 2, through 3 times the reference's coarsest error." +
               coincidence_sentence(curves_of(table, "solver", "dt", "error"));
-  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (time units)'\n"
-             "set ylabel 'final error, max norm'\nset key outside right top box opaque font ',10'\n" +
-             plot_starts("3", "$4", "linespoints", titles) + ", \\\n     " + guide +
-             "**2 with lines dt 2 lw 1.5 lc rgb '#666666' title 'slope 2', \\\n     " + guide +
-             " with lines dt 3 lw 1.5 lc rgb '#666666' title 'slope 1'";
+  Panel p;
+  p.x.label = "step size dt (time units)", p.x.scale = Scale::log;
+  p.y.label = "final error, max norm", p.y.scale = Scale::log;
+  p.series = start_series("dt", "error", Mark::line_and_points, titles);
+  // The guides through the reference's (the one-step twin's) coarsest point.
+  for (const auto& r : table.records())
+    if (is_reference(r.text("solver")) && r.text("error") != missing_value) {
+      const double dt = r.number("dt"), error = r.number("error");
+      p.series.push_back(slope_guide(2, dt, error, s.dt_min, s.dt_max, reference_look()));
+      p.series.push_back(slope_guide(1, dt, error, s.dt_min, s.dt_max, highlight_look()));
+      break;
+    }
+  f.panels = {p};
   return f;
 }
 

@@ -94,9 +94,9 @@ Claim verlet_stiff_systems_claim() {
                 " only. Verlet gives stable solutions to a stiff "
                 "system only with dt scaled down like 1/(n sqrt K); backward Euler (A-stable) needs no such "
                 "scaling.";
-  c.plot = {"highest frequency of the chain, omega max (rad/s)", "step size dt (s)", true, true,
+  c.plot = {"highest frequency of the chain, ω_max (rad/s)", "step size dt (s)", true, true,
             "Per chain (n, K): velocity-Verlet's largest stable dt from the stability measurement, the theory "
-            "limit " + num(kVerletLimit) + "/omega max, and the frame step 1/60 s tested, against the chain's "
+            "limit " + num(kVerletLimit) + "/ω_max, and the frame step 1/60 s tested, against the chain's "
             "highest frequency, log-log."};
   c.solvers = {"velocity-verlet", "implicit-euler"};
   c.decide = [](const ClaimContext& ctx) {
@@ -131,7 +131,7 @@ Claim verlet_stiff_systems_claim() {
                               st.omega_max_dt ? *st.omega_max_dt : NAN});
       }
     add_series(o, verlet + " largest stable dt", omegas, limits);
-    add_series(o, num(kVerletLimit) + "/omega max (theory)", omegas, theory);  // no '_': gnuplot subscripts
+    add_series(o, num(kVerletLimit) + "/ω_max (theory)", omegas, theory);
     add_series(o, "frame step 1/60 s", omegas, frame);
     o.verdict = combine_cases(o.cases);
     const auto [lo, hi] = std::minmax_element(limit_ratio.begin(), limit_ratio.end());
