@@ -6,6 +6,7 @@
 // or the legends state (drift classes, fitted orders, where a run stopped, stability
 // limits) is read from the table.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -15,7 +16,6 @@
 #include "experiments/metrics/score.h"
 #include "experiments/metrics/stability.h"
 #include "experiments/metrics/truth.h"
-#include "experiments/panel_grid.h"
 #include "experiments/plan.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
@@ -111,15 +111,26 @@ std::string series_of(const CsvTable& t) {
   return distinct(t, "run").size() == distinct(t, "solver").size() ? "solver" : "run";
 }
 
-// One palette slot per curve, in order: a plan's few curves all in different colours.
-std::vector<std::string> looks_of(const CsvTable& t, const std::string& series) {
-  std::vector<std::string> looks;
-  for (size_t i = 0; i < distinct(t, series).size(); ++i) looks.push_back(gnuplot_style(palette_style(i)));
-  return looks;
+// One curve per value of `series` (in first-seen order), x and y read from the named columns,
+// each in the next palette slot: a plan's few curves all in different colours.
+std::vector<Series> curves_per_value(const CsvTable& t, const std::string& series, const std::string& x,
+                                     const std::string& y, Mark mark, const std::vector<std::string>& titles = {}) {
+  std::vector<Series> all;
+  const auto values = distinct(t, series);
+  for (size_t i = 0; i < values.size(); ++i)
+    all.push_back({.title = i < titles.size() ? titles[i] : values[i], .mark = mark, .look = slot_look(int(i)),
+                   .where = {{series, values[i]}}, .x = x, .y = y});
+  return all;
 }
 
-const std::string log_axes = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n";
-const std::string key_outside = "set key outside right top box opaque font ',10' spacing 0.9\n";
+// A one-panel figure, log-log, its legend beside it.
+Panel log_log_panel(const std::string& x, const std::string& y, std::vector<Series> series) {
+  Panel p;
+  p.x.label = x, p.x.scale = Scale::log;
+  p.y.label = y, p.y.scale = Scale::log;
+  p.series = std::move(series);
+  return p;
+}
 
 // ---- energy ----------------------------------------------------------------------------
 
@@ -153,10 +164,8 @@ Figure energy_figure(const PlanCase& pc, const CsvTable& t) {
               scene_text(pc) + ", " + steps_text(pc) + ", " + horizon_text(pc) +
               "; each point is the largest error since the previous one. The legend gives each run's class "
               "over the horizon: " + drift_rule() + "." + stopped_sentence(last, series);
-  f.script = log_axes + "set xlabel 't (" + make_problem(pc.problem, pc.settings)->time_unit() +
-             ")'\nset ylabel '|E - E_0| / E_{scale}'\n" + key_outside +
-             plot_per_value(t, series, gnuplot_column(t, "t"), "$" + gnuplot_column(t, "energy_envelope"), "lines", titles,
-                            looks_of(t, series));
+  f.panels = {log_log_panel("t (" + make_problem(pc.problem, pc.settings)->time_unit() + ")", "|E - E_0| / E_scale",
+                            curves_per_value(t, series, "t", "energy_envelope", Mark::line, titles))};
   return f;
 }
 
@@ -194,8 +203,8 @@ std::vector<CsvRow> trajectory_rows(const PlanCase& pc, const std::optional<Run>
 }
 
 // The window every panel shows: the exact solution's extent, else every run's that
-// reached T (all runs when none did), padded.
-std::string panel_ranges(const CsvTable& t) {
+// reached T (all runs when none did), padded (more above, where the legend is).
+std::array<Axis, 2> panel_axes(const CsvTable& t) {
   const auto last = last_row_per(t, "run");
   const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
   const bool any_whole = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("failure").empty(); });
@@ -210,52 +219,56 @@ std::string panel_ranges(const CsvTable& t) {
       if (std::isfinite(v)) lo[k] = std::min(lo[k], v), hi[k] = std::max(hi[k], v);
     }
   }
-  std::string out;
+  std::array<Axis, 2> axes;
   for (int k = 0; k < 2; ++k) {
+    axes[k].label = t.header[3 + k];
     if (!(lo[k] <= hi[k])) continue;
     const double pad = 0.1 * (hi[k] - lo[k]) + 1e-9;
-    out += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(lo[k] - pad, 3) + ":" +
-           format_significant(hi[k] + (k ? 3 : 1) * pad, 3) + "]\n";
+    axes[k].min = lo[k] - pad, axes[k].max = hi[k] + pad;
   }
-  return out;
+  return axes;
+}
+
+// The row a run stopped at, as a point: (a, b) of its last row, when it failed.
+std::optional<std::array<double, 2>> stop_point(const CsvRecord& last, const std::string& a, const std::string& b) {
+  if (last.text("failure").empty() || last.text(a) == missing_value || last.text(b) == missing_value) return std::nullopt;
+  return std::array<double, 2>{last.number(a), last.number(b)};
 }
 
 Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
   const std::string a = t.header[3], b = t.header[4];
   const auto last = last_row_per(t, "run");
   const bool exact = std::any_of(last.begin(), last.end(), [](const CsvRecord& r) { return r.text("run") == exact_run; });
-  PanelGrid g;
-  g.title = "(" + a + ", " + b + ") on " + scene_text(pc) + ", " + horizon_text(pc) + ": one panel per run";
-  g.axes = panel_ranges(t) + "set xlabel " + gnuplot_quote(a) + " offset 0,0.5\nset ylabel " + gnuplot_quote(b) +
-           " offset 1,0\nset key inside top left Left reverse nobox noopaque font ',9' samplen 1.5 spacing 0.9\n";
-  g.columns = int(std::min<size_t>(3, std::max<size_t>(1, last.size() - exact)));
-  const std::string A = gnuplot_column(t, a), B = gnuplot_column(t, b);
-  size_t slot = 0;
+  const auto [x_axis, y_axis] = panel_axes(t);
+  Figure f;
+  f.name = f.table = t.name;
+  f.title = "(" + a + ", " + b + ") on " + scene_text(pc) + ", " + horizon_text(pc) + ": one panel per run";
+  int slot = 0;
   for (const auto& r : last) {
     const std::string run = r.text("run");
     if (run == exact_run) continue;
-    const std::string select = gnuplot_column_is(1, run);
-    GridPanel p;
+    Panel p;
     p.title = run + (r.text("failure").empty() ? "" : " (stopped at t = " + csv_significant(r.text("failure_time"), 3) + ")");
-    p.plot = "plot " + (exact ? "data using " + A + ":(" + gnuplot_column_is(1, exact_run) + " ? $" + B +
-                                    " : NaN) with lines lw 5 lc rgb '#bbbbbb' title 'exact', \\\n     "
-                              : std::string()) +
-             "data using " + A + ":(" + select + " ? $" + B + " : NaN) with lines lw 1.5 lc rgb '" +
-             palette_style(slot++).colour + "' title " + gnuplot_quote(run);
-    if (!r.text("failure").empty())
-      p.plot += ", \\\n     data using " + A + ":(" + select + " && strcol(" + gnuplot_column(t, "failure") + ") ne '' ? $" + B +
-                " : NaN) with points pt 7 ps 1.3 lc rgb 'black' title 'stopped'";
-    g.panels.push_back(p);
+    p.x = x_axis, p.y = y_axis;
+    if (exact) {
+      Look thick = reference_look();
+      thick.width = 5;
+      p.series.push_back({.title = "exact", .look = thick, .where = {{"run", exact_run}}, .x = a, .y = b});
+    }
+    // Its own curve has no legend entry: the panel's title names it.
+    p.series.push_back({.title = "", .look = slot_look(slot++), .where = {{"run", run}}, .x = a, .y = b});
+    if (const auto stop = stop_point(r, a, b))
+      p.series.push_back({.title = "stopped", .mark = Mark::points, .look = highlight_look(), .points = {*stop}});
+    p.key = KeyPlace::below;
+    f.panels.push_back(std::move(p));
   }
-  Figure f;
-  f.name = f.table = t.name;
-  f.title = g.title;
+  f.columns = int(std::min<size_t>(3, std::max<size_t>(1, f.panels.size())));
+  f.shared_key = true;  // "exact" and "stopped" mean the same in every panel
+  f.height = 140 + 380 * int((f.panels.size() + size_t(f.columns) - 1) / size_t(f.columns));
   f.caption = "Each panel: one run's (" + a + ", " + b + "), the state's first two components, " +
               (exact ? "over the exact solution in thick grey, " : "") + "on the same axes in every panel; " +
               steps_text(pc) + (pc.tols.empty() ? "" : ", adaptive runs sampled " + std::to_string(adaptive_outputs) +
                                                        " times over T") + "." + stopped_sentence(last, "run");
-  f.script = panel_grid_script(g);
-  f.height = panel_grid_height(g);
   return f;
 }
 
@@ -291,10 +304,9 @@ Figure convergence_figure(const PlanCase& pc, const CsvTable& t) {
               (pc.tols.empty() ? "" : "; an adaptive solver's step is its mean step T/steps at each tolerance") +
               "; errors against " + against(t) + ". The legend gives each solver's order fitted over its "
               "asymptotic window (errors below 1e-1, above the truth's or round-off's floor).";
-  f.script = log_axes + "set xlabel 'step size dt (" + make_problem(pc.problem, pc.settings)->time_unit() +
-             ")'\nset ylabel 'global error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", gnuplot_column(t, "dt"), "$" + gnuplot_column(t, "error"), "linespoints", titles,
-                            looks_of(t, "solver"));
+  f.panels = {log_log_panel("step size dt (" + make_problem(pc.problem, pc.settings)->time_unit() + ")",
+                            "global error at T, max norm",
+                            curves_per_value(t, "solver", "dt", "error", Mark::line_and_points, titles))};
   return f;
 }
 
@@ -324,9 +336,8 @@ Figure work_figure(const PlanCase& pc, const CsvTable& t) {
   f.caption = "Error at T against f-evaluations (counted by the harness), log-log, " + steps_text(pc) +
               "; errors against " + against(t) + "." +
               (failed.empty() ? "" : " Failed runs (error NA, no point; the failure is in the CSV): " + join_words(failed) + ".");
-  f.script = log_axes + "set xlabel 'f-evaluations'\nset ylabel 'error at T, max norm'\n" + key_outside +
-             plot_per_value(t, "solver", gnuplot_column(t, "f_evals"), "$" + gnuplot_column(t, "error"), "linespoints", {},
-                            looks_of(t, "solver"));
+  f.panels = {log_log_panel("f-evaluations", "error at T, max norm",
+                            curves_per_value(t, "solver", "f_evals", "error", Mark::line_and_points))};
   return f;
 }
 
@@ -352,12 +363,20 @@ Figure stability_figure(const PlanCase& pc, const CsvTable& t) {
               (t.rows.empty() ? std::string() : t.row(0).text("criterion")) + "; dashed lines: the plan's dt. " +
               "Stable at the largest plan dt (" + format_significant(largest, 4) + "): " +
               (stable.empty() ? "none" : join_words(stable)) + "; not: " + (unstable.empty() ? "none" : join_words(unstable)) + ".";
-  f.script = "set logscale y\nset format y '10^{%L}'\nset style fill solid 0.6\nset boxwidth 0.6\n"
-             "set xtics rotate by -30\nset ylabel 'largest stable dt'\nset offsets 0.7, 0.7, 0, 0\n" + key_outside + "plot data using 0:" + gnuplot_column(t, "max_stable_dt") +
-             ":xtic(1) with boxes lc rgb '#0072B2' title 'largest stable dt'";
-  for (double dt : pc.dts)
-    f.script += ", \\\n     " + format_number(dt) + " with lines dt 2 lw 2 lc rgb 'black' title " +
-                gnuplot_quote("plan dt = " + format_significant(dt, 4));
+  // A bar per solver at x = 1, 2, ... named by its tic; the plan's dts as horizontal lines.
+  Panel p;
+  p.y.label = "largest stable dt", p.y.scale = Scale::log;
+  p.x.min = 0.3, p.x.max = double(t.rows.size()) + 0.7;
+  Series bars{.title = "largest stable dt", .mark = Mark::boxes, .look = slot_look(0)};
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const CsvRecord r = t.record(t.rows[i]);
+    p.x.tics.push_back({double(i + 1), r.text("solver")});
+    if (r.text("max_stable_dt") != missing_value) bars.points.push_back({double(i + 1), r.number("max_stable_dt")});
+  }
+  p.series = {bars};
+  for (size_t i = 0; i < pc.dts.size(); ++i)
+    p.lines.push_back({.at = pc.dts[i], .title = "plan dt = " + format_significant(pc.dts[i], 4), .look = slot_look(int(i) + 1)});
+  f.panels = {p};
   return f;
 }
 

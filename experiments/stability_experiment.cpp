@@ -17,14 +17,13 @@
 //     skipped_on_sweeps).
 #include <algorithm>
 #include <cmath>
-#include <tuple>
-#include <functional>
 #include <optional>
 #include <sstream>
 
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/stability.h"
+#include "experiments/solver_groups.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
@@ -33,7 +32,6 @@
 namespace solverlab {
 namespace {
 
-// Numbers first (gnuplot reads them by position), the words last.
 const CsvRow header = {"scene", "solver", "family", "steps", "omega_max", "max_stable_dt",
                        "omega_max_dt", "theory_omega_max_dt", "theory_source",
                        "limit_above_search", "bounded_by_failure", "no_interval",
@@ -140,72 +138,57 @@ std::vector<Case> cases(const SuiteConfig& config) {
   return all;
 }
 
-// gnuplot: position(s) is the 1-based place of solver s in the list, for bar charts whose
-// table holds several rows per solver.
-std::string solver_positions(const std::vector<std::string>& solvers) {
-  std::string words;
-  for (const auto& s : solvers) words += (words.empty() ? "" : " ") + s;
-  std::string tics;
-  for (size_t i = 0; i < solvers.size(); ++i)
-    tics += (i ? ", " : "") + gnuplot_quote(solvers[i]) + " " + std::to_string(i + 1);
-  return "solvers = " + gnuplot_quote(words) +
-         "\nposition(s) = sum [i=1:words(solvers)] (word(solvers, i) eq s ? i : 0)\n"
-         "set xtics rotate by -40 left (" + tics + ")\nset xrange [0.3:" +
-         std::to_string(solvers.size()) + ".7]\n";
-}
+// The kinds of a measured limit, each its own series of the linear figures: a limit, stable up to
+// the search top (8), bounded by a numerical failure (no instability below it), bounded by a run
+// that ran away (no linear growth below it). A method with no interval (growth at every dt) gets
+// no point but the label "no interval".
+struct LimitKind {
+  const char* title;
+  bool (*is)(const CsvRecord&);
+};
+const LimitKind limit_kinds[] = {
+    {"stability limit",
+     [](const CsvRecord& r) {
+       return r.text("limit_above_search") == "0" && r.text("bounded_by_failure") == "0" &&
+              r.text("no_interval") == "0" && r.text("bounded_by_runaway") == "0";
+     }},
+    {"stable up to the search top", [](const CsvRecord& r) { return r.text("limit_above_search") == "1"; }},
+    {"numerical failure above (not an instability)", [](const CsvRecord& r) { return r.text("bounded_by_failure") == "1"; }},
+    {"the run ran away above (no linear growth)",
+     [](const CsvRecord& r) { return r.text("bounded_by_runaway") == "1" && r.text("no_interval") == "0"; }},
+};
 
-// Bars of omega_max dt (column `value`; per f-evaluation: another column) in four kinds: a
-// limit, 'stable up to the search top' (8), 'bounded by a numerical failure' (no
-// instability below it) and 'bounded by a run that ran away' (no linear growth below it);
-// a method with no interval (growth at every dt) gets no bar but the label "no interval";
-// and the limit from theory (column `theory`) as a black line across the bar, where the
-// method's stability function (or step matrix) is known. A kind is drawn (and in the
-// legend) only when some row of `t` at `where` is of that kind.
-std::string bars(const CsvTable& t, const std::string& where, const std::string& offset, const std::string& what,
-                 const std::string& colour, double width, int value, int theory) {
-  const std::string x = "(position(strcol(2)) " + offset + ")";
-  const std::string y = "$" + std::to_string(value);
-  const std::string prefix = what.empty() ? "" : what + ": ";
-  const std::string select = "strcol(1) eq " + gnuplot_quote(where);
-  // ... and has a bar to draw in this panel (per f-evaluation, a Newton method's varying count
-  // leaves the value empty: no legend entry for a kind with nothing drawn).
-  const auto any = [&](const std::function<bool(const CsvRecord&)>& of_kind) {
-    for (size_t i = 0; i < t.rows.size(); ++i) {
-      const CsvRecord r = t.record(t.rows[i]);
-      if (r.text("scene") == where && of_kind(r) && parse_number(t.rows[i][size_t(value - 1)])) return true;
-    }
-    return false;
+// One panel of a linear figure: the solvers down the y axis (the first at the top), per row its
+// limit (column `value`, log x) as a point of its kind, the limit from theory (column `theory`)
+// as a ring around it. Only kinds with a point in this panel are drawn (no empty legend entry).
+Panel limits_panel(const CsvTable& t, const std::string& scene, const std::vector<std::string>& solvers,
+                   const std::string& value, const std::string& theory, const std::string& per) {
+  Panel p;
+  p.title = lambda_text(Scene::from_label(scene)) + ", " + per;
+  p.x.label = "largest stable h |λ| " + per, p.x.scale = Scale::log, p.x.min = 1e-3, p.x.max = 20;
+  p.y.min = 0.3, p.y.max = double(solvers.size()) + 0.7;
+  const auto place = [&](const std::string& solver) {
+    return double(solvers.size() - size_t(std::find(solvers.begin(), solvers.end(), solver) - solvers.begin()));
   };
-  const auto flag = [](const char* column) { return [column](const CsvRecord& r) { return r.text(column) == "1"; }; };
-  std::string plot;
-  const auto add = [&](const std::string& clause) { plot += std::string(plot.empty() ? "" : ", \\\n     ") + clause; };
-  const auto kind = [&](bool present, const std::string& test, const std::string& style, const std::string& title) {
-    if (present)
-      add("data using " + x + ":(" + select + " && " + test + " ? " + y + " : NaN) with boxes " + style + " lc rgb '" +
-          colour + "' title " + gnuplot_quote(prefix + title));
-  };
-  kind(any([](const CsvRecord& r) {
-         return r.text("limit_above_search") == "0" && r.text("bounded_by_failure") == "0" &&
-                r.text("no_interval") == "0" && r.text("bounded_by_runaway") == "0";
-       }),
-       "$10 == 0 && $11 == 0 && $12 == 0 && $21 == 0", "fs solid 0.85", "stability limit");
-  kind(any(flag("limit_above_search")), "$10 == 1", "fs transparent solid 0.25 border", "stable up to the search top");
-  kind(any(flag("bounded_by_failure")), "$11 == 1", "fs pattern 2", "numerical failure above (not an instability)");
-  kind(any([](const CsvRecord& r) { return r.text("bounded_by_runaway") == "1" && r.text("no_interval") == "0"; }),
-       "$21 == 1 && $12 == 0", "fs pattern 5", "the run ran away above (no linear growth)");
-  if (any(flag("no_interval")))
-    add("data using " + x + ":(" + select + " && $12 == 1 ? 1.3e-3 : NaN):(\"no interval\") with labels rotate by 90 "
-        "left font ',9' tc rgb '" + colour + "' notitle");
-  if (any([](const CsvRecord& r) { return r.number("theory_omega_max_dt") > 0; }))
-    add("data using " + x + ":(" + select + " && $" + std::to_string(theory) + " > 0 ? $" + std::to_string(theory) +
-        " : NaN):(" + format_number(width / 2) + ") with xerrorbars pt 0 ps 0 lw 2.5 lc rgb 'black' title " +
-        gnuplot_quote(prefix + "limit from R(z) / step matrix"));
-  return plot;
+  for (const auto& s : solvers) p.y.tics.push_back({place(s), s});
+  for (size_t k = 0; k < std::size(limit_kinds); ++k) {
+    Series kind{.title = limit_kinds[k].title, .mark = Mark::points, .look = slot_look(int(k))};
+    kind.look.point_size = 1.5;
+    for (const auto& r : t.records())
+      if (r.text("scene") == scene && limit_kinds[k].is(r) && r.text(value) != missing_value)
+        kind.points.push_back({r.number(value), place(r.text("solver"))});
+    if (!kind.points.empty()) p.series.push_back(std::move(kind));
+  }
+  Series known{.title = "limit from R(z) / step matrix", .mark = Mark::points, .look = highlight_look()};
+  for (const auto& r : t.records())
+    if (r.text("scene") == scene && r.text(theory) != missing_value && r.number(theory) > 0)
+      known.points.push_back({r.number(theory), place(r.text("solver"))});
+  if (!known.points.empty()) p.series.push_back(std::move(known));
+  for (const auto& r : t.records())
+    if (r.text("scene") == scene && r.text("no_interval") == "1")
+      p.labels.push_back({.x = 1.3e-3, .y = place(r.text("solver")), .text = "no interval"});
+  return p;
 }
-
-const std::string bar_axes =
-    "set logscale y\nset yrange [1e-3:20]\nset format y '10^{%L}'\nset style fill solid border\n"
-    "set key outside right top box opaque font ',10'\nset bmargin 8\nset errorbars small\n";
 
 // Measured against theory, from the table: the largest relative difference among the rows
 // with a limit (no flag) and a finite, positive theory value.
@@ -241,41 +224,88 @@ std::string criterion_text(const CsvTable& t) {
          "not an instability. ";
 }
 
-// Bars per configuration of a linear test scene: h |lambda| at the limit along each ray, per
-// step (left) and per f-evaluation (right: what an explicit method pays for that step).
+// Per configuration of a linear test scene (a row of panels each), h |lambda| at the limit along
+// its ray, per step (left) and per f-evaluation (right: what an explicit method pays for it).
 Figure linear_figure(const CsvTable& t) {
   const auto configs = distinct(t, "scene");
-  const double width = 0.72 / double(configs.size());
-  std::string per_step, per_f, rays;
-  for (size_t i = 0; i < configs.size(); ++i) {
-    const std::string ray = lambda_text(Scene::from_label(configs[i]));
-    const double offset = (double(i) - double(configs.size() - 1) / 2) * width;
-    const std::string shift = offset == 0 ? "" : (offset < 0 ? "- " : "+ ") + format_number(std::abs(offset));
-    const std::string what = configs.size() > 1 ? ray : "";
-    per_step += (i ? ", \\\n     " : "") + bars(t, configs[i], shift, what, palette_style(i).colour, width, 7, 8);
-    per_f += (i ? ", \\\n     " : "") + bars(t, configs[i], shift, what, palette_style(i).colour, width, 17, 18);
-    rays += (i ? ", " : "") + ray + (configs.size() > 1 ? std::string(i ? " (right bars)" : " (left bars)") : "");
-  }
+  const auto solvers = distinct(t, "solver");
+  std::string rays;
+  for (size_t i = 0; i < configs.size(); ++i) rays += (i ? ", " : "") + lambda_text(Scene::from_label(configs[i]));
   const std::string problem = Scene::from_label(configs[0]).problem;
   Figure f;
   f.name = t.name;
   f.table = t.name;
-  f.width = 1700;
+  f.width = 1500;
   f.title = "Largest stable step on " + problem + " along " + rays + ", per step and per f-evaluation";
   f.caption = "Largest stable h |λ| (for an oscillator λ = i ω: ω dt) along the ray of " + rays +
               ", for every fixed-step solver, log scale: per step (left) and divided by the solver's f-evaluations "
-              "per step (right; none for solvers whose count varies), with the limit from the method's stability "
-              "function or step matrix as a black line. A method with no stability interval has no bar, only the "
-              "label 'no interval'. " + criterion_text(t) + agreement(t);
-  f.script = bar_axes + solver_positions(distinct(t, "solver")) + "set boxwidth " + format_number(width) + "\n" +
-             // The title once, over both panels; the key beside the left one, between the two: every
-             // kind the right panel draws is drawn on the left too (a value per f-evaluation needs one
-             // per step), so the one key names every bar of both.
-             "set grid ytics\nset multiplot title " + gnuplot_quote(f.title) + " font ',14' noenhanced\nunset title\n"
-             "set key outside right top box opaque font ',10'\nset origin 0, 0\nset size 0.58, 0.95\n"
-             "set ylabel 'largest stable h |λ| per step'\nplot " + per_step + "\nunset key\nset origin 0.58, 0\n"
-             "set size 0.42, 0.95\nset ylabel 'largest stable h |λ| per f-evaluation'\nplot " + per_f +
-             "\nunset multiplot";
+              "per step (right; none for solvers whose count varies), a point per solver, with the limit from the "
+              "method's stability function or step matrix as a black ring. A method with no stability interval has "
+              "no point, only the label 'no interval'. " + criterion_text(t) + agreement(t);
+  for (const auto& scene : configs) {
+    f.panels.push_back(limits_panel(t, scene, solvers, "omega_max_dt", "theory_omega_max_dt", "per step"));
+    f.panels.push_back(limits_panel(t, scene, solvers, "omega_max_dt_per_f_eval", "theory_omega_max_dt_per_f_eval",
+                                    "per f-evaluation"));
+  }
+  f.columns = 2;
+  f.shared_key = true;  // every panel's kinds have the same titles and looks
+  f.height = 80 + int(configs.size()) * (140 + 22 * int(solvers.size()));
+  return f;
+}
+
+// The kind of a solver's limits on a sweep, for its legend entry: "" a limit everywhere.
+std::string kind_note(const CsvTable& t, const std::string& solver) {
+  std::vector<std::string> notes;
+  for (const auto& [column, note] : {std::pair{"no_interval", "no interval"},
+                                     {"limit_above_search", "stable everywhere searched"},
+                                     {"bounded_by_failure", "numerical failure above"}})
+    for (const auto& r : t.records())
+      if (r.text("solver") == solver && r.text(column) == "1") {
+        notes.push_back(note);
+        break;
+      }
+  return notes.empty() ? "" : " (" + join_words(notes) + ")";
+}
+
+// A sweep of a nonlinear scene: the limit against omega_max, a panel per family group
+// (experiments/solver_groups.h) on the same axes, and the line dt = 2 / omega_max.
+Figure sweep_figure(const CsvTable& t) {
+  const std::string problem = Scene::from_label(t.row(0).text("scene")).problem;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& r : t.records())
+    if (r.text("omega_max") != missing_value) lo = std::min(lo, r.number("omega_max")), hi = std::max(hi, r.number("omega_max"));
+  Figure f;
+  f.name = t.name;
+  f.table = t.name;
+  f.title = "Largest stable step against the highest frequency of " + problem;
+  f.caption = "Largest stable dt on " + join_words(distinct(t, "scene")) +
+              " against its highest frequency ω_max, log-log, a panel per family of solvers on the same axes. The "
+              "dashed line dt = 2 / ω_max is the limit of a method stable up to ω h = 2 on a linear problem. A "
+              "legend entry says when a solver's limit is of another kind: no interval (growth at every dt; drawn "
+              "where it reaches the criterion's rate), stable everywhere searched (up to 8 / ω_max), or bounded by "
+              "a numerical failure above it. " + criterion_text(t) + "On a nonlinear scene J changes along the run, "
+              "so the limit is set by the largest spectral radius of J met (the table's jacobian_spectral_radius "
+              "beside omega_max)." + coincidence_sentence(curves_of(t, "solver", "omega_max", "max_stable_dt"));
+  for (const auto& g : family_groups(distinct(t, "solver"))) {
+    Panel p;
+    p.title = g.title;
+    p.x.label = "highest frequency ω_max (rad/s)", p.x.scale = Scale::log;
+    p.y.label = "largest stable dt (s)", p.y.scale = Scale::log;
+    for (const auto& solver : g.solvers)
+      p.series.push_back({.title = solver + kind_note(t, solver), .mark = Mark::line_and_points,
+                          .look = solver_look(solver), .where = {{"solver", solver}}, .x = "omega_max",
+                          .y = "max_stable_dt"});
+    Series two{.title = "dt = 2 / ω_max", .mark = Mark::line, .look = reference_look()};
+    if (lo <= hi)
+      for (const double w : {lo, hi}) two.points.push_back({w, 2 / w});
+    p.series.push_back(std::move(two));
+    p.key = KeyPlace::below;
+    f.panels.push_back(std::move(p));
+  }
+  f.columns = std::min<int>(3, int(f.panels.size()));
+  const int rows = (int(f.panels.size()) + f.columns - 1) / f.columns;
+  f.width = 100 + 450 * f.columns;
+  f.height = 120 + 560 * rows;
   return f;
 }
 
@@ -283,47 +313,8 @@ std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& [name, t] : tables)
     if (is_linear(t)) all.push_back(linear_figure(t));
-  for (const auto& [name, table] : tables) {
-    if (table.rows.empty() || is_linear(table)) continue;
-    for (const std::string family : {"hand-written", "library"}) {
-      CsvTable part = table;
-      std::erase_if(part.rows, [&](const CsvRow& r) {
-        return (part.record(r).text("family") == "hand-written") != (family == "hand-written");
-      });
-      if (part.rows.empty()) continue;
-      Figure f;
-      f.name = name + "-" + family;
-      f.table = part.name;
-      f.title = "Largest stable step against the highest frequency of " + Scene::from_label(part.row(0).text("scene")).problem +
-                std::string(family == "hand-written" ? " (course's solvers)" : " (library references)");
-      f.caption = "Largest stable dt on " + join_words(distinct(part, "scene")) +
-                  " against its highest frequency omega_max, log-log. The dashed line dt = 2 / omega_max "
-                  "is the limit of a method stable up to omega h = 2 on a linear problem; ringed points have no interval "
-                  "(growth at every dt), triangles were stable up to the top of the search "
-                  "(8 / omega_max), squares are bounded by a numerical failure above them. " +
-                  criterion_text(part) + "On a nonlinear scene J changes along the run, so the limit is set by "
-                  "the largest spectral radius of J met (the table's jacobian_spectral_radius beside omega_max)." +
-                  coincidence_sentence(curves_of(part, "solver", "omega_max", "max_stable_dt"));
-      // Keep only this family's rows visible in the overlays too.
-      const std::string mine = family == "hand-written" ? "strcol(3) eq 'hand-written'"
-                                                        : "strcol(3) ne 'hand-written'";
-      f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'highest frequency ω_{max} (rad/s)'\n"
-                 "set ylabel 'largest stable dt (s)'\nset key outside right top box opaque font ',10'\n" +
-                 plot_per_value(part, "solver", "5", "$6", "linespoints");
-      // Each marker kind only when some run is of that kind (no empty legend entry).
-      for (const auto& [column, point, title] :
-           {std::tuple{"no_interval", "6", "no interval"}, {"limit_above_search", "8", "stable everywhere searched"},
-            {"bounded_by_failure", "4", "numerical failure above"}}) {
-        const int c = part.column(column) + 1;
-        if (std::none_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) { return r[size_t(c - 1)] == "1"; }))
-          continue;
-        f.script += ", \\\n     data using 5:(" + mine + " && $" + std::to_string(c) + " == 1 ? $6 : NaN) with points pt " +
-                    point + " ps 2.2 lc rgb 'black' title '" + title + "'";
-      }
-      f.script += ", \\\n     2/x with lines dt 2 lw 2 lc rgb '#555555' title 'dt = 2 / ω_{max}'";
-      all.push_back(f);
-    }
-  }
+  for (const auto& [name, t] : tables)
+    if (!t.rows.empty() && !is_linear(t)) all.push_back(sweep_figure(t));
   return all;
 }
 

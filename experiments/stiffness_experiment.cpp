@@ -19,11 +19,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <tuple>
 
 #include "experiments/case_helpers.h"
 #include "experiments/metrics/cheapest.h"
 #include "experiments/simulation.h"
+#include "experiments/solver_groups.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
@@ -277,7 +277,7 @@ std::pair<double, double> decades_of(const CsvTable& t, const std::string& colum
 }
 
 // One figure of cost (`column`: f-evaluations or wall time) against the parameter, a panel per
-// family group (family_groups), each solver's met runs a curve in its own look, the crossover
+// family group (experiments/solver_groups.h), each solver's met runs a curve in its own look, the crossover
 // (when there is one by this cost) a vertical line in every panel.
 Figure cost_figure(const StiffScene& s, const CsvTable& t, const std::string& column, const std::string& what) {
   const std::string& k = s.use.parameter;
@@ -286,7 +286,11 @@ Figure cost_figure(const StiffScene& s, const CsvTable& t, const std::string& co
   const Crossover c = crossover(sides);
   Figure f;
   f.table = t.name;
-  for (const auto& g : family_groups(t)) {
+  std::vector<std::string> drawn;  // a solver with no point is named in the caption, not drawn
+  for (const auto& r : t.records())
+    if (r.text("met") == "1" && std::find(drawn.begin(), drawn.end(), r.text("solver")) == drawn.end())
+      drawn.push_back(r.text("solver"));
+  for (const auto& g : family_groups(drawn)) {
     Panel p;
     p.title = g.title;
     p.x.label = k, p.x.scale = Scale::log;
@@ -379,41 +383,6 @@ std::vector<Ringing> ringing_of(const CsvTable& table) {
 
 std::string ringing_verdict(const Ringing& r) {
   return r.late <= ringing_margin * r.floor ? "damps the fast modes" : "keeps them ringing";
-}
-
-std::vector<SolverGroup> family_groups(const CsvTable& table) {
-  // (family, implicit) of each solver drawn, in first-seen order.
-  std::vector<std::string> families;
-  std::vector<std::tuple<std::string, std::string, bool>> solvers;
-  for (const auto& r : table.records()) {
-    const std::string solver = r.text("solver");
-    if (r.text("met") != "1") continue;  // a solver with no point is named in the caption, not drawn
-    if (std::any_of(solvers.begin(), solvers.end(), [&](const auto& s) { return std::get<0>(s) == solver; })) continue;
-    solvers.push_back({solver, r.text("family"), r.text("implicit") == "1"});
-    if (std::find(families.begin(), families.end(), r.text("family")) == families.end()) families.push_back(r.text("family"));
-  }
-  std::vector<SolverGroup> out;
-  const auto chunk = [&](const std::string& title, const std::vector<std::string>& part) {
-    const size_t n = (part.size() + max_curves_per_panel - 1) / max_curves_per_panel;
-    for (size_t i = 0, from = 0; i < n; ++i) {
-      const size_t to = from + (part.size() - from + n - i - 1) / (n - i);  // equal chunks, the larger first
-      out.push_back({n == 1 ? title : title + " (" + std::to_string(i + 1) + " of " + std::to_string(n) + ")",
-                     {part.begin() + long(from), part.begin() + long(to)}});
-      from = to;
-    }
-  };
-  for (const auto& family : families) {
-    std::vector<std::string> all, sides[2];
-    for (const auto& [solver, f, implicit] : solvers)
-      if (f == family) all.push_back(solver), sides[implicit].push_back(solver);
-    if (all.size() <= max_curves_per_panel) {
-      out.push_back({family, all});
-      continue;
-    }
-    for (const bool implicit : {false, true})
-      if (!sides[implicit].empty()) chunk(family + (implicit ? ", implicit" : ", explicit"), sides[implicit]);
-  }
-  return out;
 }
 
 Experiment stiffness_experiment() {

@@ -37,18 +37,6 @@ Crossover crossover(const std::vector<SideCosts>& sides);
 // "K = 3.2e+03 (between 1e+03 and 1e+04)", "implicit cheaper from K = 100 on", "none up to K = 1e+06".
 std::string crossover_text(const std::vector<SideCosts>& sides, const std::string& parameter);
 
-// The cost figures' panels: the solvers that met the target at some value (the table's `met`),
-// one panel per solver family (its `family` column, first-seen order), so that no panel holds more than max_curves_per_panel curves: a larger family is
-// split into its explicit and implicit solvers (the `implicit` column), and a part still
-// larger into equal chunks, in the table's order. Titles: "gsl", "hand-written, explicit",
-// "hand-written, explicit (2 of 2)".
-inline constexpr size_t max_curves_per_panel = 8;
-struct SolverGroup {
-  std::string title;
-  std::vector<std::string> solvers;
-};
-std::vector<SolverGroup> family_groups(const CsvTable& table);
-
 // L-stability on the stiff scene (the stiffness experiment's second figure): a hand-written
 // implicit solver at a step far past the fast modes' time scale, its fast-mode content measured
 // as the second difference of the positions, |q_(n+1) - 2 q_n + q_(n-1)|_inf: the slow motion
