@@ -34,6 +34,51 @@ TEST(StabilityExperiment, DahlquistAxesGiveTheTextbookIntervals) {
   EXPECT_EQ(run_case("stability", real + "implicit-euler")[0][9], "1");
 }
 
+// The linear figure as data, from the experiment's own rows on the imaginary ray: a panel per
+// step and one per f-evaluation, the solvers down the y axis (the first on top); rk4's limit a
+// point at its measured 2 sqrt 2 (Hairer & Wanner II, IV.2) with the theory's ring there too;
+// Euler, with no interval on that ray (|R(iy)|^2 = 1 + y^2), no point but the label.
+TEST(StabilityExperiment, TheLinearFigurePlacesEachLimitOnItsSolversRow) {
+  const std::string imaginary = "stability/dahlquist_lambda_re=0_lambda_im=1/";
+  CsvTable t{"stability-dahlquist", {}, {}};
+  for (const auto& c : find_experiment("stability").cases(SuiteConfig{true}))
+    if (c.id == imaginary + "euler" || c.id == imaginary + "rk4") {
+      t.header = c.header;
+      for (auto& row : c.run()) t.rows.push_back(row);
+    }
+  ASSERT_EQ(t.rows.size(), 2u);
+  const auto figures = find_experiment("stability").figures({{t.name, t}});
+  ASSERT_EQ(figures.size(), 1u);
+  const auto& panels = figures[0].panels;
+  ASSERT_EQ(panels.size(), 2u);
+  EXPECT_EQ(panels[0].title, "λ = i, per step");
+  EXPECT_EQ(panels[1].title, "λ = i, per f-evaluation");
+  const double euler_row = 2, rk4_row = 1;  // euler first in the table: on top
+  ASSERT_EQ(panels[0].y.tics.size(), 2u);
+  EXPECT_EQ(panels[0].y.tics[0], (std::pair<double, std::string>{euler_row, "euler"}));
+  EXPECT_EQ(panels[0].y.tics[1], (std::pair<double, std::string>{rk4_row, "rk4"}));
+  const auto series = [&](const Panel& p, const std::string& title) -> const Series* {
+    for (const auto& s : p.series)
+      if (s.title == title) return &s;
+    return nullptr;
+  };
+  for (const auto& [panel, per_f] : {std::pair{&panels[0], 1.0}, {&panels[1], 4.0}}) {
+    const Series* limit = series(*panel, "stability limit");
+    ASSERT_TRUE(limit) << panel->title;
+    ASSERT_EQ(limit->points.size(), 1u) << panel->title;  // rk4's; euler has none
+    EXPECT_NEAR(limit->points[0][0], 2 * std::sqrt(2.0) / per_f, 0.005 * 2 * std::sqrt(2.0) / per_f);
+    EXPECT_EQ(limit->points[0][1], rk4_row);
+    const Series* theory = series(*panel, "limit from R(z) / step matrix");
+    ASSERT_TRUE(theory) << panel->title;
+    ASSERT_EQ(theory->points.size(), 1u) << panel->title;
+    EXPECT_NEAR(theory->points[0][0], 2 * std::sqrt(2.0) / per_f, 1e-6);
+    EXPECT_EQ(theory->points[0][1], rk4_row);
+    ASSERT_EQ(panel->labels.size(), 1u) << panel->title;
+    EXPECT_EQ(panel->labels[0].text, "no interval");
+    EXPECT_EQ(panel->labels[0].y, euler_row);
+  }
+}
+
 TEST(StabilityExperiment, HarmonicLimitIsOmegaDtTwoForVelocityVerlet) {
   const auto rows = run_case("stability", "stability/harmonic/velocity-verlet");
   ASSERT_EQ(rows.size(), 1u);

@@ -8,7 +8,9 @@
 #include <complex>
 #include <map>
 
+#include "experiments/solver_groups.h"
 #include "experiments/stiffness_experiment.h"
+#include "solvers/registry.h"
 #include "support/format.h"
 #include "suite_case.h"
 
@@ -120,6 +122,64 @@ TEST(LStability, ImplicitEulerDampsTheFastModesAndImplicitMidpointKeepsThemRingi
       << figures[0].caption;
   EXPECT_NE(figures[0].caption.find("implicit-midpoint (|R(-inf)| = 1) keeps them ringing"), std::string::npos)
       << figures[0].caption;
+}
+
+// The cost figure, a panel per family group (experiments/solver_groups.h), from a table of every
+// registered solver: explicit cost 10 sqrt(K), implicit 100 at K = 10 and 1e3, so that they
+// cross where 10 sqrt(K) = 100, K = 100 (the log-log interpolation is exact for power laws);
+// one solver misses the target everywhere and is not drawn.
+TEST(StiffnessFigure, APanelPerFamilyGroupAtMostEightCurvesAndTheCrossoverMarkedInEach) {
+  const Case* first = nullptr;
+  const auto cases = find_experiment("stiffness").cases(SuiteConfig{true});
+  for (const auto& c : cases)
+    if (c.id.rfind("stiffness/", 0) == 0) first = &c;
+  ASSERT_TRUE(first);
+  CsvTable t{first->table, first->header, {}};
+  const auto field = [&](CsvRow& row, const std::string& column, const std::string& value) {
+    row[size_t(t.column(column))] = value;
+  };
+  std::vector<std::string> solvers;
+  for (const auto& e : solver_registry()) solvers.push_back(e.name);
+  const std::string missed = solvers.back();
+  for (const auto& solver : solvers)
+    for (double k : {10.0, 1e3}) {
+      CsvRow row(t.header.size(), "");
+      const bool implicit = find_solver(solver).properties.implicit;
+      field(row, "scene", "rope-chain");
+      field(row, "value", format_number(k));
+      field(row, "solver", solver);
+      field(row, "family", find_solver(solver).family);
+      field(row, "implicit", implicit ? "1" : "0");
+      field(row, "met", solver == missed ? "0" : "1");
+      field(row, "rhs_evals", format_number(implicit ? 100 : 10 * std::sqrt(k)));
+      field(row, "wall_seconds_median", format_number(implicit ? 1e-3 : 1e-4 * std::sqrt(k)));
+      field(row, "parameter", "stiffness");
+      t.rows.push_back(row);
+    }
+  const auto figures = find_experiment("stiffness").figures({{t.name, t}});
+  ASSERT_EQ(figures.size(), 2u);  // f-evaluations, wall time
+  std::vector<std::string> drawn(solvers.begin(), solvers.end() - 1);
+  const auto groups = family_groups(drawn);
+  for (const auto& f : figures) {
+    ASSERT_EQ(f.panels.size(), groups.size()) << f.name;
+    for (size_t i = 0; i < groups.size(); ++i) {
+      const Panel& p = f.panels[i];
+      EXPECT_EQ(p.title, groups[i].title);
+      EXPECT_LE(p.series.size(), max_curves_per_panel) << p.title;
+      ASSERT_EQ(p.series.size(), groups[i].solvers.size()) << p.title;
+      for (size_t k = 0; k < p.series.size(); ++k) {
+        EXPECT_EQ(p.series[k].title, groups[i].solvers[k]);
+        EXPECT_NE(p.series[k].title, missed);
+      }
+      ASSERT_EQ(p.lines.size(), 1u) << p.title;
+      EXPECT_TRUE(p.lines[0].vertical);
+      EXPECT_NEAR(p.lines[0].at, 100, 1e-6);
+      // Every panel on one y range, holding every cost drawn: [10^floor, 10^ceil] of the costs.
+      const bool wall = f.name.ends_with("-wall");
+      EXPECT_EQ(*p.y.min, wall ? 1e-4 : 10) << f.name;
+      EXPECT_EQ(*p.y.max, wall ? 1e-2 : 1e3) << f.name;
+    }
+  }
 }
 
 // The verdict's rule, both ways: within 2 x the floor over the second half damps, above rings.
