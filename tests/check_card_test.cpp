@@ -1,7 +1,7 @@
 // `solverlab check SOLVER --out DIR` (reports/check_card.h): the solver's card, with its
 // stability region drawn from the code and its declared boundary |R(z)| = 1 over it.
 //   euler: the card, its region as a complete PNG and an SVG, the declared boundary in the
-//     figure's script and data (every point on Euler's circle |1 + z| = 1), and a sentence
+//     figure's description and data (every point on Euler's circle |1 + z| = 1), and a sentence
 //     saying the drawn region and the boundary agree at all (8/0.1 + 1)(12/0.1 + 1) points;
 //   a wrong declared R(z) (rk4's code declaring 1 + z + z^2/2 + z^3/6), registered in a forked
 //     child: the card says they disagree, at as many points as an independent count of where
@@ -17,7 +17,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/experiment.h"
 #include "experiments/metrics/check_card_tables.h"
+#include "experiments/metrics/stability_functions.h"
 #include "experiments/metrics/solver_check.h"
 #include "reports/check_card.h"
 #include "solvers/registry.h"
@@ -56,9 +58,25 @@ TEST(CheckCard, EulerCardDrawsItsRegionWithTheDeclaredBoundary) {
   EXPECT_TRUE(contains(md, "(stability-regions/euler-region.png)")) << md;
   EXPECT_TRUE(is_complete_png("cards/stability-regions/euler-region.png"));
   EXPECT_TRUE(contains(read_file("cards/stability-regions/euler-region.svg"), "</svg>"));
-  // The declared boundary is a series of the figure, and its data lie on |1 + z| = 1.
-  const std::string script = read_file("cards/stability-regions/euler-region.gp");
-  EXPECT_TRUE(contains(script, "'stability-regions-boundary.csv' using 2:(strcol(1) eq 'euler' ? $3 : NaN)")) << script;
+  // The declared boundary is a series of the figure the card draws (the experiment's, from its
+  // tables), over the map of the solver's grid, and its data lie on |1 + z| = 1.
+  const Tables tables = {
+      {"stability-regions-euler", CsvTable{"stability-regions-euler", stability_map_header(), {}}},
+      {"stability-regions-boundary", CsvTable{"stability-regions-boundary", {"solver", "re", "im"}, {{"euler", "0", "0"}}}}};
+  const auto figures = find_experiment("stability-regions").figures(tables);
+  ASSERT_EQ(figures.size(), 1u);
+  ASSERT_EQ(figures[0].panels.size(), 1u);
+  const Panel& panel = figures[0].panels[0];
+  ASSERT_TRUE(panel.colour_map);
+  EXPECT_EQ(panel.colour_map->table, "stability-regions-euler");
+  ASSERT_EQ(panel.series.size(), 1u);
+  EXPECT_EQ(panel.series[0].table, "stability-regions-boundary");
+  ASSERT_EQ(panel.series[0].where.size(), 1u);
+  EXPECT_EQ(panel.series[0].where[0].column, "solver");
+  EXPECT_EQ(panel.series[0].where[0].equals, "euler");
+  EXPECT_EQ(panel.series[0].x, "re");
+  EXPECT_EQ(panel.series[0].y, "im");
+  EXPECT_TRUE(contains(read_file("cards/stability-regions/euler-region.gp"), "stability-regions-boundary.csv"));
   std::ifstream boundary("cards/stability-regions/stability-regions-boundary.csv");
   std::string line;
   std::getline(boundary, line);
