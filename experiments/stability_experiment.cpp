@@ -286,7 +286,8 @@ Figure sweep_figure(const CsvTable& t) {
               "a numerical failure above it. " + criterion_text(t) + "On a nonlinear scene J changes along the run, "
               "so the limit is set by the largest spectral radius of J met (the table's jacobian_spectral_radius "
               "beside omega_max)." + coincidence_sentence(curves_of(t, "solver", "omega_max", "max_stable_dt"));
-  for (const auto& g : family_groups(distinct(t, "solver"))) {
+  // Room in each panel for the guide dt = 2 / omega_max: one solver fewer.
+  for (const auto& g : family_groups(distinct(t, "solver"), max_curves_per_panel - 1)) {
     Panel p;
     p.title = g.title;
     p.x.label = "highest frequency ω_max (rad/s)", p.x.scale = Scale::log;
