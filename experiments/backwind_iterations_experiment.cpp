@@ -224,6 +224,7 @@ std::vector<Figure> figures(const Tables& tables) {
       f.panels.push_back(std::move(p));
     }
     f.columns = 2;
+    f.shared_key = true;  // both panels draw the same curves and lines
     all.push_back(f);
   }
   return all;

@@ -87,6 +87,12 @@ Panel claim_panel(const Claim& claim, const CsvTable& part) {
   Panel p;
   p.x.label = claim.plot.xlabel, p.x.scale = claim.plot.logx ? Scale::log : Scale::linear;
   p.y.label = claim.plot.ylabel, p.y.scale = claim.plot.logy ? Scale::log : Scale::linear;
+  // x over the claim's own points (its table holds every claim's).
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& r : part.records())
+    if (r.text("x") != missing_value && (!claim.plot.logx || r.number("x") > 0))
+      lo = std::min(lo, r.number("x")), hi = std::max(hi, r.number("x"));
+  if (lo < hi) p.x.min = lo, p.x.max = hi;
   const auto names = distinct(part, "series");
   const auto looks = series_looks(names);
   for (size_t i = 0; i < names.size(); ++i)

@@ -163,9 +163,17 @@ const LimitKind limit_kinds[] = {
 // as a ring around it. Only kinds with a point in this panel are drawn (no empty legend entry).
 Panel limits_panel(const CsvTable& t, const std::string& scene, const std::vector<std::string>& solvers,
                    const std::string& value, const std::string& theory, const std::string& per) {
+  // x from the decade below half the smallest value drawn (room for the labels) to 20, above
+  // the search top's 8.
+  double smallest = 1;
+  for (const auto& r : t.records())
+    for (const auto& column : {value, theory})
+      if (r.text("scene") == scene && r.text(column) != missing_value && r.number(column) > 0)
+        smallest = std::min(smallest, r.number(column));
+  const double x_min = std::pow(10.0, std::floor(std::log10(smallest / 2)));
   Panel p;
   p.title = lambda_text(Scene::from_label(scene)) + ", " + per;
-  p.x.label = "largest stable h |λ| " + per, p.x.scale = Scale::log, p.x.min = 1e-3, p.x.max = 20;
+  p.x.label = "largest stable h |λ| " + per, p.x.scale = Scale::log, p.x.min = x_min, p.x.max = 20;
   p.y.min = 0.3, p.y.max = double(solvers.size()) + 0.7;
   const auto place = [&](const std::string& solver) {
     return double(solvers.size() - size_t(std::find(solvers.begin(), solvers.end(), solver) - solvers.begin()));
@@ -186,7 +194,7 @@ Panel limits_panel(const CsvTable& t, const std::string& scene, const std::vecto
   if (!known.points.empty()) p.series.push_back(std::move(known));
   for (const auto& r : t.records())
     if (r.text("scene") == scene && r.text("no_interval") == "1")
-      p.labels.push_back({.x = 1.3e-3, .y = place(r.text("solver")), .text = "no interval"});
+      p.labels.push_back({.x = 1.3 * x_min, .y = place(r.text("solver")), .text = "no interval"});
   return p;
 }
 
@@ -271,9 +279,15 @@ std::string kind_note(const CsvTable& t, const std::string& solver) {
 // (experiments/solver_groups.h) on the same axes, and the line dt = 2 / omega_max.
 Figure sweep_figure(const CsvTable& t) {
   const std::string problem = Scene::from_label(t.row(0).text("scene")).problem;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& r : t.records())
+  // Every panel on the same axes: the decades around every omega_max and limit of the table.
+  double lo = INFINITY, hi = -INFINITY, dt_lo = INFINITY, dt_hi = -INFINITY;
+  for (const auto& r : t.records()) {
     if (r.text("omega_max") != missing_value) lo = std::min(lo, r.number("omega_max")), hi = std::max(hi, r.number("omega_max"));
+    if (r.text("max_stable_dt") != missing_value && r.number("max_stable_dt") > 0)
+      dt_lo = std::min(dt_lo, r.number("max_stable_dt")), dt_hi = std::max(dt_hi, r.number("max_stable_dt"));
+  }
+  const auto decade_below = [](double v) { return std::pow(10.0, std::floor(std::log10(v))); };
+  const auto decade_above = [](double v) { return std::pow(10.0, std::ceil(std::log10(v))); };
   Figure f;
   f.name = t.name;
   f.table = t.name;
@@ -292,6 +306,8 @@ Figure sweep_figure(const CsvTable& t) {
     p.title = g.title;
     p.x.label = "highest frequency ω_max (rad/s)", p.x.scale = Scale::log;
     p.y.label = "largest stable dt (s)", p.y.scale = Scale::log;
+    if (lo <= hi) p.x.min = decade_below(lo), p.x.max = decade_above(hi);
+    if (dt_lo <= dt_hi) p.y.min = decade_below(std::min(dt_lo, 2 / hi)), p.y.max = decade_above(std::max(dt_hi, 2 / lo));
     for (const auto& solver : g.solvers)
       p.series.push_back({.title = solver + kind_note(t, solver), .mark = Mark::line_and_points,
                           .look = solver_look(solver), .where = {{"solver", solver}}, .x = "omega_max",

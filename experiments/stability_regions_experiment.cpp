@@ -157,7 +157,7 @@ std::vector<Figure> figures(const Tables& tables) {
                    " two half steps per step (docs/library-traps.md), whose formula is R(z/2)^2.";
     f.caption += agreement_sentence(tables, group);
     // Panels are 8 x 12 (Re x Im) at equal scale: 330 x 470 pixels each leave no blank band.
-    f.height = 130 + 470 * rows;
+    f.height = 150 + 470 * rows;
     f.width = 160 + 330 * columns;
     f.columns = columns;
     for (size_t i = 0; i < group.size(); ++i) {

@@ -212,7 +212,7 @@ Figure ringing_figure(const Scene& s, const CsvTable& t) {
   f.name = t.name;
   f.table = t.name;
   // The scene's settings are in the caption: the title fits the figure's width.
-  f.title = "L-stability: fast modes at omega dt far above 1 (dt = " + format_number(ringing_dt) + ")";
+  f.title = "L-stability: fast modes at ω dt far above 1 (dt = " + format_number(ringing_dt) + ")";
   f.caption = "The stiff rope (" + s.label() + ") started with its springs stretched 0.1 % (" + std::string(ringing_start) + ", so every "
               "longitudinal mode starts ringing; damping kills them within ~10 ms in the true motion), at dt = " +
               format_number(ringing_dt) + " to T = " + format_number(ringing_t_end) + " s. Drawn: the second difference "
@@ -305,13 +305,14 @@ Figure cost_figure(const StiffScene& s, const CsvTable& t, const std::string& co
                           .y = column});
     if (c.value)
       p.lines.push_back({.vertical = true, .at = *c.value, .title = "crossover, " + k + " = " + format_significant(*c.value, 2)});
-    p.key = KeyPlace::below;
     f.panels.push_back(std::move(p));
   }
+  // One panel: its legend beside it; a grid: each panel's below it.
+  for (auto& p : f.panels) p.key = f.panels.size() == 1 ? KeyPlace::right : KeyPlace::below;
   f.columns = std::min<int>(4, std::max<int>(1, int(f.panels.size())));
   const int rows = (int(f.panels.size()) + f.columns - 1) / f.columns;
-  f.width = 100 + 420 * f.columns;
-  f.height = 140 + 520 * rows;
+  f.width = f.panels.size() == 1 ? 1000 : 100 + 420 * f.columns;
+  f.height = f.panels.size() == 1 ? 620 : 140 + 520 * rows;
   return f;
 }
 

@@ -183,14 +183,20 @@ const StartScene& scene_of(const std::string& table) {
   return all.front();
 }
 
-// One series per solver of start_solvers(), each in its own look, from the figure's table.
+// One series per solver of start_solvers(), from the figure's table: the one-step twin (the
+// reference) in its own look, thick, under start=extrapolate, which coincides with it; the
+// starts, all of one solver, take the palette in their option's order.
 std::vector<Series> start_series(const std::string& x, const std::string& y, Mark mark,
                                  const std::vector<std::string>& titles) {
   std::vector<Series> all;
   const auto solvers = start_solvers();
-  for (size_t i = 0; i < solvers.size(); ++i)
-    all.push_back({.title = i < titles.size() ? titles[i] : solvers[i], .mark = mark, .look = solver_look(solvers[i]),
+  int slot = 0;
+  for (size_t i = 0; i < solvers.size(); ++i) {
+    Look look = is_reference(solvers[i]) ? solver_look(solvers[i]) : slot_look(slot++);
+    if (is_reference(solvers[i])) look.width = 4;
+    all.push_back({.title = i < titles.size() ? titles[i] : solvers[i], .mark = mark, .look = look,
                    .where = {{"solver", solvers[i]}}, .x = x, .y = y});
+  }
   return all;
 }
 
@@ -204,7 +210,7 @@ Figure trace_figure(const std::string& name, const CsvTable& table) {
             ": error and energy error against time";
   f.caption = "Top: max-norm error of the state against the exact solution; bottom: relative energy error "
               "|E - E0|/E_scale, both on a log axis; " + start_names(true) +
-              " is the reference. start=extrapolate takes the position before the first from a Taylor step, start=motionless "
+              " is the reference (thick). start=extrapolate takes the position before the first from a Taylor step, start=motionless "
               "takes the first position itself (velocity 0 before t = 0)." +
               range_sentence(curves_of(table, "solver", "t", "error"), true) +
               coincidence_sentence(curves_of(table, "solver", "t", "error"));
@@ -216,8 +222,8 @@ Figure trace_figure(const std::string& name, const CsvTable& table) {
   error.x.label = energy.x.label;
   energy.y.label = "|E - E_0| / E_scale", energy.y.scale = Scale::log;
   energy.series = start_series("t", "energy_error_size", Mark::line, {});
-  energy.key = KeyPlace::none;  // the same curves as above, named there
   f.panels = {error, energy};
+  f.shared_key = true;  // the same curves in both: one legend, and both panels as wide
   f.height = 900;
   return f;
 }
@@ -248,7 +254,7 @@ Figure convergence_figure(const std::string& name, const CsvTable& table) {
               "where a run blew up). Guides: slopes 1 and 2, through 3 times the reference's coarsest error." +
               coincidence_sentence(curves_of(table, "solver", "dt", "error"));
   Panel p;
-  p.x.label = "step size dt (time units)", p.x.scale = Scale::log;
+  p.x.label = "step size dt (time units)", p.x.scale = Scale::log, p.x.min = s.dt_min, p.x.max = s.dt_max;
   p.y.label = "final error, max norm", p.y.scale = Scale::log;
   p.series = start_series("dt", "error", Mark::line_and_points, titles);
   // The guides through the reference's (the one-step twin's) coarsest point.
