@@ -163,12 +163,13 @@ const LimitKind limit_kinds[] = {
 // as a ring around it. Only kinds with a point in this panel are drawn (no empty legend entry).
 Panel limits_panel(const CsvTable& t, const std::string& scene, const std::vector<std::string>& solvers,
                    const std::string& value, const std::string& theory, const std::string& per) {
-  // x from the decade below half the smallest value drawn (room for the labels) to 20, above
+  // x from the decade below half the smallest limit drawn (room for the labels) to 20, above
   // the search top's 8.
   double smallest = 1;
   for (const auto& r : t.records())
     for (const auto& column : {value, theory})
-      if (r.text("scene") == scene && r.text(column) != missing_value && r.number(column) > 0)
+      if (r.text("scene") == scene && r.text("no_interval") == "0" && r.text(column) != missing_value &&
+          r.number(column) > 0)
         smallest = std::min(smallest, r.number(column));
   const double x_min = std::pow(10.0, std::floor(std::log10(smallest / 2)));
   Panel p;
