@@ -73,7 +73,7 @@ std::string scene_text(const PlanCase& pc) {
 }
 
 std::string horizon_text(const PlanCase& pc) {
-  const std::string t = "T = " + format_significant(pc.horizon.t_end, 6);
+  const std::string t = "T = " + format_significant(pc.horizon.t_end, 4);
   if (!pc.horizon.periods) return t;
   return format_number(*pc.horizon.periods) + (*pc.horizon.periods == 1 ? " period (" : " periods (") + t + ")";
 }
@@ -252,7 +252,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
     p.x = x_axis, p.y = y_axis;
     if (exact) {
       Look thick = reference_look();
-      thick.width = 5;
+      thick.width = 3;
       p.series.push_back({.title = "exact", .look = thick, .where = {{"run", exact_run}}, .x = a, .y = b});
     }
     // Its own curve has no legend entry: the panel's title names it.
@@ -266,7 +266,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
   f.shared_key = true;  // "exact" and "stopped" mean the same in every panel
   f.height = 140 + 380 * int((f.panels.size() + size_t(f.columns) - 1) / size_t(f.columns));
   f.caption = "Each panel: one run's (" + a + ", " + b + "), the state's first two components, " +
-              (exact ? "over the exact solution in thick grey, " : "") + "on the same axes in every panel; " +
+              (exact ? "over the exact solution in thick grey dashes, " : "") + "on the same axes in every panel; " +
               steps_text(pc) + (pc.tols.empty() ? "" : ", adaptive runs sampled " + std::to_string(adaptive_outputs) +
                                                        " times over T") + "." + stopped_sentence(last, "run");
   return f;
@@ -375,7 +375,7 @@ Figure stability_figure(const PlanCase& pc, const CsvTable& t) {
   }
   p.series = {bars};
   for (size_t i = 0; i < pc.dts.size(); ++i)
-    p.lines.push_back({.at = pc.dts[i], .title = "plan dt = " + format_significant(pc.dts[i], 4), .look = slot_look(int(i) + 1)});
+    p.lines.push_back({.at = pc.dts[i], .title = "plan dt = " + format_significant(pc.dts[i], 3), .look = slot_look(int(i) + 1)});
   f.panels = {p};
   return f;
 }
