@@ -22,8 +22,8 @@ enum class Scale { linear, log };
 struct Axis {
   std::string label = "";         // with its unit, e.g. "step size dt (s)"
   Scale scale = Scale::linear;
-  std::optional<double> min, max;  // the range shown; unset: fitted to the data
-  std::optional<double> tic_step;  // a linear axis' distance between tics; unset: automatic
+  std::optional<double> min = {}, max = {};  // the range shown; unset: fitted to the data
+  std::optional<double> tic_step = {};  // a linear axis' distance between tics; unset: automatic
   // Named tics, replacing the automatic ones: {value, text}, e.g. {0, "E_0"}.
   std::vector<std::pair<double, std::string>> tics = {};
 };
@@ -42,6 +42,10 @@ struct Look {
   int slot = 0;        // kind == slot: 0, 1, 2, ... in the figure
   double width = 1.5;  // line width
   double point_size = 1.0;
+  // Overrides of the kind's dash (1 solid, 2 dashed, 3 dotted, 4 dash-dot) and point shape
+  // (gnuplot's numbering: 1 plus, 2 cross, 6 open circle, 7 dot, ...); 0: the kind's. For a
+  // second curve of one thing (a solver's fitted line beside its data, its failed runs).
+  int dash = 0, point = 0;
 };
 
 Look solver_look(const std::string& spec);
@@ -49,9 +53,11 @@ Look slot_look(int slot);
 Look reference_look();
 Look highlight_look();
 
-// The rows of a table whose `column` reads `equals` (the CSV's text, compared exactly).
+// The rows of a table whose `column` reads `equals` (the CSV's text, compared exactly), or,
+// when `negated`, every other row.
 struct RowFilter {
   std::string column = "", equals = "";
+  bool negated = false;
 };
 
 // One curve (or set of points) of a panel. Its points come either from a table (the rows of
@@ -67,6 +73,9 @@ struct Series {
   std::string x = "", y = "";
   std::optional<std::array<size_t, 2>> rows = {};
   std::vector<std::array<double, 2>> points = {};
+  // Mark::line_and_points: a marker on every n-th point only (a dense time series whose
+  // markers would merge into a band); 0 or 1: on every point.
+  int marker_every = 0;
 };
 
 // A heat map: each row of `table` is a cell at (x, y) coloured by `value` (the stability
@@ -81,7 +90,8 @@ struct ColourMap {
 };
 
 // A straight line across the whole panel at x = at (vertical) or y = at (horizontal): a
-// floor, a reference's error bar, a stability limit. In the legend when it has a title.
+// floor, a reference's error bar, a stability limit. In the legend when it has a title. It
+// does not widen the panel's range: a line outside the data needs the axis' min or max.
 struct ReferenceLine {
   bool vertical = false;
   double at = 0;
@@ -109,6 +119,10 @@ struct Panel {
   std::vector<ReferenceLine> lines = {};
   std::vector<Label> labels = {};
   KeyPlace key = KeyPlace::right;
+  // Why the panel draws more than 8 curves (a reader tells at most about 8 apart), when it
+  // must: "" for a panel that does not. The style test (tests/figure_style_test.cpp) holds
+  // every panel of more than 8 titled series to having a reason here.
+  std::string crowded_because = "";
 };
 
 // The settings a figure was drawn from, for an "open in the lab" link (reports/ builds it).

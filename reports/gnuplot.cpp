@@ -15,6 +15,7 @@
 #include <sstream>
 #include <vector>
 
+#include "reports/figure_gnuplot.h"
 #include "support/interrupt.h"
 #include "support/output_file.h"
 
@@ -26,7 +27,8 @@ namespace fs = std::filesystem;
 
 std::string gnuplot_script(const Figure& f) {
   std::ostringstream s;
-  if (f.animation)
+  const bool animation = is_animation(f);
+  if (animation)
     s << "# " << f.title << "\n# Draws the animation " << f.name << ".gif from " << f.table << ".csv.\n"
       << "if (!exists(\"out\")) out = '" << f.name << ".gif'\n"
       << "set terminal gif animate delay " << f.delay << " size " << f.width << "," << f.height
@@ -49,12 +51,15 @@ std::string gnuplot_script(const Figure& f) {
     << "set datafile separator ','\n"
     << "set datafile missing 'NA'\n"
     << "data = '" << f.table << ".csv'\n"
-    << "set title " << gnuplot_quote(f.title) << " font ',14' noenhanced\n"  // plain text: '&' and '_' as written
-    << "set key outside right top box opaque\n"
     << "set grid lc rgb '#dddddd'\n"
-    << "set colorsequence podo\n"
-    << f.script << "\n"
-    << "unset output\n";
+    << "set colorsequence podo\n";
+  if (is_described(f))
+    s << gnuplot_body(f);
+  else  // TRANSITIONAL: a figure that still carries its gnuplot commands
+    s << "set title " << gnuplot_string(f.title) << " font ',14' noenhanced\n"  // plain text: '&' and '_' as written
+      << "set key outside right top box opaque\n"
+      << f.script << "\n";
+  s << "unset output\n";
   return s.str();
 }
 
@@ -222,7 +227,7 @@ DrawResult draw_figure(const std::string& dir, const Figure& figure) {
     const std::string program = gnuplot_path();
     if (program.empty()) return {false, "gnuplot not found on PATH"};
     const std::vector<std::string> formats =
-        figure.animation ? std::vector<std::string>{"gif"} : std::vector<std::string>{"png", "svg"};
+        is_animation(figure) ? std::vector<std::string>{"gif"} : std::vector<std::string>{"png", "svg"};
     for (const std::string& fmt : formats) {
       const std::string why = draw_format(program, dir, figure, fmt);
       if (!why.empty()) return {false, "gnuplot failed on " + figure.name + ".gp (" + fmt + "): " + why};

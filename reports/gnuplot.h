@@ -21,7 +21,7 @@ struct DrawResult {
 
 bool gnuplot_available();
 // Writes dir/NAME.gp and draws dir/NAME.png and dir/NAME.svg, or dir/NAME.gif for an
-// animation (Figure::animation); each is renamed into place only when gnuplot exited 0 and
+// animation (is_animation); each is renamed into place only when gnuplot exited 0 and
 // the file is complete (is_complete_image). A write that fails (a full disk) ends the
 // process with exit_environment_failure and the system's reason, temporaries removed.
 DrawResult draw_figure(const std::string& dir, const Figure& figure);

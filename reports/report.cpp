@@ -14,6 +14,7 @@
 #include "experiments/plan.h"
 #include "experiments/suite.h"
 #include "support/build_info.h"
+#include "reports/figure_gnuplot.h"
 #include "reports/gnuplot.h"
 #include "reports/markup.h"
 #include "reports/performance.h"
@@ -375,7 +376,7 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
     for (const auto& [f, r] : d.figures) {
       const std::string base = name + "/" + f.name;
       html << "<figure id=\"" << html_escape(f.name) << "\">";
-      if (r.ok && f.animation)  // the GIF itself, playing in the page
+      if (r.ok && is_animation(f))  // the GIF itself, playing in the page
         html << "<a href=\"" << base << ".gif\"><img src=\"" << base << ".gif\" alt=\""
              << html_escape(f.title) << " (animation)\"></a>";
       else if (r.ok)
@@ -387,7 +388,7 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
            << " (<a href=\"" << name << "/" << f.table << ".csv\">data</a>, <a href=\"" << base
            << ".gp\">gnuplot script</a>; its data again: <code>" << html_escape(regenerate)
            << "</code>)</figcaption></figure>\n";
-      if (r.ok && f.animation)
+      if (r.ok && is_animation(f))
         md << "![" << f.title << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
       else if (r.ok)
         md << "![" << f.title << "](" << base << ".png)\n\n";

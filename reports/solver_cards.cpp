@@ -10,6 +10,7 @@
 
 #include "experiments/metrics/stability_functions.h"
 #include "experiments/metrics/stability_theory.h"
+#include "reports/figure_gnuplot.h"
 #include "reports/guide.h"
 #include "reports/markup.h"
 #include "reports/summary.h"
@@ -32,8 +33,37 @@ bool starts_with(const std::string& s, const std::string& prefix) { return s.rfi
 
 // The names of the tables a figure reads: its own, and every table whose CSV file its
 // script names ('NAME.csv', "NAME.csv" or .../NAME.csv).
+// Every panel of a described figure: its still panels and those of every frame.
+std::vector<const Panel*> panels_of(const Figure& figure) {
+  std::vector<const Panel*> all;
+  for (const auto& p : figure.panels) all.push_back(&p);
+  for (const auto& frame : figure.frames)
+    for (const auto& p : frame) all.push_back(&p);
+  return all;
+}
+
+// The tables a described figure's series and colour maps read ("" is the figure's own).
+std::vector<std::string> described_tables(const Figure& figure) {
+  std::vector<std::string> read = {figure.table};
+  auto add = [&](const std::string& name) {
+    const std::string t = name.empty() ? figure.table : name;
+    if (std::find(read.begin(), read.end(), t) == read.end()) read.push_back(t);
+  };
+  for (const Panel* p : panels_of(figure)) {
+    for (const auto& s : p->series)
+      if (!s.x.empty()) add(s.table);
+    if (p->colour_map) add(p->colour_map->table);
+  }
+  return read;
+}
+
 std::vector<std::string> tables_read(const Figure& figure, const Tables& tables) {
   std::vector<std::string> read;
+  if (is_described(figure)) {
+    for (const auto& name : described_tables(figure))
+      if (tables.count(name)) read.push_back(name);
+    return read;
+  }
   for (const auto& [name, table] : tables) {
     const std::string file = name + ".csv";
     bool named = name == figure.table;
@@ -111,13 +141,29 @@ std::string theory_extent(const RationalFunction& r, Complex direction) {
 }
 
 std::string figure_href(const CardFigure& f, const std::string& up) {
-  return up + f.experiment + "/" + f.figure.name + (f.figure.animation ? ".gif" : ".png");
+  return up + f.experiment + "/" + f.figure.name + (is_animation(f.figure) ? ".gif" : ".png");
 }
 
 }  // namespace
 
+// Whether a described figure draws the solver: a panel titled by it, a curve with its look,
+// or a curve of the rows whose solver column names it.
+bool description_names_solver(const Figure& figure, const std::string& solver) {
+  auto is = [&](const std::string& spec) { return spec == solver || spec.rfind(solver + ":", 0) == 0; };
+  for (const Panel* p : panels_of(figure)) {
+    if (is(p->title)) return true;  // a panel per solver (the trajectory grids)
+    for (const auto& s : p->series) {
+      if (s.look.kind == LookKind::solver && is(s.look.solver)) return true;
+      for (const auto& w : s.where)
+        if (w.column == "solver" && !w.negated && is(w.equals)) return true;
+    }
+  }
+  return false;
+}
+
 bool figure_shows_solver(const Figure& figure, const std::string& solver, const Tables& tables) {
-  if (script_names_solver(figure.script, solver)) return true;
+  if (is_described(figure) ? description_names_solver(figure, solver) : script_names_solver(figure.script, solver))
+    return true;
   for (const auto& name : tables_read(figure, tables))
     if (tables.at(name).column("solver") < 0 && table_owner(name) == solver) return true;
   return false;

@@ -54,7 +54,10 @@ struct SolverCard {
   std::vector<CardFigure> regions;   // its stability-region figure(s)
 };
 
-// Whether a figure shows the solver. The rule: its gnuplot script names the solver as the
+// Whether a figure shows the solver. A described figure (panels or frames): a panel is
+// titled by the solver, a curve has its look (solver_look) or draws the rows whose "solver"
+// column names it; or the figure reads the solver's own table (below). TRANSITIONAL, a figure
+// still on a gnuplot script: the rule: its gnuplot script names the solver as the
 // start of a quoted string ('S', 'S:key=value', 'S (p = 4.02)', "S\n..."), which is how
 // every figure selects a solver's rows (gnuplot_column_is: strcol(n) eq 'S') and titles its
 // curve or panel; or it reads the solver's own table, one without a "solver" column whose
