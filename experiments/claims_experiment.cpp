@@ -56,7 +56,8 @@ std::vector<Case> cases(const SuiteConfig&) {
 // A series named after one solver ("midpoint", "kepler midpoint", "harmonic rk4 e=0.6") has
 // that solver's look, as in every other figure, unless another series of the figure names the
 // same solver (two series of one look would read as one): those, and the others, take the
-// figure's palette in order. "" when it names none.
+// figure's palette in order, skipping the slots of the solvers drawn in their own look (a
+// solver's look is the palette slot of its place in the registry). "" when it names none.
 std::string solver_named_in(const std::string& series) {
   std::string solver;
   for (const auto& e : solver_registry()) {
@@ -73,10 +74,24 @@ std::string solver_named_in(const std::string& series) {
 std::vector<Look> series_looks(const std::vector<std::string>& series) {
   std::vector<std::string> solvers;
   for (const auto& s : series) solvers.push_back(solver_named_in(s));
+  const auto alone = [&](size_t i) {
+    return !solvers[i].empty() && std::count(solvers.begin(), solvers.end(), solvers[i]) == 1;
+  };
+  std::vector<int> taken;  // the registry places of the solvers drawn in their own look
+  const auto& registry = solver_registry();
+  for (size_t i = 0; i < series.size(); ++i)
+    if (alone(i))
+      taken.push_back(int(std::find_if(registry.begin(), registry.end(),
+                                       [&](const SolverEntry& e) { return e.name == solvers[i]; }) - registry.begin()));
   std::vector<Look> looks;
+  int slot = 0;
   for (size_t i = 0; i < series.size(); ++i) {
-    const bool alone = !solvers[i].empty() && std::count(solvers.begin(), solvers.end(), solvers[i]) == 1;
-    looks.push_back(alone ? solver_look(solvers[i]) : slot_look(int(i)));
+    if (alone(i)) {
+      looks.push_back(solver_look(solvers[i]));
+      continue;
+    }
+    while (std::find(taken.begin(), taken.end(), slot) != taken.end()) ++slot;
+    looks.push_back(slot_look(slot++));
   }
   return looks;
 }
@@ -95,13 +110,17 @@ Panel claim_panel(const Claim& claim, const CsvTable& part) {
   if (lo < hi) p.x.min = lo, p.x.max = hi;
   const auto names = distinct(part, "series");
   const auto looks = series_looks(names);
-  for (size_t i = 0; i < names.size(); ++i)
+  for (size_t i = 0; i < names.size(); ++i) {
+    const long n = std::count_if(part.rows.begin(), part.rows.end(),
+                                 [&](const CsvRow& r) { return part.record(r).text("series") == names[i]; });
     p.series.push_back({.title = names[i],
                         .mark = Mark::line_and_points,
                         .look = looks[i],
                         .where = {{"id", claim.id}, {"series", names[i]}},
                         .x = "x",
-                        .y = "y"});
+                        .y = "y",
+                        .marker_every = n > 40 ? int(n / 12) : 0});  // a dense series: a dozen markers
+  }
   return p;
 }
 

@@ -252,7 +252,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
     p.x = x_axis, p.y = y_axis;
     if (exact) {
       Look thick = reference_look();
-      thick.width = 3;
+      thick.width = 5, thick.dash = 1;  // solid: a dashed closed curve reads as a polygon
       p.series.push_back({.title = "exact", .look = thick, .where = {{"run", exact_run}}, .x = a, .y = b});
     }
     // Its own curve has no legend entry: the panel's title names it.
@@ -266,7 +266,7 @@ Figure trajectory_figure(const PlanCase& pc, const CsvTable& t) {
   f.shared_key = true;  // "exact" and "stopped" mean the same in every panel
   f.height = 140 + 380 * int((f.panels.size() + size_t(f.columns) - 1) / size_t(f.columns));
   f.caption = "Each panel: one run's (" + a + ", " + b + "), the state's first two components, " +
-              (exact ? "over the exact solution in thick grey dashes, " : "") + "on the same axes in every panel; " +
+              (exact ? "over the exact solution in thick grey, " : "") + "on the same axes in every panel; " +
               steps_text(pc) + (pc.tols.empty() ? "" : ", adaptive runs sampled " + std::to_string(adaptive_outputs) +
                                                        " times over T") + "." + stopped_sentence(last, "run");
   return f;

@@ -290,7 +290,8 @@ Figure cost_figure(const StiffScene& s, const CsvTable& t, const std::string& co
   for (const auto& r : t.records())
     if (r.text("met") == "1" && std::find(drawn.begin(), drawn.end(), r.text("solver")) == drawn.end())
       drawn.push_back(r.text("solver"));
-  for (const auto& g : family_groups(drawn)) {
+  // Room in each panel for the crossover's line: one solver fewer.
+  for (const auto& g : family_groups(drawn, max_curves_per_panel - 1)) {
     Panel p;
     p.title = g.title;
     p.x.label = k, p.x.scale = Scale::log;

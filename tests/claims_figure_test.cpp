@@ -4,8 +4,12 @@
 // solver (two curves of one look would read as one): then each takes a palette slot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "experiments/claims/claim.h"
 #include "experiments/experiment.h"
+#include "reports/figure_style.h"
+#include "solvers/registry.h"
 
 namespace solverlab {
 namespace {
@@ -30,6 +34,7 @@ TEST(ClaimFigure, OnePanelWithTheClaimsAxesAndACurvePerSeries) {
   const auto figures = find_experiment("claims").figures({{t.name, t}});
   ASSERT_EQ(figures.size(), 1u);
   const Figure& f = figures[0];
+  EXPECT_EQ(style_problems(f), std::vector<std::string>{});
   EXPECT_EQ(f.name, "claim-" + c.id);
   ASSERT_EQ(f.panels.size(), 1u);
   const Panel& p = f.panels[0];
@@ -48,15 +53,22 @@ TEST(ClaimFigure, OnePanelWithTheClaimsAxesAndACurvePerSeries) {
     EXPECT_EQ(p.series[i].x, "x");
     EXPECT_EQ(p.series[i].y, "y");
   }
-  // Two series of rk4: palette slots 0 and 1; midpoint alone: its own look; theory: slot 3.
+  // Two series of rk4 and theory: palette slots 0, 1, 2 in order, skipping the slot of
+  // midpoint's place in the registry (its look); midpoint alone: its own look.
+  const auto& registry = solver_registry();
+  const int midpoint = int(std::find_if(registry.begin(), registry.end(),
+                                        [](const SolverEntry& e) { return e.name == "midpoint"; }) - registry.begin());
+  std::vector<int> slots;
+  for (int s = 0; slots.size() < 3; ++s)
+    if (s != midpoint) slots.push_back(s);
   EXPECT_EQ(p.series[0].look.kind, LookKind::slot);
-  EXPECT_EQ(p.series[0].look.slot, 0);
+  EXPECT_EQ(p.series[0].look.slot, slots[0]);
   EXPECT_EQ(p.series[1].look.kind, LookKind::slot);
-  EXPECT_EQ(p.series[1].look.slot, 1);
+  EXPECT_EQ(p.series[1].look.slot, slots[1]);
   EXPECT_EQ(p.series[2].look.kind, LookKind::solver);
   EXPECT_EQ(p.series[2].look.solver, "midpoint");
   EXPECT_EQ(p.series[3].look.kind, LookKind::slot);
-  EXPECT_EQ(p.series[3].look.slot, 3);
+  EXPECT_EQ(p.series[3].look.slot, slots[2]);
 }
 
 // The flip: rk4 named by one series only takes rk4's look.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "reports/figure_style.h"
 #include "tests/suite_case.h"
 
 namespace solverlab {
@@ -49,6 +50,7 @@ TEST(StabilityExperiment, TheLinearFigurePlacesEachLimitOnItsSolversRow) {
   ASSERT_EQ(t.rows.size(), 2u);
   const auto figures = find_experiment("stability").figures({{t.name, t}});
   ASSERT_EQ(figures.size(), 1u);
+  EXPECT_EQ(style_problems(figures[0]), std::vector<std::string>{});
   const auto& panels = figures[0].panels;
   ASSERT_EQ(panels.size(), 2u);
   EXPECT_EQ(panels[0].title, "λ = i, per step");

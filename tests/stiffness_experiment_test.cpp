@@ -10,6 +10,7 @@
 
 #include "experiments/solver_groups.h"
 #include "experiments/stiffness_experiment.h"
+#include "reports/figure_style.h"
 #include "solvers/registry.h"
 #include "support/format.h"
 #include "suite_case.h"
@@ -159,13 +160,14 @@ TEST(StiffnessFigure, APanelPerFamilyGroupAtMostEightCurvesAndTheCrossoverMarked
   const auto figures = find_experiment("stiffness").figures({{t.name, t}});
   ASSERT_EQ(figures.size(), 2u);  // f-evaluations, wall time
   std::vector<std::string> drawn(solvers.begin(), solvers.end() - 1);
-  const auto groups = family_groups(drawn);
+  const auto groups = family_groups(drawn, max_curves_per_panel - 1);  // room for the crossover line
   for (const auto& f : figures) {
+    EXPECT_EQ(style_problems(f), std::vector<std::string>{}) << f.name;
     ASSERT_EQ(f.panels.size(), groups.size()) << f.name;
     for (size_t i = 0; i < groups.size(); ++i) {
       const Panel& p = f.panels[i];
       EXPECT_EQ(p.title, groups[i].title);
-      EXPECT_LE(p.series.size(), max_curves_per_panel) << p.title;
+      EXPECT_LT(p.series.size(), max_curves_per_panel) << p.title;
       ASSERT_EQ(p.series.size(), groups[i].solvers.size()) << p.title;
       for (size_t k = 0; k < p.series.size(); ++k) {
         EXPECT_EQ(p.series[k].title, groups[i].solvers[k]);
