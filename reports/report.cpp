@@ -16,6 +16,7 @@
 #include "experiments/plan.h"
 #include "experiments/suite.h"
 #include "support/build_info.h"
+#include "reports/figure_gnuplot.h"
 #include "reports/gnuplot.h"
 #include "reports/markup.h"
 #include "reports/performance.h"
@@ -270,7 +271,7 @@ void write_figure(std::ostream& html, std::ostream& md, const std::string& name,
                   const DrawResult& r, const std::string& regenerate, bool lab_here) {
   const std::string base = name + "/" + f.name;
   html << "<figure id=\"" << html_escape(f.name) << "\">";
-  if (r.ok && f.animation)  // the GIF itself, playing in the page
+  if (r.ok && is_animation(f))  // the GIF itself, playing in the page
     html << "<a href=\"" << base << ".gif\"><img src=\"" << base << ".gif\" alt=\"" << html_escape(f.title)
          << " (animation)\"></a>";
   else if (r.ok)
@@ -292,7 +293,7 @@ void write_figure(std::ostream& html, std::ostream& md, const std::string& name,
   else
     html << "<details><summary>" << html_text(first) << "</summary>" << html_text(rest) << links << "</details>";
   html << "</figcaption></figure>\n";
-  if (r.ok && f.animation)
+  if (r.ok && is_animation(f))
     md << "![" << plain_text(f.title) << "](" << base << ".gif)\n\n[Animation (GIF)](" << base << ".gif)\n\n";
   else if (r.ok)
     md << "![" << plain_text(f.title) << "](" << base << ".png)\n\n";
