@@ -6,7 +6,8 @@
 #include <map>
 
 #include "experiments/case_helpers.h"
-#include "experiments/panel_grid.h"
+#include "experiments/grid_size.h"
+#include "experiments/lab_link.h"
 #include "experiments/simulation.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -18,9 +19,10 @@ namespace solverlab {
 namespace {
 
 constexpr int trail_samples = 24;               // a single point's trail: its last 6 frames
-constexpr int panel_height = 320;               // pixels per row of panels
+// A frame's grid: a cell's width, a plot's height where the scales are free, the panel's
+// two-line title and tics above and below the plot, the figure's title band.
+constexpr int cell_width_px = 330, plot_px = 240, panel_chrome_px = 90, title_band_px = 50;
 constexpr double blow_up_energy_error = 1e6;    // a run stops there (RunOptions)
-const std::string grey = "lc rgb '#b0b0b0'";
 
 bool points_in_space(const Problem& p) { return p.position_count() >= 2 && p.position_count() % 2 == 0; }
 
@@ -132,8 +134,9 @@ void validate(const Animation& a, const std::string& command) {
 }
 
 CsvRow animation_header() {
-  // The columns gnuplot reads first: a text field with a comma (a label, a failure) is quoted,
-  // and gnuplot 5.4 splits it (experiment.h, gnuplot_column_is), so the texts come last.
+  // Numbers first, texts last: a text with a comma (a label, a failure) is quoted in the CSV,
+  // and a reader that splits quoted fields at commas (gnuplot 5.4's strcol) still reads the
+  // numbers right.
   return {"panel", "sample", "t", "point", "x", "y", "energy_error", "failure_time", "failure", "label"};
 }
 
@@ -206,7 +209,7 @@ struct Extent {
 
 // The window every panel shows: the exact solution's extent and that of every run that did
 // not stop (a blown-up run's last finite state would hide the rest), padded by 5%.
-std::string window(const CsvTable& t) {
+std::pair<Axis, Axis> window(const CsvTable& t) {
   Extent w;
   std::map<std::string, bool> stopped;
   for (const auto& r : t.records())
@@ -216,16 +219,14 @@ std::string window(const CsvTable& t) {
     if (std::isfinite(x) && std::isfinite(y) && !stopped[r.text("panel")]) w.add(x, y);
   }
   if (w.empty()) w.add(-1, -1), w.add(1, 1);
-  std::string out;
+  Axis axes[2];
   for (int k = 0; k < 2; ++k) {
     const double pad = 0.05 * (w.hi[k] - w.lo[k]) + 1e-3;
-    out += std::string("set ") + (k ? "y" : "x") + "range [" + format_significant(w.lo[k] - pad, 3) + ":" +
-           format_significant(w.hi[k] + pad, 3) + "]\n";
+    axes[k].min = std::stod(format_significant(w.lo[k] - pad, 3));
+    axes[k].max = std::stod(format_significant(w.hi[k] + pad, 3));
   }
-  return out;
+  return {axes[0], axes[1]};
 }
-
-std::string col(const CsvTable& t, const std::string& name) { return std::to_string(t.column_index(name) + 1); }
 
 }  // namespace
 
@@ -233,72 +234,63 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
   const auto problem = make_problem(a.problem, a.settings);
   const int sub = samples_per_frame(*problem);
   const bool in_space = points_in_space(*problem), trail = sub > 1;
-  const std::string P = col(t, "panel"), S = col(t, "sample"), X = col(t, "x"), Y = col(t, "y");
   // Per panel and sample, from the rows of the first point.
   std::map<std::pair<long, long>, PanelState> state;
-  // The rows (data lines, counted from 0 after the header) of each panel and sample, so
-  // that a plot reads only its own (`every ::first::last`; the filter stays as well).
+  // The rows (counted from 0 after the header) of each panel and sample: a trail is the rows
+  // of its panel from one sample's first to another's last.
   std::map<std::pair<long, long>, std::pair<size_t, size_t>> lines;
-  std::map<long, std::pair<size_t, size_t>> panel_lines;
   bool has_exact = false;
   for (size_t row = 0; row < t.rows.size(); ++row) {
     const CsvRecord r = t.row(row);
     const long panel = std::lround(r.number("panel")), sample = std::lround(r.number("sample"));
     auto [it, fresh] = lines.try_emplace({panel, sample}, row, row);
     it->second.second = row;
-    auto [jt, first] = panel_lines.try_emplace(panel, row, row);
-    jt->second.second = row;
     has_exact = has_exact || panel == 0;
     if (panel == 0 || r.text("point") != "0") continue;
-    state[{panel, sample}] = {r.number("t"), r.text("energy_error"), r.text("failure"),
-                                                      r.text("failure_time")};
+    state[{panel, sample}] = {r.number("t"), r.text("energy_error"), r.text("failure"), r.text("failure_time")};
   }
   const auto names = problem->component_names();
   const std::string x_label = in_space ? "x" : names.at(0), y_label = in_space ? "y" : names.at(1);
-  const std::string title = (!a.title.empty() ? a.title : a.problem + ", dt = " + format_number(a.dt)) + " (" +
-                            y_label + " against " + x_label + ")";
+  const std::string title = (!a.title.empty() ? a.title : a.problem + ", dt = " + format_significant(a.dt, 4)) +
+                            " (" + y_label + " against " + x_label + ")";
   // No axis labels (in small panels they run into the neighbours): the title names the axes.
-  std::string axes = window(t) + (in_space ? "set size ratio -1\n" : "") + "unset xlabel\nunset ylabel\nunset key\n";
-  if (problem->has_floor()) axes += "set xzeroaxis lt -1 lw 1\n";  // the floor
+  const auto [x_axis, y_axis] = window(t);
   const std::string energy_words = problem->has_energy() ? "ΔE/|E0| = " : "";
-  std::string script = "set encoding utf8\nset datafile columnheaders\n";
+  Look grey = reference_look();
+  grey.width = 3;
+  grey.dash = 1;
+  Figure fig;
   for (int f = 0; f < a.frames; ++f) {
     const long k = long(f) * sub;
-    PanelGrid g;
-    g.columns = a.columns;
-    g.panel_height = panel_height;
-    g.axes = axes;
+    std::vector<Panel> frame;
     for (size_t i = 1; i <= a.panels.size(); ++i) {
       const auto it = state.find({long(i), k});
       const PanelState ps = it == state.end() ? PanelState{} : it->second;
-      const std::string colour = std::string("lc rgb '") + solver_line(a.panels[i - 1].solver).colour + "'";
-      const std::string mine = "$" + P + " == " + std::to_string(i);
-      GridPanel p;
-      p.title = a.panels[i - 1].label + "\n" +
-                (ps.failure.empty() ? "t = " + format_fixed(ps.t, 2) + "   " +
-                                          (energy_words.empty() ? "" : energy_words + energy_error_text(parse_number(ps.energy_error).value_or(NAN)))
-                                    : "stopped at t = " + csv_significant(ps.failure_time, 3));
-      auto every = [&](long from, long to) {
-        const auto a_ = lines.find({long(i), from}), b_ = lines.find({long(i), to});
-        if (a_ == lines.end() || b_ == lines.end()) return std::string();
-        return " every ::" + std::to_string(a_->second.first) + "::" + std::to_string(b_->second.second);
-      };
-      p.plot = "plot ";
+      const std::string panel = std::to_string(i);
+      Panel p{.title = a.panels[i - 1].label + "\n" +
+                       (ps.failure.empty() ? "t = " + format_fixed(ps.t, 2) + "   " +
+                                                 (energy_words.empty() ? "" : energy_words + energy_error_text(parse_number(ps.energy_error).value_or(NAN)))
+                                           : "stopped at t = " + csv_significant(ps.failure_time, 3)),
+              .x = x_axis, .y = y_axis, .equal_aspect = in_space, .key = KeyPlace::none};
+      if (problem->has_floor()) p.lines.push_back({.at = 0, .look = highlight_look(), .dashed = false});
       if (has_exact)
-        p.plot += "data every ::" + std::to_string(panel_lines[0].first) + "::" +
-                  std::to_string(panel_lines[0].second) + " using " + X + ":($" + P + " == 0 ? $" + Y +
-                  " : NaN) with lines lw 3 " + grey + ", \\\n     ";
+        p.series.push_back({.title = "exact", .look = grey, .where = {{"panel", "0"}}, .x = "x", .y = "y"});
+      Look mine = solver_look(a.panels[i - 1].solver);
+      mine.dash = 1;
+      mine.width = 2;
       const long from = std::max(0L, k - trail_samples);
-      if (trail)
-        p.plot += "data" + every(from, k) + " using " + X + ":(" + mine + " && $" + S + " >= " + std::to_string(from) +
-                  " && $" + S + " <= " + std::to_string(k) + " ? $" + Y + " : NaN) with lines lw 2 " + colour +
-                  ", \\\n     ";
-      p.plot += "data" + every(k, k) + " using " + X + ":(" + mine + " && $" + S + " == " + std::to_string(k) + " ? $" +
-                Y + " : NaN) with linespoints pt 7 ps " + (trail ? "1.6" : "0.9") + " lw 2 " + colour;
-      g.panels.push_back(p);
+      const auto first = lines.find({long(i), from}), now = lines.find({long(i), k});
+      if (trail && first != lines.end() && now != lines.end())
+        p.series.push_back({.title = "trail", .look = mine, .where = {{"panel", panel}}, .x = "x", .y = "y",
+                            .rows = std::array<size_t, 2>{first->second.first, now->second.second}});
+      Look point = mine;
+      point.point = 7;
+      point.point_size = trail ? 1.6 : 0.9;
+      p.series.push_back({.title = a.panels[i - 1].label, .mark = Mark::line_and_points, .look = point,
+                          .where = {{"panel", panel}, {"sample", std::to_string(k)}}, .x = "x", .y = "y"});
+      frame.push_back(std::move(p));
     }
-    g.title = title;
-    script += "# frame " + std::to_string(f) + "\n" + panel_grid_script(g) + "\n";
+    fig.frames.push_back(std::move(frame));
   }
   // Measured facts, from the table: each panel's energy error at the last frame, and stops.
   const long last = long(a.frames - 1) * sub;
@@ -314,7 +306,6 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
       at_end += (at_end.empty() ? "" : "; ") + a.panels[i - 1].label + " " +
                 energy_error_text(parse_number(ps.energy_error).value_or(NAN));
   }
-  Figure fig;
   fig.name = a.name;
   fig.table = a.name;
   fig.title = title;
@@ -333,15 +324,16 @@ Figure animation_figure(const Animation& a, const CsvTable& t) {
                                                                    : "initial energy") +
                                   "." + (at_end.empty() ? "" : " At the last frame: " + at_end + ".")) +
       (stops.empty() ? "" : " Stopped early (frozen at the last finite state): " + stops + ".");
-  fig.script = script;
-  fig.animation = true;
   fig.delay = a.delay;
-  fig.width = 20 + 330 * a.columns;
-  PanelGrid size;
-  size.columns = a.columns;
-  size.panel_height = panel_height;
-  size.panels.resize(a.panels.size());
-  fig.height = panel_grid_height(size);
+  fig.columns = a.columns;
+  fig.width = 20 + cell_width_px * a.columns;
+  const int rows = int((a.panels.size() + size_t(a.columns) - 1) / size_t(a.columns));
+  const Panel sized{.x = x_axis, .y = y_axis, .equal_aspect = in_space};
+  fig.height = title_band_px + rows * grid_cell_height(sized, cell_width_px, plot_px, panel_chrome_px);
+  std::vector<std::string> solvers;
+  for (const auto& pn : a.panels) solvers.push_back(pn.solver);
+  // The lab replays one scene: panels that differ in a setting (contact=event) share the first's.
+  fig.lab = lab_link(a.problem, settings_of(a, a.panels.front()), solvers, a.dt, a.t_end);
   return fig;
 }
 

@@ -1,8 +1,8 @@
-// Animations (issue 15, item 2): one scene under several solvers side by side, one small
-// panel per solver on the same axes and scale, in step, each panel printing the time and its
-// solver's relative energy error. Drawn by gnuplot's `gif animate` terminal, one multiplot a
-// frame, from a table of the runs' sampled states (experiments/panel_grid.h lays out each
-// frame). Shared by the animations experiment and `solverlab animate`.
+// Animations: one scene under several solvers side by side, one small panel per solver on the
+// same axes and scale, in step, each panel printing the time and its solver's relative energy
+// error. The figure is a description (experiments/figure.h): one grid of panels a frame, read
+// from a table of the runs' sampled states; reports/ draws it as a GIF. Shared by the
+// animations experiment and `solverlab animate`.
 //
 // What a panel draws, the scene's configuration in space:
 //   two-dimensional point masses (position_count even): the points, linked, from the anchor
@@ -67,8 +67,8 @@ int samples_per_frame(const Problem& p);
 // "+1.23e-03": how a panel prints a relative energy error.
 std::string energy_error_text(double relative_error);
 
-// The figure (Figure::animation set): one multiplot per frame, frame f at sample
-// f * samples_per_frame. The caption says what is drawn; its numbers come from the table.
+// The figure: Figure::frames, one grid of panels a frame, frame f at sample
+// f * samples_per_frame; Figure::lab the scene, solvers, dt and T. The caption says what is drawn; its numbers come from the table.
 Figure animation_figure(const Animation& a, const CsvTable& table);
 
 }  // namespace solverlab

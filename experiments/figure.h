@@ -22,8 +22,8 @@ enum class Scale { linear, log };
 struct Axis {
   std::string label = "";         // with its unit, e.g. "step size dt (s)"
   Scale scale = Scale::linear;
-  std::optional<double> min, max;  // the range shown; unset: fitted to the data
-  std::optional<double> tic_step;  // a linear axis' distance between tics; unset: automatic
+  std::optional<double> min = {}, max = {};  // the range shown; unset: fitted to the data
+  std::optional<double> tic_step = {};       // a linear axis' distance between tics; unset: automatic
   // Named tics, replacing the automatic ones: {value, text}, e.g. {0, "E_0"}.
   std::vector<std::pair<double, std::string>> tics = {};
 };
@@ -42,6 +42,11 @@ struct Look {
   int slot = 0;        // kind == slot: 0, 1, 2, ... in the figure
   double width = 1.5;  // line width
   double point_size = 1.0;
+  // Overrides of the kind's own dash pattern and point shape (0: the kind's): dash 1 solid,
+  // 2 dashed, 3 dotted, 4 dash-dot; point 6 an open circle, 7 a filled one (gnuplot's shapes).
+  // The same solver under a second setting (event contacts) keeps its colour and changes
+  // these; a curve drawn over many turns stays solid (dashes would read as hatching).
+  int dash = 0, point = 0;
 };
 
 Look solver_look(const std::string& spec);
