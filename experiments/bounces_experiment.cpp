@@ -17,11 +17,13 @@
 // bounce (it keeps its previous position, so the reversed velocity is ignored: the course,
 // "State-Space Verlet? (5)": "simple 'bouncy balls' walls still won't work") and that ab2,
 // which restarts its history after each bounce, bounces like a one-step method.
+#include <algorithm>
 #include <cmath>
 
 #include "experiments/bouncing_ball_helpers.h"
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
+#include "experiments/lab_link.h"
 #include "problems/registry.h"
 #include "support/names.h"
 #include "solvers/registry.h"
@@ -120,25 +122,6 @@ std::vector<Case> cases(const SuiteConfig&) {
                      }});
   }
   return all;
-}
-
-// gnuplot: one curve of the bounce table, selected by solver, contact and dt (NA: a reference).
-std::string curve(const std::string& solver, const std::string& contact, std::optional<double> dt,
-                  const std::string& y, const std::string& title) {
-  LineStyle line = solver_line(solver);
-  if (contact == "event" && dt) line.dash = 4;  // the same solver's event-contact run: dash-dot
-  const std::string style = gnuplot_style(line);
-  const std::string select = "strcol(1) eq " + gnuplot_quote(solver) + " && strcol(3) eq " +
-                             gnuplot_quote(contact) +
-                             (dt ? " && abs($4 - " + format_number(*dt) + ") < 1e-12" : "");
-  return "data using 6:(" + select + " ? " + y + " : NaN) with linespoints lw 2 " + style +
-         " title " + gnuplot_quote(title);
-}
-
-std::string join(const std::vector<std::string>& curves) {
-  std::string plot;
-  for (const auto& c : curves) plot += (plot.empty() ? "plot " : ", \\\n     ") + c;
-  return plot;
 }
 
 // The energy figures: every headline method (showcase <= 3, the symplectic ones with them);
@@ -245,6 +228,47 @@ std::vector<Curve> time_error_curves(const CsvTable& t, double dt) {
   return all;
 }
 
+// A bounce table's rows of one run: solver, contact and (for a fixed-step one) dt.
+std::vector<RowFilter> run_of(const std::string& solver, const std::string& contact, std::optional<double> dt) {
+  std::vector<RowFilter> where = {{"solver", solver}, {"contact", contact}};
+  if (dt) where.push_back({"dt", csv_number(*dt)});
+  return where;
+}
+
+// The exact law, from the first run's rows (every run carries it), thick grey beneath.
+Series law_series(const CsvTable& t, const std::string& title, const std::string& x, const std::string& y) {
+  Look grey = reference_look();
+  grey.width = 5;
+  grey.dash = 1;
+  if (t.rows.empty()) return {.title = title, .look = grey};
+  const CsvRecord first = t.row(0);
+  std::vector<RowFilter> where = {{"solver", first.text("solver")}};
+  if (std::find(t.header.begin(), t.header.end(), "contact") != t.header.end()) where.push_back({"contact", first.text("contact")}), where.push_back({"dt", first.text("dt")});
+  return {.title = title, .look = grey, .where = where, .x = x, .y = y};
+}
+
+// The impact-time error of one run as drawn on the log axis: an error of exactly 0 at 1e-17.
+Series time_error_series(const CsvTable& t, const std::string& solver, const std::string& contact,
+                         std::optional<double> dt, const std::string& title, Look look) {
+  Series s{.title = title, .mark = Mark::line_and_points, .look = look};
+  for (const auto& r : t.records())
+    if (r.text("solver") == solver && r.text("contact") == contact && r.text("k") != "0" &&
+        (!dt || r.text("dt") == csv_number(*dt)) && r.text("t_error") != missing_value)
+      s.points.push_back({r.number("k"), std::max(r.number("t_error"), 1e-17)});
+  return s;
+}
+
+Figure titled(const std::string& name, const std::string& title, const std::string& caption, const std::string& table) {
+  Figure f;
+  f.name = name, f.title = title, f.caption = caption, f.table = table;
+  return f;
+}
+
+Panel impacts_panel(const std::string& y_label) {
+  return {.x = {.label = "impact k", .min = 0.5, .max = kDrawnImpacts + 0.5, .tic_step = 2},
+          .y = {.label = y_label, .scale = Scale::log}};
+}
+
 // One scene's figures: the energy after each impact at the coarse step, the impact times at the
 // fine one (coarse and fine: the study's first and last dt).
 std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
@@ -256,73 +280,79 @@ std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
   const BallLaw law = ball_law(*ball);
   const double coarse = b.use.dts.front(), fine = b.use.dts.back();
   const std::string horizon = b.use.horizon.text(*ball),
-                    law_text = "e = " + format_number(law.restitution) + ", h = " + format_number(law.height) + " m" +
-                               (law.drag > 0 ? ", linear drag k = " + format_number(law.drag) + " 1/s" : "");
-  const std::string axes_k = "set xlabel 'impact k'\nset xrange [0.5:" + std::to_string(kDrawnImpacts) + ".5]\nset key outside right top box opaque font ',10'\n";
+                    law_text = "e = " + format_significant(law.restitution, 3) + ", h = " + format_significant(law.height, 3) +
+                               " m" + (law.drag > 0 ? ", linear drag k = " + format_significant(law.drag, 3) + " 1/s" : "");
+  auto lab = [&](const std::string& contact, const std::vector<std::string>& solvers, double dt, double t_end) {
+    std::vector<std::string> settings = b.scene.settings;
+    settings.insert(settings.end(), b.use.settings.begin(), b.use.settings.end());
+    settings.push_back("contact=" + contact);
+    return lab_link(b.scene.problem, settings, solvers, dt, t_end);
+  };
   for (const std::string contact : {"course", "event"}) {
-    std::vector<std::string> curves;
-    for (const auto& s : figure_solvers()) curves.push_back(curve(s, contact, coarse, "$10", s));
-    // Thick grey under the curves, as the exact parabolas are: no solver's colour.
-    // The law's E_k, from the first run's rows (every row carries it).
-    curves.insert(curves.begin(), "data using 6:(strcol(1) eq " + gnuplot_quote(bounces.row(0).text("solver")) +
-                                      " && strcol(3) eq " + gnuplot_quote(bounces.row(0).text("contact")) +
-                                      " && strcol(4) eq " + gnuplot_quote(bounces.row(0).text("dt")) +
-                                      " ? $11 : NaN) with lines lw 6 lc rgb '#bbbbbb' title 'exact E_k'");
-    all.push_back({stem(b) + "-energy-" + contact,
-                   "Vertical energy after each impact, contact=" + contact + ", dt = " + format_number(coarse),
-                   "E_k/(g h) after impact k against the exact law's (thick grey), " + law_text + ". " +
-                       std::string(contact == "course"
-                                       ? "The course's repair after the step reflects the overshoot."
-                                       : "The crossing is located inside the step, so E_k is set by the "
-                                         "solver's error in flight alone.") +
-                       impact_sentence(bounces, figure_solvers(), contact, coarse, horizon) +
-                       coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, figure_solvers(), contact,
-                                                                                  coarse, "energy_ratio"))),
-                   table,
-                   "set logscale y\nset format y '10^{%L}'\nset ylabel 'E_k / (g h)'\n" + axes_k + join(curves)});
+    Panel p = impacts_panel("E_k / (g h)");
+    p.series.push_back(law_series(bounces, "exact E_k", "k", "energy_ratio_exact"));
+    for (const auto& s : figure_solvers())
+      p.series.push_back({.title = s, .mark = Mark::line_and_points, .look = solver_look(s),
+                          .where = run_of(s, contact, coarse), .x = "k", .y = "energy_ratio"});
+    Figure f = titled(stem(b) + "-energy-" + contact, "Vertical energy after each impact, contact=" + contact + ", dt = " + format_significant(coarse, 3),
+"E_k/(g h) after impact k against the exact law's (thick grey), " + law_text + ". " +
+                        std::string(contact == "course"
+                                        ? "The course's repair after the step reflects the overshoot."
+                                        : "The crossing is located inside the step, so E_k is set by the "
+                                          "solver's error in flight alone.") +
+                        impact_sentence(bounces, figure_solvers(), contact, coarse, horizon) +
+                        coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, figure_solvers(), contact,
+                                                                                   coarse, "energy_ratio"))),
+table);
+    f.panels = {std::move(p)};
+    f.lab = lab(contact, figure_solvers(), coarse, b.use.horizon.in_time(*ball));
+    all.push_back(std::move(f));
   }
   {
-    std::vector<std::string> curves;
+    Panel p = impacts_panel("|t_k - t_k exact| (s)");
     for (const auto& s : time_error_solvers())
-      for (const std::string contact : {"course", "event"})
-        curves.push_back(curve(s, contact, fine, "($9 > 0 ? $9 : 1e-17)", s + ", " + contact));
-    all.push_back({stem(b) + "-time-error", "Impact-time error |t_k - t_k exact|, dt = " + format_number(fine),
-                   "Each solver's own line: contact=course (the impact is recorded at the end of the "
-                   "step that crossed the floor, up to dt late); the same colour dash-dotted: "
-                   "contact=event (bisected crossing). Errors of exactly 0 are drawn at 1e-17." +
-                       range_sentence(time_error_curves(bounces, fine), true) +
-                       coincidence_sentence(time_error_curves(bounces, fine)),
-                   table,
-                   "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
-                       join(curves)});
+      for (const std::string contact : {"course", "event"}) {
+        Look look = solver_look(s);  // the same solver's event-contact run: dash-dotted, open points
+        if (contact == "event") look.dash = 4, look.point = 6;
+        p.series.push_back(time_error_series(bounces, s, contact, fine, s + ", " + contact, look));
+      }
+    Figure f = titled(stem(b) + "-time-error", "Impact-time error |t_k - t_k exact|, dt = " + format_significant(fine, 3),
+"Each solver's own line: contact=course (the impact is recorded at the end of the "
+                        "step that crossed the floor, up to dt late); the same colour dash-dotted with open points: "
+                        "contact=event (bisected crossing). Errors of exactly 0 are drawn at 1e-17." +
+                        range_sentence(time_error_curves(bounces, fine), true) +
+                        coincidence_sentence(time_error_curves(bounces, fine)),
+table);
+    f.panels = {std::move(p)};
+    f.lab = lab("course", time_error_solvers(), fine, b.use.horizon.in_time(*ball));
+    all.push_back(std::move(f));
   }
   {
-    std::vector<std::string> curves;
+    Panel p = impacts_panel("|t_k - t_k exact| (s)");
     for (const auto& s : distinct(bounces, "solver"))
-      if (make_solver(s)->is_adaptive())
-        curves.push_back(curve(s, "event", std::nullopt, "($9 > 0 ? $9 : 1e-17)", s));
-    all.push_back({stem(b) + "-time-error-references",
-                   "Impact-time error of the adaptive references, rtol = atol = 1e-10",
-                   "Every reference locates each crossing by bisection on its dense output or by "
-                   "re-integration, then restarts; their impact times follow t_k to about the tolerance. "
-                   "Errors of exactly 0 are drawn at 1e-17.",
-                   table,
-                   "set logscale y\nset format y '10^{%L}'\nset ylabel '|t_k - t_k exact| (s)'\n" + axes_k +
-                       join(curves)});
+      if (make_solver(s)->is_adaptive()) p.series.push_back(time_error_series(bounces, s, "event", std::nullopt, s, solver_look(s)));
+    Figure f = titled(stem(b) + "-time-error-references", "Impact-time error of the adaptive references, rtol = atol = " + format_significant(reference_tol, 3),
+"Every reference locates each crossing by bisection on its dense output or by "
+                        "re-integration, then restarts; their impact times follow t_k to about the tolerance. "
+                        "Errors of exactly 0 are drawn at 1e-17.",
+table);
+    f.panels = {std::move(p)};
+    all.push_back(std::move(f));
   }
   if (auto it = tables.find(stem(b) + "-trajectory"); it != tables.end()) {
     const CsvTable& t = it->second;
-    all.push_back({t.name, "Height y(t) over the first impacts, dt = " + format_number(coarse) + ", contact=course",
-                   "Each solver's height against the exact parabolas (thick grey)." + rebound_sentence(t) +
-                       coincidence_sentence(curves_of(t, "solver", "t", "y")),
-                   t.name,
-                   "set xlabel 'time t (s)'\nset ylabel 'height y (m)'\nset yrange [" + format_number(-0.05 * law.height) +
-                       ":" + format_number(1.05 * law.height) + "]\n"
-                   "set key outside right top box opaque font ',10'\n"
-                   // The exact parabolas once, from the first run's rows (every run has them).
-                   "plot data using 2:(strcol(1) eq " + gnuplot_quote(t.rows.empty() ? std::string() : t.row(0).text("solver")) +
-                       " ? $4 : NaN) with lines lw 6 lc rgb '#bbbbbb' title 'exact', \\\n     " +
-                       plot_per_value(t, "solver", "2", "$3", "lines").substr(5)});
+    Panel p{.x = {.label = "time t (s)"},
+            .y = {.label = "height y (m)", .min = -0.05 * law.height, .max = 1.05 * law.height}};
+    p.series.push_back(law_series(t, "exact", "t", "y_exact"));
+    for (const auto& s : distinct(t, "solver"))
+      p.series.push_back({.title = s, .look = solver_look(s), .where = {{"solver", s}}, .x = "t", .y = "y"});
+    Figure f = titled(t.name, "Height y(t) over the first impacts, dt = " + format_significant(coarse, 3) + ", contact=course",
+"Each solver's height against the exact parabolas (thick grey)." + rebound_sentence(t) +
+                        coincidence_sentence(curves_of(t, "solver", "t", "y")),
+t.name);
+    f.panels = {std::move(p)};
+    f.lab = lab("course", distinct(t, "solver"), coarse, b.use.trajectory.in_time(*ball));
+    all.push_back(std::move(f));
   }
   return all;
 }
