@@ -135,8 +135,7 @@ void validate(const Animation& a, const std::string& command) {
 
 CsvRow animation_header() {
   // Numbers first, texts last: a text with a comma (a label, a failure) is quoted in the CSV,
-  // and a reader that splits quoted fields at commas (gnuplot 5.4's strcol) still reads the
-  // numbers right.
+  // and a reader that splits quoted fields at commas still reads the numbers right.
   return {"panel", "sample", "t", "point", "x", "y", "energy_error", "failure_time", "failure", "label"};
 }
 

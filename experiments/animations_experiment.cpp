@@ -1,7 +1,7 @@
-// animations — the lecture's scenes in motion (issue 15, item 2): one GIF per scene, one
+// animations — the lecture's scenes in motion: one GIF per scene, one
 // small panel per solver on the same axes and scale, in step, each panel printing the time
 // and its solver's relative energy error (experiments/animation.h: what is drawn, the
-// energy rule, gnuplot's `gif animate`). The same in the quick and the full suite:
+// energy rule; reports/ draws the frames as a GIF). The same in the quick and the full suite:
 // one animation-<scene> for every scene that declares an animation (problems/suite_use.h,
 // AnimationUse: its solvers, variants, step and span; 51 frames each). Today:
 //   animation-kepler         e = 0.6, dt = period/200, 3 orbits: euler spirals out,
@@ -80,7 +80,7 @@ std::vector<Figure> figures(const Tables& tables) {
 
 Experiment animations_experiment() {
   return {"animations", "Animations: the lecture's scenes in motion, one panel per solver",
-          "Animated GIFs drawn by gnuplot's gif terminal, one frame per instant, one panel per solver on the same "
+          "Animated GIFs, one frame per instant, one panel per solver on the same "
           "axes and scale, each printing the time and the solver's relative energy error: " +
               [] {
                 std::string text;

@@ -1,5 +1,5 @@
 // Animations (issue 15, item 2): the suite's GIFs and `solverlab animate`, read back by
-// parsing the GIF itself (header, blocks, one image descriptor a frame; not gnuplot's word),
+// parsing the GIF itself (header, blocks, one image descriptor a frame; not the renderer's word),
 // and the energy errors the panels print, against theory:
 //   velocity Verlet on x'' = -w^2 x from (x0, 0) with h w < 2: the step map conserves
 //     Q = v^2 + w^2 (1 - (h w)^2/4) x^2 exactly, and its positions are x_n = x0 cos(n theta),
@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -146,7 +147,7 @@ TEST(Animations, AnimateRefusesBadInputBeforeAnyWork) {
   EXPECT_TRUE(S_ISCHR(st.st_mode)) << "/dev/null is no longer a character device";
 }
 
-// Each frame's panel titles as the script prints them: label, time and energy error.
+// Each frame's panel titles as the description gives them: label, time and energy error.
 struct Printed {
   int frame;
   std::string label;
@@ -154,14 +155,12 @@ struct Printed {
 };
 std::vector<Printed> printed(const Figure& f) {
   std::vector<Printed> out;
-  const std::regex title(R"re(set title "([^"\\]*)\\nt = ([0-9.]+)   ΔE/\|E0\| = ([-+0-9.e]+)")re");
-  int frame = -1;
-  std::istringstream lines(f.script);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("# frame ", 0) == 0) frame = std::stoi(line.substr(8));
-    std::smatch m;
-    if (std::regex_search(line, m, title)) out.push_back({frame, m[1], std::stod(m[2]), std::stod(m[3])});
-  }
+  const std::regex title(R"re(^([^\n]*)\nt = ([0-9.]+)   ΔE/\|E0\| = ([-+0-9.e]+)$)re");
+  for (size_t frame = 0; frame < f.frames.size(); ++frame)
+    for (const auto& p : f.frames[frame]) {
+      std::smatch m;
+      if (std::regex_match(p.title, m, title)) out.push_back({int(frame), m[1], std::stod(m[2]), std::stod(m[3])});
+    }
   return out;
 }
 
@@ -201,7 +200,8 @@ TEST(Animations, TheSuitesKeplerPanelsPrintEulersGrowingErrorAndVerletsBoundedOn
     }
   const auto figures = e.figures(Tables{{t.name, t}});
   ASSERT_EQ(figures.size(), 1u);
-  EXPECT_TRUE(figures[0].animation);
+  EXPECT_GE(figures[0].frames.size(), 40u);
+  EXPECT_TRUE(figures[0].script.empty()) << "a gnuplot script";
   std::map<std::string, std::vector<double>> errors;
   for (const auto& p : printed(figures[0])) errors[p.label].push_back(p.energy_error);
   const auto& euler = errors["euler"];
@@ -220,6 +220,49 @@ TEST(Animations, TheSuitesKeplerPanelsPrintEulersGrowingErrorAndVerletsBoundedOn
   EXPECT_LT(last, 2 * first);
   EXPECT_LT(last, 0.02);
   EXPECT_GT(euler.back(), 10 * std::max(first, last));
+}
+
+}  // namespace
+}  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// `solverlab animate` names the step in the title when it has no other: to 4 significant
+// digits (dt = pi/100 was printed as 0.031415926535897934). The frames all show one window,
+// each panel's current point is the table's row of that sample, and the lab link replays the
+// same scene, solvers, dt and T.
+TEST(Animations, TheDescriptionShowsEachSampleInOneWindowWithAShortTitleAndTheLabSettings) {
+  Animation a;
+  a.name = "kepler";
+  a.problem = "kepler";
+  a.panels = {{"euler", "euler"}, {"velocity-verlet", "velocity-verlet"}};
+  a.dt = std::numbers::pi / 100;
+  a.t_end = 200 * a.dt;
+  a.frames = 11;
+  const CsvTable t = animation_table(a);
+  const Figure f = animation_figure(a, t);
+  EXPECT_NE(f.title.find("dt = 0.03142"), std::string::npos) << f.title;
+  EXPECT_EQ(f.title.find("0.0314159"), std::string::npos) << f.title;
+  ASSERT_EQ(f.frames.size(), 11u);
+  for (size_t frame = 0; frame < f.frames.size(); ++frame) {
+    ASSERT_EQ(f.frames[frame].size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+      const Panel& p = f.frames[frame][i];
+      EXPECT_EQ(p.x.min, f.frames[0][0].x.min);
+      EXPECT_EQ(p.y.max, f.frames[0][0].y.max);
+      const Series& now = p.series.back();
+      // Frame f at sample f * samples_per_frame (4 for a single point): its rows, one point.
+      const std::vector<RowFilter> expected = {{"panel", std::to_string(i + 1)}, {"sample", std::to_string(4 * frame)}};
+      ASSERT_EQ(now.where.size(), 2u);
+      for (size_t k = 0; k < 2; ++k) EXPECT_EQ(now.where[k].equals, expected[k].equals) << now.where[k].column;
+    }
+  }
+  ASSERT_TRUE(f.lab.has_value());
+  EXPECT_EQ(f.lab->scene, "kepler");
+  EXPECT_EQ(f.lab->solvers, (std::vector<std::string>{"euler", "velocity-verlet"}));
+  EXPECT_EQ(f.lab->dt, a.dt);
+  EXPECT_EQ(f.lab->t_end, a.t_end);
 }
 
 }  // namespace

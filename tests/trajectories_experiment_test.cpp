@@ -8,13 +8,17 @@
 //   phase error: Hairer, Lubich & Wanner, "Geometric Numerical Integration", I.2.3 and X.3:
 //     linear growth (log-log slope 1) for symplectic methods, quadratic (slope 2) otherwise.
 // And that what the figures state is what the table holds: the dt in the title, the time a
-// run stopped, the fitted slopes in the legend.
+// run stopped, the fitted slopes in the legend; that every described series reads rows the
+// table has; that each figure's lab link carries the settings it was drawn from.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <regex>
 
 #include "experiments/experiment.h"
+#include "solvers/registry.h"
 #include "support/format.h"
 #include "support/line_fit.h"
 #include "tests/suite_case.h"
@@ -115,8 +119,20 @@ TEST(TrajectoriesExperiment, ARunThatStopsIsDrawnUntilItStopsWithTheTime) {
   const auto figures = figures_of(t);
   ASSERT_EQ(figures.size(), 1u);
   const std::string when = "t = " + format_significant(stopped, 3);
-  EXPECT_NE(figures[0].script.find("'implicit-euler (stopped at " + when + ")'"), std::string::npos)
-      << figures[0].script;
+  const Panel* panel = nullptr;
+  for (const auto& p : figures[0].panels)
+    if (p.title.rfind("implicit-euler", 0) == 0) panel = &p;
+  ASSERT_NE(panel, nullptr) << "no implicit-euler panel";
+  EXPECT_EQ(panel->title, "implicit-euler (stopped at " + when + ")");
+  // The black dot: at the run's last row.
+  const Series& dot = panel->series.back();
+  EXPECT_EQ(dot.look.kind, LookKind::highlight);
+  ASSERT_EQ(dot.points.size(), 1u);
+  for (const auto& r : t.records())
+    if (r.text("solver") == "implicit-euler" && !r.text("failure").empty()) {
+      EXPECT_EQ(dot.points[0][0], r.number("x"));
+      EXPECT_EQ(dot.points[0][1], r.number("y"));
+    }
   EXPECT_NE(figures[0].caption.find("implicit-euler at " + when), std::string::npos) << figures[0].caption;
 }
 
@@ -148,23 +164,35 @@ double fitted_slope(const CsvTable& t, const std::string& solver) {
   return fit.slope();
 }
 
+// The solvers are the experiment's choice (the first registered of each order and kind): the
+// test reads them from the table and their declared properties, so registering another
+// symplectic method of the same order changes nothing here.
 TEST(TrajectoriesExperiment, PhaseErrorGrowsLinearlyWhenSymplecticAndQuadraticallyOtherwise) {
   const CsvTable t = run_table("phase-error-kepler");
-  const std::vector<std::pair<std::string, double>> theory = {
-      {"velocity-verlet", 1}, {"odeint-mclachlan4", 1}, {"midpoint", 2}, {"rk4", 2}};
   const auto figures = figures_of(t);
   ASSERT_EQ(figures.size(), 1u);
-  for (const auto& [solver, slope] : theory) {
+  ASSERT_EQ(figures[0].panels.size(), 1u);
+  std::map<int, std::vector<bool>> kinds;  // per order: symplectic or not, for each solver
+  for (const auto& solver : distinct(t, "solver")) {
+    const SolverProperties& p = find_solver(solver).properties;
+    kinds[make_solver(solver)->order()].push_back(p.symplectic);
+    const double slope = p.symplectic ? 1 : 2;
     const double fitted = fitted_slope(t, solver);
     // Symplectic: exactly linear once the modified frequency is set; non-symplectic: a linear
     // part from the frequency error remains beside the quadratic drift over 10^2..10^3 orbits.
     EXPECT_NEAR(fitted, slope, slope == 1 ? 0.05 : 0.25) << solver;
-    EXPECT_NE(figures[0].script.find(solver + " (dt = 2π/"), std::string::npos) << solver;
-    EXPECT_NE(figures[0].script.find("): slope " + format_significant(fitted, 3) + "'"), std::string::npos)
-        << solver << " " << fitted << " not in the legend";
+    bool in_legend = false;
+    for (const auto& s : figures[0].panels[0].series)
+      in_legend = in_legend || (s.title.rfind(solver + " (dt = 2π/", 0) == 0 &&
+                                s.title.ends_with("): slope " + format_significant(fitted, 3)));
+    EXPECT_TRUE(in_legend) << solver << " " << fitted << " not in the legend";
     EXPECT_NE(figures[0].caption.find(solver + " " + format_significant(fitted, 3)), std::string::npos)
         << figures[0].caption;
   }
+  // A symplectic and a non-symplectic method of each order the scene declares (2 and 4).
+  EXPECT_EQ(kinds.size(), 2u);
+  for (const auto& [order, symplectic] : kinds)
+    EXPECT_EQ(std::vector<bool>(symplectic.begin(), symplectic.end()), (std::vector<bool>{true, false})) << order;
 }
 
 }  // namespace
@@ -192,8 +220,9 @@ TEST(TrajectoriesExperiment, RopeSnapshotsStopAtTheBlowUpAndStartStraight) {
   EXPECT_LE(last_t, stopped);
   const auto figures = figures_of(t);
   ASSERT_EQ(figures.size(), 1u);
-  EXPECT_NE(figures[0].script.find("'euler (stopped at t = " + format_significant(stopped, 3) + ")'"),
-            std::string::npos);
+  bool said = false;
+  for (const auto& p : figures[0].panels) said = said || p.title == "euler (stopped at t = " + format_significant(stopped, 3) + ")";
+  EXPECT_TRUE(said) << "no panel says when euler stopped";
   EXPECT_NE(figures[0].caption.find("euler at t = " + format_significant(stopped, 3)), std::string::npos)
       << figures[0].caption;
 }
@@ -232,6 +261,142 @@ TEST(TrajectoriesExperiment, ApexHeightsFollowTheLawWithEventContactsAndTheCapti
       }
     const std::string said = contact + " " + std::to_string(flights) + " flights, " + format_significant(100 * worst, 2) + " %";
     EXPECT_NE(figures[0].caption.find(said), std::string::npos) << said << " not in: " << figures[0].caption;
+  }
+}
+
+}  // namespace
+}  // namespace solverlab
+
+namespace solverlab {
+namespace {
+
+// The exact phase curve of x'' = -x is the unit circle, drawn as a polygon through its rows: at
+// 256 points a period each step turns by 2 pi / 256, and the polygon departs from the circle
+// by 1 - cos(pi / 256) = 7.5e-5 of the radius. Sampled at the solvers' 20 steps a period it
+// was a 20-gon (1 - cos(pi / 20) = 1.2 %, visible).
+TEST(TrajectoriesExperiment, TheExactPhaseCurveIsSmooth) {
+  const CsvTable t = case_table("phase-harmonic", "exact");
+  double widest = 0;
+  for (size_t i = 1; i < t.rows.size(); ++i) {
+    const double a = std::atan2(t.row(i - 1).number("v"), t.row(i - 1).number("x"));
+    const double b = std::atan2(t.row(i).number("v"), t.row(i).number("x"));
+    widest = std::max(widest, std::abs(std::remainder(b - a, 2 * std::numbers::pi)));
+  }
+  EXPECT_LE(widest, 2 * std::numbers::pi / 256 * (1 + 1e-9));
+  EXPECT_GT(widest, 0);
+}
+
+// Every quick table of the experiment, assembled as the suite does.
+Tables all_tables(const std::string& experiment) {
+  Tables tables;
+  for (const auto& c : find_experiment(experiment).cases(SuiteConfig{true})) {
+    CsvTable& t = tables[c.table];
+    t.name = c.table;
+    t.header = c.header;
+    for (auto& row : c.run()) t.rows.push_back(std::move(row));
+  }
+  return tables;
+}
+
+size_t rows_selected(const CsvTable& t, const Series& s) {
+  size_t n = 0;
+  for (const auto& r : t.records()) {
+    bool all = true;
+    for (const auto& w : s.where) all = all && r.text(w.column) == w.equals;
+    n += all;
+  }
+  return n;
+}
+
+// Numbers a reader sees (titles, legends) have at most 4 significant digits.
+void expect_short_numbers(const std::string& text) {
+  static const std::regex number(R"([0-9]+(\.[0-9]+)?)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), number); it != std::sregex_iterator(); ++it) {
+    std::string digits;
+    for (char c : it->str()) if (c != '.') digits += c;
+    digits.erase(0, digits.find_first_not_of('0'));
+    EXPECT_LE(digits.size(), 4u) << "'" << it->str() << "' in: " << text;
+  }
+}
+
+// What a figure describes is there to draw: every series that reads a table names its columns
+// and selects rows of it; a grid of panels has one key, below, never over the data; the lab
+// link says the scene, solvers, dt and T of the table it was drawn from.
+TEST(TrajectoriesExperiment, FiguresDescribeTheirTablesRowsWithOneKeyAndTheirLabSettings) {
+  const Tables tables = all_tables("trajectories");
+  const auto figures = find_experiment("trajectories").figures(tables);
+  ASSERT_GE(figures.size(), 6u);
+  for (const auto& f : figures) {
+    SCOPED_TRACE(f.name);
+    const CsvTable& t = tables.at(f.table);
+    EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
+    ASSERT_FALSE(f.panels.empty());
+    expect_short_numbers(f.title);
+    for (const auto& p : f.panels) {
+      expect_short_numbers(p.title);
+      for (const auto& s : p.series) {
+        expect_short_numbers(s.title);
+        if (s.x.empty()) {
+          EXPECT_FALSE(s.points.empty()) << s.title;
+          continue;
+        }
+        EXPECT_NO_THROW(t.column_index(s.x));
+        EXPECT_NO_THROW(t.column_index(s.y));
+        EXPECT_GT(rows_selected(t, s), 0u) << p.title << " / " << s.title;
+      }
+      if (f.panels.size() > 1) {
+        EXPECT_EQ(p.key, KeyPlace::below) << p.title;
+      }
+    }
+    if (f.panels.size() > 1) {
+      EXPECT_TRUE(f.shared_key);
+    }
+    if (f.name.rfind("phase-error-", 0) == 0) continue;  // one dt per order: no single lab setting
+    ASSERT_TRUE(f.lab.has_value());
+    EXPECT_EQ(f.name.substr(f.name.find('-') + 1).rfind(f.lab->scene, 0), 0u) << f.lab->scene;
+    if (std::find(t.header.begin(), t.header.end(), "dt") != t.header.end()) {
+      EXPECT_EQ(f.lab->dt, t.row(0).number("dt"));
+    } else {  // the chains' table: the dt its title states
+      EXPECT_NE(f.title.find("dt = " + format_significant(f.lab->dt, 3)), std::string::npos) << f.title;
+    }
+    std::vector<std::string> solvers = distinct(t, "solver");
+    std::erase_if(solvers, [](const std::string& s) { return s == "exact" || s == "reference"; });
+    EXPECT_EQ(f.lab->solvers, solvers);
+    if (std::find(t.header.begin(), t.header.end(), "t") != t.header.end()) {  // the apex table has none
+      double t_end = 0;
+      for (const auto& r : t.records()) t_end = std::max(t_end, r.number("t"));
+      EXPECT_NEAR(f.lab->t_end, t_end, 1e-9 * t_end);
+    }
+  }
+}
+
+// The bounces experiment's figures: as above, and their lab links' contact rule and dt.
+TEST(BouncesExperiment, FiguresDescribeTheirTablesRowsAndLabSettings) {
+  const Tables tables = all_tables("bounces");
+  const auto figures = find_experiment("bounces").figures(tables);
+  ASSERT_EQ(figures.size(), 5u);
+  for (const auto& f : figures) {
+    SCOPED_TRACE(f.name);
+    const CsvTable& t = tables.at(f.table);
+    EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
+    ASSERT_EQ(f.panels.size(), 1u);
+    expect_short_numbers(f.title);
+    for (const auto& s : f.panels[0].series) {
+      expect_short_numbers(s.title);
+      if (s.x.empty()) {
+        EXPECT_FALSE(s.points.empty()) << s.title;
+      } else {
+        EXPECT_GT(rows_selected(t, s), 0u) << s.title;
+      }
+    }
+    if (f.name.ends_with("-references")) continue;  // adaptive: no dt
+    ASSERT_TRUE(f.lab.has_value());
+    EXPECT_EQ(f.lab->scene, "bouncing-ball");
+    const auto contact = std::find_if(f.lab->parameters.begin(), f.lab->parameters.end(),
+                                      [](const auto& p) { return p.first == "contact"; });
+    ASSERT_NE(contact, f.lab->parameters.end());
+    EXPECT_EQ(contact->second, f.name.ends_with("-event") ? "event" : "course");
+    EXPECT_NE(f.title.find("dt = " + format_significant(f.lab->dt, 3)), std::string::npos) << f.title;
   }
 }
 
