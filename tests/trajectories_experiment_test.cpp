@@ -319,6 +319,22 @@ void expect_short_numbers(const std::string& text) {
   }
 }
 
+// A panel's series are there to draw: computed points, or named columns and rows of the table;
+// the numbers of its titles are short.
+void expect_drawable(const CsvTable& t, const Panel& p) {
+  expect_short_numbers(p.title);
+  for (const auto& s : p.series) {
+    expect_short_numbers(s.title);
+    if (s.x.empty()) {
+      EXPECT_FALSE(s.points.empty()) << s.title;
+      continue;
+    }
+    EXPECT_NO_THROW(t.column_index(s.x));
+    EXPECT_NO_THROW(t.column_index(s.y));
+    EXPECT_GT(rows_selected(t, s), 0u) << p.title << " / " << s.title;
+  }
+}
+
 // What a figure describes is there to draw: every series that reads a table names its columns
 // and selects rows of it; a grid of panels has one key, below, never over the data; the lab
 // link says the scene, solvers, dt and T of the table it was drawn from.
@@ -333,17 +349,7 @@ TEST(TrajectoriesExperiment, FiguresDescribeTheirTablesRowsWithOneKeyAndTheirLab
     ASSERT_FALSE(f.panels.empty());
     expect_short_numbers(f.title);
     for (const auto& p : f.panels) {
-      expect_short_numbers(p.title);
-      for (const auto& s : p.series) {
-        expect_short_numbers(s.title);
-        if (s.x.empty()) {
-          EXPECT_FALSE(s.points.empty()) << s.title;
-          continue;
-        }
-        EXPECT_NO_THROW(t.column_index(s.x));
-        EXPECT_NO_THROW(t.column_index(s.y));
-        EXPECT_GT(rows_selected(t, s), 0u) << p.title << " / " << s.title;
-      }
+      expect_drawable(t, p);
       if (f.panels.size() > 1) {
         EXPECT_EQ(p.key, KeyPlace::below) << p.title;
       }
@@ -381,14 +387,7 @@ TEST(BouncesExperiment, FiguresDescribeTheirTablesRowsAndLabSettings) {
     EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
     ASSERT_EQ(f.panels.size(), 1u);
     expect_short_numbers(f.title);
-    for (const auto& s : f.panels[0].series) {
-      expect_short_numbers(s.title);
-      if (s.x.empty()) {
-        EXPECT_FALSE(s.points.empty()) << s.title;
-      } else {
-        EXPECT_GT(rows_selected(t, s), 0u) << s.title;
-      }
-    }
+    expect_drawable(t, f.panels[0]);
     if (f.name.ends_with("-references")) continue;  // adaptive: no dt
     ASSERT_TRUE(f.lab.has_value());
     EXPECT_EQ(f.lab->scene, "bouncing-ball");
