@@ -206,6 +206,15 @@ struct Extent {
   bool empty() const { return !(lo[0] <= hi[0]); }
 };
 
+// A step of 1, 2 or 5 times a power of ten giving at most 5 tics over `span`: in a small panel
+// more tic labels run into each other ("-0.4-0.2").
+double tic_step(double span) {
+  const double raw = span / 5, decade = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= raw) return m * decade;
+  return 10 * decade;
+}
+
 // The window every panel shows: the exact solution's extent and that of every run that did
 // not stop (a blown-up run's last finite state would hide the rest), padded by 5%.
 std::pair<Axis, Axis> window(const CsvTable& t) {
@@ -223,6 +232,7 @@ std::pair<Axis, Axis> window(const CsvTable& t) {
     const double pad = 0.05 * (w.hi[k] - w.lo[k]) + 1e-3;
     axes[k].min = std::stod(format_significant(w.lo[k] - pad, 3));
     axes[k].max = std::stod(format_significant(w.hi[k] + pad, 3));
+    axes[k].tic_step = tic_step(*axes[k].max - *axes[k].min);
   }
   return {axes[0], axes[1]};
 }

@@ -198,9 +198,6 @@ std::vector<CsvRow> snapshot_rows(const ChainScene& c, const std::string& solver
       rows.push_back({solver, instant, csv_number(tr.t[i]), std::to_string(m),
                       csv_number(m ? tr.s[i][2 * (m - 1)] : 0.0), csv_number(m ? tr.s[i][2 * (m - 1) + 1] : 0.0), "",
                       missing_value});
-    // The grey chains are one curve: a row of mass -1 with no position (a gap) ends each one.
-    if (reference)
-      rows.push_back({solver, instant, csv_number(tr.t[i]), "-1", missing_value, missing_value, "", missing_value});
   }
   if (tr.run.failed && !rows.empty()) {
     rows.back()[6] = tr.run.failure;

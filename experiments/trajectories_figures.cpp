@@ -152,7 +152,7 @@ Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
   Extent ex, ey;
   std::vector<std::string> instants;  // index -> time, from the reference's rows
   for (const auto& r : t.records()) {
-    if (r.text("solver") != "reference" || r.number("mass") < 0) continue;
+    if (r.text("solver") != "reference") continue;
     ex.add(r.number("x")), ey.add(r.number("y"));
     const size_t i = size_t(r.number("instant"));
     if (instants.size() <= i) instants.resize(i + 1, csv_significant(r.text("t"), 3));
@@ -164,8 +164,10 @@ Figure snapshots_figure(const ChainScene& c, const CsvTable& t) {
     const std::string solver = r.text("solver");
     if (solver == "reference") continue;
     Panel p{.title = solver, .x = x, .y = y, .equal_aspect = true};
-    // The reference's chains are one curve: each ends at a row with no position (a gap).
-    p.series.push_back(from_rows("reference", Mark::line, grey_curve(), {{"solver", "reference"}}, "x", "y"));
+    // The reference's chains beneath, one curve an instant (named once, for the key).
+    for (size_t i = 0; i < instants.size(); ++i)
+      p.series.push_back(from_rows(i ? "" : "reference", Mark::line, grey_curve(),
+                                   {{"solver", "reference"}, {"instant", std::to_string(i)}}, "x", "y"));
     for (size_t i = 0; i < instants.size(); ++i) {
       bool drawn = false;
       for (const auto& q : t.records()) drawn = drawn || (q.text("solver") == solver && q.number("instant") == double(i));
