@@ -328,15 +328,28 @@ table);
     all.push_back(std::move(f));
   }
   {
-    Panel p = impacts_panel("|t_k - t_k exact| (s)");
-    for (const auto& s : distinct(bounces, "solver"))
-      if (make_solver(s)->is_adaptive()) p.series.push_back(time_error_series(bounces, s, "event", std::nullopt, s, solver_look(s)));
+    // One panel per library: a reader tells about 8 curves apart in one panel.
+    std::vector<Panel> panels;
+    for (const auto& s : distinct(bounces, "solver")) {
+      if (!make_solver(s)->is_adaptive()) continue;
+      const std::string family = solver_family(s);
+      auto same = std::find_if(panels.begin(), panels.end(), [&](const Panel& p) { return p.title == family; });
+      if (same == panels.end()) {
+        panels.push_back(impacts_panel("|t_k - t_k exact| (s)"));
+        panels.back().title = family;
+        panels.back().key = KeyPlace::below;
+        same = panels.end() - 1;
+      }
+      same->series.push_back(time_error_series(bounces, s, "event", std::nullopt, s, solver_look(s)));
+    }
     Figure f = titled(stem(b) + "-time-error-references", "Impact-time error of the adaptive references, rtol = atol = " + format_significant(reference_tol, 3),
 "Every reference locates each crossing by bisection on its dense output or by "
                         "re-integration, then restarts; their impact times follow t_k to about the tolerance. "
                         "Errors of exactly 0 are drawn at 1e-17.",
 table);
-    f.panels = {std::move(p)};
+    f.columns = std::max<int>(1, int(panels.size()));
+    f.panels = std::move(panels);
+    f.height = 560;
     all.push_back(std::move(f));
   }
   if (auto it = tables.find(stem(b) + "-trajectory"); it != tables.end()) {

@@ -185,7 +185,9 @@ const char* const kPanelReset =
 
 std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool key_shared, size_t frame,
                            size_t index) {
-  std::string s = std::string("# panel ") + std::to_string(index + 1) + (p.title.empty() ? "" : ": " + p.title) + "\n";
+  std::string comment = p.title;  // a title of two lines (an animation's panel) is one comment line
+  std::replace(comment.begin(), comment.end(), '\n', ' ');
+  std::string s = std::string("# panel ") + std::to_string(index + 1) + (comment.empty() ? "" : ": " + comment) + "\n";
   s += kPanelReset;
   s += "set origin " + number(box.x) + "," + number(box.y) + "\n";
   s += std::string("set size ") + (p.equal_aspect ? "ratio -1 " : "noratio ") + number(box.w) + "," + number(box.h) + "\n";

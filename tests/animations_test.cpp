@@ -20,6 +20,7 @@
 
 #include "experiments/animation.h"
 #include "experiments/experiment.h"
+#include "reports/figure_style.h"
 #include "tests/cli_helpers.h"
 
 namespace solverlab {
@@ -245,6 +246,7 @@ TEST(Animations, TheDescriptionShowsEachSampleInOneWindowWithAShortTitleAndTheLa
   EXPECT_NE(f.title.find("dt = 0.03142"), std::string::npos) << f.title;
   EXPECT_EQ(f.title.find("0.0314159"), std::string::npos) << f.title;
   ASSERT_EQ(f.frames.size(), 11u);
+  for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
   for (size_t frame = 0; frame < f.frames.size(); ++frame) {
     ASSERT_EQ(f.frames[frame].size(), 2u);
     for (size_t i = 0; i < 2; ++i) {

@@ -18,6 +18,7 @@
 #include <regex>
 
 #include "experiments/experiment.h"
+#include "reports/figure_style.h"
 #include "solvers/registry.h"
 #include "support/format.h"
 #include "support/line_fit.h"
@@ -346,6 +347,7 @@ TEST(TrajectoriesExperiment, FiguresDescribeTheirTablesRowsWithOneKeyAndTheirLab
     SCOPED_TRACE(f.name);
     const CsvTable& t = tables.at(f.table);
     EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
+    for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
     ASSERT_FALSE(f.panels.empty());
     expect_short_numbers(f.title);
     for (const auto& p : f.panels) {
@@ -385,9 +387,10 @@ TEST(BouncesExperiment, FiguresDescribeTheirTablesRowsAndLabSettings) {
     SCOPED_TRACE(f.name);
     const CsvTable& t = tables.at(f.table);
     EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
-    ASSERT_EQ(f.panels.size(), 1u);
+    for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
+    ASSERT_FALSE(f.panels.empty());
     expect_short_numbers(f.title);
-    expect_drawable(t, f.panels[0]);
+    for (const auto& p : f.panels) expect_drawable(t, p);
     if (f.name.ends_with("-references")) continue;  // adaptive: no dt
     ASSERT_TRUE(f.lab.has_value());
     EXPECT_EQ(f.lab->scene, "bouncing-ball");
