@@ -217,6 +217,7 @@ Figure phase_error_figure(const std::vector<PhaseErrorRun>& runs, const CsvTable
     std::string per_orbit;
     Series series{.mark = Mark::line_and_points, .look = solver_look(solver)};
     series.look.width = 2;
+    series.marker_every = 8;  // ~100 samples a curve: markers on each would merge into a band
     for (const auto& r : t.records())
       if (r.text("solver") == solver) {
         const double orbit = r.number("orbit"), error = r.number("phase_error");
@@ -254,6 +255,7 @@ Figure phase_error_figure(const std::vector<PhaseErrorRun>& runs, const CsvTable
               (sign_changes.empty() ? std::string(" No curve changes sign.")
                                     : " Δλ changes sign (|Δλ| dips towards 0) for " + sign_changes + ".") +
               stop_sentence(last_row_per(t, "solver"), format_significant(orbits, 3) + " orbits");
+  panel.key = KeyPlace::below;  // its long legend texts beside the plot would take a third of its width
   f.panels = {std::move(panel)};
   return f;
 }
