@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
+#include "experiments/axis_range.h"
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
 #include "experiments/metrics/convergence.h"
@@ -90,6 +92,28 @@ std::string insufficient_truth_sentence(const CsvTable& part) {
   return " " + words + " (the smallest error here): errors below " + format_number(bar) + " are not measured.";
 }
 
+// An error above this is a blow-up, 100 times the top of the asymptotic window (errors below
+// 1e-1: experiments/metrics/order_window.cpp): its point is drawn as a ring at the top of the
+// axis, so that one blown-up run does not stretch the axis over ten empty decades.
+constexpr double blow_up_error = 10;
+
+// The axes' ranges, whole decades around the step sizes and around the finite errors (those
+// above blow_up_error counted as blow_up_error) and the reference's error bar `floor` (0: none).
+struct Range {
+  std::optional<double> dt_min, dt_max, error_min, error_max;
+};
+Range error_range(const CsvTable& part, double floor) {
+  std::vector<double> dts, errors = {floor};
+  for (const auto& r : part.records()) {
+    dts.push_back(r.number("dt"));
+    if (r.text("error") != missing_value) errors.push_back(std::min(r.number("error"), blow_up_error));
+  }
+  Range range;
+  if (const auto d = decades_around(dts)) range.dt_min = (*d)[0], range.dt_max = (*d)[1];
+  if (const auto e = decades_around(errors)) range.error_min = (*e)[0], range.error_max = (*e)[1];
+  return range;
+}
+
 std::vector<Figure> figures(const Tables& tables) {
   std::vector<Figure> all;
   for (const auto& [name, table] : tables) {
@@ -117,7 +141,7 @@ std::vector<Figure> figures(const Tables& tables) {
           undrawn.empty() ? std::string()
                           : " Not drawn, with no finite error at any dt (a blow-up or a failure at every step size): " +
                                 join_words(undrawn) + ".";
-      std::vector<std::string> titles;
+      std::map<std::string, std::string> legend;  // solver -> its legend text
       for (const auto& solver : distinct(part, "solver")) {
         // The order as every table rounds it, and the declared one where they differ.
         std::string order = "n/a";
@@ -125,7 +149,7 @@ std::vector<Figure> figures(const Tables& tables) {
           if (r.text("solver") == solver && r.text("fitted_order") != missing_value)
             order = format_order(r.number("fitted_order")) +
                     (r.text("order_flag") == "1" ? ", declared " + r.text("declared_order") : "");
-        titles.push_back(solver + " (p = " + order + ")");
+        legend[solver] = solver + " (p = " + order + ")";
       }
       const std::string scene = part.row(0).text("scene");
       const std::string floor = part.row(0).text("reference_error_bar");
@@ -134,6 +158,13 @@ std::vector<Figure> figures(const Tables& tables) {
       f.name = name + "-" + family;
       f.table = name;
       f.title = "Convergence on " + scene + (family == "hand-written" ? ": the course's hand-written solvers" : ": Boost.Odeint and GSL fixed-step references");
+      const auto records = part.records();
+      const Range range = error_range(part, exact ? 0 : std::stod(floor));
+      std::vector<std::string> blown_up;
+      for (const auto& r : records)
+        if (r.text("error") != missing_value && r.number("error") > blow_up_error &&
+            std::find(blown_up.begin(), blown_up.end(), r.text("solver")) == blown_up.end())
+          blown_up.push_back(r.text("solver"));
       f.caption = "Global error at the horizon against the step size, log-log; the legend gives "
                   "each solver's order fitted over its asymptotic window, and its declared order where "
                   "they differ by more than " + format_order(order_tolerance) + ". Slopes are the orders: "
@@ -141,22 +172,52 @@ std::vector<Figure> figures(const Tables& tables) {
                   (exact ? "Errors are measured against " + truth_words(part.row(0).text("truth")) + ". "
                          : "Errors are measured against the " + truth_label() + " reference, whose error bar is the "
                            "dashed floor. ") + rings_sentence(part) + insufficient_truth_sentence(part) +
-                  coincidence_sentence(curves_of(part, "solver", "dt", "error")) + undrawn_sentence;
-      f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
-                 make_problem(scene.substr(0, scene.find(' ')), {})->time_unit() + ")'\n"
-                 "set ylabel 'global error at T, max norm'\nset key outside right top box opaque "
-                 "font ',10' spacing 0.9\n" +
-                 plot_per_value(part, "solver", "5", "$6", "linespoints", titles) +
-                 (exact ? std::string()
-                        : ", \\\n     " + floor + " with lines dt 2 lw 2 lc rgb '#555555' title "
-                          "'reference error bar'");
-      // Rings on the points where the slope dropped, this family's only, and only when there are some.
-      const std::string family_test = family == "hand-written" ? "strcol(3) eq 'hand-written'"
-                                                               : "strcol(3) ne 'hand-written'";
-      const auto records = part.records();
-      if (std::any_of(records.begin(), records.end(), [](const CsvRecord& r) { return r.text("slope_dropped") == "1"; }))
-        f.script += ", \\\n     data using 5:($15 == 1 && " + family_test +
-                    " ? $6 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'slope dropped'";
+                  coincidence_sentence(curves_of(part, "solver", "dt", "error")) + undrawn_sentence +
+                  (blown_up.empty() ? std::string()
+                                    : " Errors above " + format_number(blow_up_error) + " (blown up) run off the top, "
+                                      "each marked there by a grey ring: " + join_words(blown_up) + ".");
+      // One panel for the symplectic solvers and one for the others (at most 8 curves each),
+      // on the same axes.
+      std::vector<std::string> groups[2];
+      for (const auto& solver : distinct(part, "solver"))
+        groups[make_solver(solver)->properties().symplectic ? 1 : 0].push_back(solver);
+      const std::string unit = make_problem(scene.substr(0, scene.find(' ')), {})->time_unit();
+      for (int g = 0; g < 2; ++g) {
+        if (groups[g].empty()) continue;
+        Panel p;
+        p.title = groups[1].empty() ? "" : g == 1 ? "symplectic" : "not symplectic";
+        p.x = {.label = "step size dt (" + unit + ")", .scale = Scale::log, .min = range.dt_min, .max = range.dt_max};
+        p.y = {.label = "global error at T, max norm", .scale = Scale::log, .min = range.error_min, .max = range.error_max};
+        std::vector<std::array<double, 2>> ends;  // the blown-up points, drawn at the top
+        bool dropped = false;
+        for (const auto& solver : groups[g]) {
+          p.series.push_back({.title = legend.at(solver),
+                              .mark = Mark::line_and_points, .look = solver_look(solver),
+                              .where = {{"solver", solver}}, .x = "dt", .y = "error"});
+          for (const auto& r : records) {
+            if (r.text("solver") != solver) continue;
+            dropped = dropped || r.text("slope_dropped") == "1";
+            if (r.text("error") != missing_value && r.number("error") > blow_up_error)
+              ends.push_back({r.number("dt"), blow_up_error});
+          }
+        }
+        if (dropped) {
+          for (const auto& solver : groups[g])
+            p.series.push_back({.title = "slope dropped", .mark = Mark::points, .look = highlight_look(),
+                                .where = {{"solver", solver}, {"slope_dropped", "1"}}, .x = "dt", .y = "error"});
+        }
+        Look ring = reference_look();
+        ring.point_size = 2;
+        if (!ends.empty())
+          p.series.push_back({.title = "blew up: error above " + format_number(blow_up_error), .mark = Mark::points,
+                              .look = ring, .points = ends});
+        if (!exact) p.lines.push_back({.at = std::stod(floor), .title = "reference error bar"});
+        p.key = KeyPlace::below;
+        f.panels.push_back(std::move(p));
+      }
+      f.columns = int(f.panels.size());
+      f.width = f.panels.size() > 1 ? 1400 : 1000;
+      f.height = 760;
       all.push_back(f);
     }
   }

@@ -120,11 +120,6 @@ std::vector<Case> cases(const SuiteConfig& config) {
   });
 }
 
-// gnuplot's number of a column of the header (every energy table has it), counting from 1.
-std::string gp(const std::string& name) {
-  return std::to_string(std::find(header.begin(), header.end(), name) - header.begin() + 1);
-}
-
 // The unit of the time axis from the scene, with its period where it has one ("time units;
 // one period = 6.28").
 std::string time_axis_unit(const Scene& scene) {
@@ -149,22 +144,19 @@ const EnergyScene& scene_of(const std::string& table) {
   return all.front();
 }
 
-// group: "other", "symplectic", "library" (the group column), or "hand-written" (the family).
+// The energy (or momentum) error of the runs of `group` ("other", "symplectic", "library": the
+// group column; "hand-written": the family, drawn as two panels, its "other" and "symplectic"
+// groups, at most 8 curves each).
 Figure figure_for(const std::string& name, const CsvTable& table, const std::string& group, bool momentum) {
   const std::string selector = group == "hand-written" ? "family" : "group";
   CsvTable part = table;
   std::erase_if(part.rows, [&](const CsvRow& r) { return part.record(r).text(selector) != group; });
-  std::vector<std::string> titles;
-  for (const auto& r : last_rows(part))
-    titles.push_back(r.text("solver") + ": " + r.text(momentum ? "momentum_class" : "energy_class"));
   const EnergyScene& s = scene_of(name);
   const std::string who = group == "other"        ? "non-symplectic hand-written solvers"
                           : group == "symplectic" ? "symplectic hand-written solvers"
                           : group == "library"    ? "Boost.Odeint and GSL fixed-step references"
                                                   : "hand-written solvers";
-  std::string y = "$";  // (not "$" + ...: GCC 12's -Wrestrict false positive)
-  y += gp(momentum ? "momentum_envelope" : "energy_envelope");
-  const std::string t = gp("t");
+  const std::string y = momentum ? "momentum_envelope" : "energy_envelope";
   Figure f;
   f.name = name + (momentum ? "-momentum-" : "-") + group;
   f.table = name;
@@ -174,21 +166,36 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
               " against time, log-log; each point is the largest error since the previous one, so a "
               "bounded oscillation shows as a flat band and a drift as a rising line (slope 1: linear "
               "growth). The legend gives each run's class over the horizon: " + drift_rule() + "." +
-              coincidence_sentence(curves_of(part, "solver", "t", momentum ? "momentum_envelope" : "energy_envelope"));
+              coincidence_sentence(curves_of(part, "solver", "t", y));
   std::vector<std::string> stopped;
   for (const auto& r : last_rows(part))
     if (!r.text("failure").empty()) stopped.push_back(r.text("solver"));
-  if (!stopped.empty()) f.caption += " A black dot marks where a run stopped early: " + join_words(stopped) + ".";
-  // A floor: runs from rest (the rope) start many decades below where anything happens.
-  f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset yrange [" +
-             std::string(momentum ? "1e-17" : "1e-12") + ":*]\n"
-             "set xlabel 't (" + time_axis_unit(s.scene) + ")'\nset ylabel '" +
-             (momentum ? "|L - L_0| / |L_0|" : "|E - E_0| / E_{scale}") + "'\n"
-             "set key outside right top box opaque font ',10' spacing 0.9\n" +
-             plot_per_value(part, "solver", t, y, "linespoints pi 30", titles);
-  if (!stopped.empty())
-    f.script += ", \\\n     data using " + t + ":(strcol(" + gp("failure") + ") ne '' && strcol(" + gp(selector) +
-                ") eq '" + group + "' ? " + y + " : NaN) with points pt 7 ps 1.5 lc rgb 'black' title 'run stopped early'";
+  if (!stopped.empty()) f.caption += " A black ring marks where a run stopped early: " + join_words(stopped) + ".";
+  const std::vector<std::string> groups =
+      group == "hand-written" ? std::vector<std::string>{"other", "symplectic"} : std::vector<std::string>{group};
+  for (const auto& g : groups) {
+    Panel p;
+    if (groups.size() > 1) p.title = g == "symplectic" ? "symplectic" : "not symplectic";
+    p.x = {.label = "t (" + time_axis_unit(s.scene) + ")", .scale = Scale::log};
+    // A floor: runs from rest (the rope) start many decades below where anything happens.
+    p.y = {.label = momentum ? "|L - L0| / |L0|" : "|E - E0| / E_scale", .scale = Scale::log,
+           .min = momentum ? 1e-17 : 1e-12};
+    bool any_stopped = false;
+    for (const auto& r : last_rows(part)) {
+      if (r.text("group") != g) continue;
+      p.series.push_back({.title = r.text("solver") + ": " + r.text(momentum ? "momentum_class" : "energy_class"),
+                          .mark = Mark::line_and_points, .look = solver_look(r.text("solver")),
+                          .where = {{"solver", r.text("solver")}}, .x = "t", .y = y, .marker_every = 30});
+      any_stopped = any_stopped || !r.text("failure").empty();
+    }
+    if (p.series.empty()) continue;
+    if (any_stopped)
+      p.series.push_back({.title = "run stopped early", .mark = Mark::points, .look = highlight_look(),
+                          .where = {{"failure", "", true}, {"group", g}}, .x = "t", .y = y});
+    f.panels.push_back(std::move(p));
+  }
+  f.columns = int(f.panels.size());
+  if (f.panels.size() > 1) f.width = 1500;
   return f;
 }
 

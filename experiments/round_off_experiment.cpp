@@ -118,24 +118,11 @@ std::string v_sentence(const CsvTable& t) {
 
 Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
   const auto solvers = distinct(t, "solver");
-  CsvTable fitted = t;  // the solvers with a truncation line: a legend entry needs points
-  std::erase_if(fitted.rows, [&](const CsvRow& r) { return fitted.record(r).text("truncation_line") == missing_value; });
-  std::vector<std::string> truncation_titles, dashed;
-  for (const auto& solver : distinct(fitted, "solver")) {
-    truncation_titles.push_back(solver + ": C dt^p");
-    LineStyle look = solver_line(solver);
-    look.dash = 2;
-    dashed.push_back(gnuplot_style(look));
-  }
-  const std::string first = gnuplot_column_is(2, solvers.front());
   // The y range of the errors: the truncation lines run on far below the bottom of the V.
   double lowest = INFINITY, highest = 0;
   for (const auto& r : t.records())
     if (r.text("error") != missing_value && r.number("error") > 0)
       lowest = std::min(lowest, r.number("error")), highest = std::max(highest, r.number("error"));
-  const std::string yrange = std::isfinite(lowest) ? "set yrange [" + format_number(lowest / 30) + ":" +
-                                                         format_number(highest * 10) + "]\n"
-                                                   : std::string();
   Figure f;
   f.name = t.name;
   f.table = t.name;
@@ -148,17 +135,36 @@ Figure figure_of(const RoundOffScene& s, const CsvTable& t) {
               "eps |s| sqrt(T/dt); thin grey dashed: added up in the worst case, eps |s| T/dt. Truncation and "
               "walk are least together at dt* = (eps |s| sqrt(T)/(2 p C))^(1/(p+1/2)), the predicted least dt. " +
               v_sentence(t) + "." + coincidence_sentence(curves_of(t, "solver", "dt", "error"));
-  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel 'step size dt (" +
-             make_scene(s.scene)->time_unit() + ")'\nset ylabel 'error at T, max norm'\n"
-             "set key outside right top box opaque font ',10' spacing 0.9 noenhanced\n" + yrange +
-             plot_per_value(t, "solver", "4", "$6", "linespoints ps 1.2") +
-             (fitted.rows.empty() ? std::string()
-                                  : ", \\\n     " + plot_per_value(fitted, "solver", "4", "$10", "lines", truncation_titles,
-                                                                   dashed).substr(std::string("plot ").size())) +
-             ", \\\n     data using 4:(" + first + " ? $9 : NaN) with lines lw 4 lc rgb '#999999' title "
-             "'rounding, random walk eps |s| sqrt(T/dt)'" +
-             ", \\\n     data using 4:(" + first + " ? $8 : NaN) with lines lw 1.5 dt 2 lc rgb '#777777' title "
-             "'rounding, worst case eps |s| T/dt'";
+  Panel p;
+  p.x = {.label = "step size dt (" + make_scene(s.scene)->time_unit() + ")", .scale = Scale::log};
+  p.y = {.label = "error at T, max norm", .scale = Scale::log};
+  if (std::isfinite(lowest)) p.y.min = lowest / 30, p.y.max = highest * 10;
+  for (const auto& solver : solvers) {
+    Look data = solver_look(solver);
+    data.point_size = 1.2;
+    p.series.push_back({.title = solver, .mark = Mark::line_and_points, .look = data, .where = {{"solver", solver}},
+                        .x = "dt", .y = "error"});
+  }
+  for (const auto& solver : solvers) {  // the solvers with a truncation line: a legend entry needs points
+    const auto records = t.records();
+    if (std::none_of(records.begin(), records.end(), [&](const CsvRecord& r) {
+          return r.text("solver") == solver && r.text("truncation_line") != missing_value;
+        }))
+      continue;
+    Look dashed = solver_look(solver);
+    dashed.dash = 2;
+    p.series.push_back({.title = solver + ": C dt^p", .look = dashed, .where = {{"solver", solver}}, .x = "dt",
+                        .y = "truncation_line"});
+  }
+  Look walk = reference_look(), worst = reference_look();
+  walk.width = 4, walk.dash = 1;
+  worst.width = 1.5;
+  // The rounding lines depend on the state's scale and T alone: drawn from the first solver's rows.
+  p.series.push_back({.title = "rounding, random walk eps |s| sqrt(T/dt)", .look = walk,
+                      .where = {{"solver", solvers.front()}}, .x = "dt", .y = "rounding_walk"});
+  p.series.push_back({.title = "rounding, worst case eps |s| T/dt", .look = worst,
+                      .where = {{"solver", solvers.front()}}, .x = "dt", .y = "rounding_bound"});
+  f.panels = {p};
   return f;
 }
 

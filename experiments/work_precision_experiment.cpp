@@ -26,6 +26,7 @@
 #include <map>
 #include <mutex>
 
+#include "experiments/axis_range.h"
 #include "experiments/case_helpers.h"
 #include "experiments/curve_facts.h"
 #include "support/names.h"
@@ -196,61 +197,110 @@ std::vector<std::string> best(const std::vector<WorkPoint>& points,
   return kept;
 }
 
-Figure figure(const CsvTable& table, const std::vector<std::string>& solvers, const std::string& name,
+// A panel of the figure: its title and its solvers, in legend order.
+struct Group {
+  std::string title;
+  std::vector<std::string> solvers;
+};
+
+// One panel per group, on the same axes. A solver none of whose runs has an error has no line:
+// it is drawn by its failed runs alone, as points on the top edge.
+Figure figure(const CsvTable& table, const std::vector<Group>& groups, const std::string& name,
               const std::string& title, const std::string& caption, const std::string& cost_column) {
+  std::vector<std::string> solvers;
+  for (const auto& g : groups) solvers.insert(solvers.end(), g.solvers.begin(), g.solvers.end());
   CsvTable part = table;
-  const auto place = [&](const CsvRow& r) {
-    return std::find(solvers.begin(), solvers.end(), part.record(r).text("solver"));
-  };
-  std::erase_if(part.rows, [&](const CsvRow& r) { return place(r) == solvers.end(); });
-  // Rows in the order of `solvers`, so that the legend follows it.
-  std::stable_sort(part.rows.begin(), part.rows.end(),
-                   [&](const CsvRow& a, const CsvRow& b) { return place(a) < place(b); });
-  // A solver none of whose runs has an error has no line: it is drawn by its crosses alone.
-  std::vector<std::string> failing, all_failed;
-  for (const auto& solver : distinct(part, "solver")) {
-    long runs = 0, failed = 0;
-    for (const auto& r : part.records())
-      if (r.text("solver") == solver) ++runs, failed += r.text("error") == missing_value;
-    if (failed > 0) failing.push_back(solver);
-    if (failed == runs) all_failed.push_back(solver);
-  }
   std::erase_if(part.rows, [&](const CsvRow& r) {
-    return std::find(all_failed.begin(), all_failed.end(), part.record(r).text("solver")) != all_failed.end();
+    return std::find(solvers.begin(), solvers.end(), part.record(r).text("solver")) == solvers.end();
   });
-  std::vector<std::string> titles;
-  for (const auto& solver : distinct(part, "solver"))
-    titles.push_back(solver + (is_adaptive(solver) ? " (tol sweep)" : ""));
-  const std::string x = std::to_string(table.column(cost_column) + 1);
+  std::vector<std::string> failing, all_failed;
+  std::vector<double> costs, errors;
+  for (const auto& solver : solvers) {
+    long runs = 0, failed = 0;
+    for (const auto& r : part.records()) {
+      if (r.text("solver") != solver) continue;
+      ++runs, failed += r.text("error") == missing_value;
+      costs.push_back(r.number(cost_column));
+      if (r.text("error") != missing_value) errors.push_back(r.number("error"));
+    }
+    if (failed > 0) failing.push_back(solver);
+    if (runs > 0 && failed == runs) all_failed.push_back(solver);
+  }
+  const auto x_range = decades_around(costs);
+  auto y_range = decades_around(errors);
+  // Failed runs (error NA) are drawn a decade above the largest error, on the top edge.
+  if (y_range && !failing.empty()) (*y_range)[1] *= 10;
   const bool time = cost_column != "f_evals";
-  Figure f{name, title, caption, table.name, ""};
-  f.script = "set logscale xy\nset format xy '10^{%L}'\nset xlabel '" +
-             std::string(time ? "wall time (s), the fastest timed run" : "f-evaluations (counted by the harness)") +
-             "'\nset ylabel 'error at T, max norm'\nset key outside right top box opaque font ',10' "
-             "spacing 0.9\n" + plot_per_value(part, "solver", x, "$7", "linespoints", titles);
-  std::string shown;
-  for (const auto& s : solvers) shown += (shown.empty() ? "" : " || ") + std::string("strcol(2) eq ") + gnuplot_quote(s);
-  const int below = table.column("below_truth_floor");  // the time tables have none
-  const bool any_below = below >= 0 && std::any_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) {
+  const bool any_below = table.column("below_truth_floor") >= 0 &&  // the time tables have none
+                         std::any_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) {
                            return part.record(r).text("below_truth_floor") == "1";
                          });
-  if (any_below)
-    f.script += ", \\\n     data using " + x + ":($" + std::to_string(below + 1) + " == 1 && (" + shown +
-                ") ? $7 : NaN) with points pt 6 ps 2 lc rgb 'black' title 'below 100x truth error bar'";
-  // A failed run has no error: drawn as a cross at 10^3 in its solver's colour, so it is
-  // seen and matched to its solver (selected by the stable column: gnuplot skips a row whose
-  // selected column is the missing 'NA').
+  Figure f{name, title, caption, table.name, ""};
+  for (const auto& g : groups) {
+    Panel p;
+    p.title = g.title;
+    p.x = {.label = time ? "wall time (s), the fastest timed run" : "f-evaluations (counted by the harness)",
+           .scale = Scale::log};
+    p.y = {.label = "error at T, max norm", .scale = Scale::log};
+    if (x_range) p.x.min = (*x_range)[0], p.x.max = (*x_range)[1];
+    if (y_range) p.y.min = (*y_range)[0], p.y.max = (*y_range)[1];
+    for (const auto& solver : g.solvers) {
+      const bool none = std::find(all_failed.begin(), all_failed.end(), solver) != all_failed.end();
+      if (!none)
+        p.series.push_back({.title = solver + (is_adaptive(solver) ? " (tol sweep)" : ""), .mark = Mark::line_and_points,
+                            .look = solver_look(solver), .where = {{"solver", solver}}, .x = cost_column, .y = "error"});
+      std::vector<std::array<double, 2>> failed_points;
+      for (const auto& r : part.records())
+        if (r.text("solver") == solver && r.text("error") == missing_value && y_range)
+          failed_points.push_back({r.number(cost_column), (*y_range)[1]});
+      if (!failed_points.empty())
+      {
+        Look cross = solver_look(solver);
+        cross.point = 2, cross.point_size = 1.5;
+        p.series.push_back({.title = none ? solver + ": every run failed" : "", .mark = Mark::points,
+                            .look = cross, .points = failed_points});
+      }
+    }
+    if (any_below)
+      for (const auto& solver : g.solvers)
+        p.series.push_back({.title = "below 100x truth error bar", .mark = Mark::points, .look = highlight_look(),
+                            .where = {{"solver", solver}, {"below_truth_floor", "1"}}, .x = cost_column, .y = "error"});
+    f.panels.push_back(std::move(p));
+  }
+  f.columns = int(std::min<size_t>(groups.size(), 3));
+  f.width = groups.size() > 1 ? 1500 : 1100;
+  f.height = groups.size() > 3 ? 1200 : 760;
+  for (auto& p : f.panels) p.key = groups.size() > 1 ? KeyPlace::below : KeyPlace::right;
   if (!failing.empty())
-    f.caption += " Crosses at 10^3, in their solver's colour, are failed or blown-up runs (error NA; the "
-                 "failure is in the CSV), of " + join_words(failing) + ".";
-  for (const auto& solver : failing)
-    f.script += ", \\\n     data using " + x + ":($" + std::to_string(table.column("stable") + 1) +
-                " == 0 && strcol(2) eq " + gnuplot_quote(solver) + " ? 1e3 : NaN) with points lc rgb '" +
-                solver_line(solver).colour + "' pt 2 ps 1.5 lw 2 " +
-                (std::find(all_failed.begin(), all_failed.end(), solver) != all_failed.end()
-                     ? "title " + gnuplot_quote(solver + ": every run failed") : std::string("notitle"));
+    f.caption += " Points on the top edge, in their solver's colour and marker, are failed or blown-up runs "
+                 "(error NA; the failure is in the CSV), of " + join_words(failing) + ".";
   f.caption += coincidence_sentence(curves_of(part, "solver", cost_column, "error"));
   return f;
+}
+
+// `solvers` in panels of at most `most` (so that each, with `extra` curves added to every
+// panel, stays readable), split by `property` (titles for true and false), the larger parts
+// in equal halves.
+template <class Property>
+std::vector<Group> grouped(const std::vector<std::string>& solvers, Property property, const std::string& yes,
+                           const std::string& no, size_t most, const std::vector<std::string>& extra = {}) {
+  std::vector<Group> groups;
+  for (const bool value : {false, true}) {
+    std::vector<std::string> members;
+    for (const auto& s : solvers)
+      if (property(*make_solver(s)) == value) members.push_back(s);
+    if (members.empty()) continue;
+    const size_t parts = (members.size() + most - 1) / most;
+    for (size_t k = 0; k < parts; ++k) {
+      Group g{value ? yes : no, {}};
+      if (parts > 1) g.title += " (" + std::to_string(k + 1) + " of " + std::to_string(parts) + ")";
+      for (size_t i = k * members.size() / parts; i < (k + 1) * members.size() / parts; ++i) g.solvers.push_back(members[i]);
+      g.solvers.insert(g.solvers.end(), extra.begin(), extra.end());
+      groups.push_back(std::move(g));
+    }
+  }
+  if (groups.size() == 1) groups[0].title = "";
+  return groups;
 }
 
 // What the step-doubling steppers among `solvers` cost (SolverProperties::step_doubling).
@@ -276,15 +326,17 @@ std::vector<Figure> figures(const Tables& tables) {
     for (const auto& s : distinct(table, "solver"))
       (is_adaptive(s) ? adaptive : solver_family(s) == "hand-written" ? hand : library).push_back(s);
     if (time) {
-      std::vector<std::string> shown;
+      std::vector<Group> shown;
       for (const std::string family : {"hand-written", "odeint", "gsl"}) {
         std::vector<std::string> members;
         for (const auto& s : distinct(table, "solver"))
           if (solver_family(s) == family) members.push_back(s);
-        for (const auto& s : best(points, members, 3)) shown.push_back(s);
+        if (!members.empty()) shown.push_back({family == "hand-written" ? "hand-written" : family == "odeint" ? "Boost.Odeint" : "GSL",
+                                                  best(points, members, 3)});
       }
       all.push_back(figure(table, shown, name, "Work-precision (wall time) on " + scene,
-                           "Error at T against wall-clock time (" + timing_rule + "), for the 3 fastest solvers to 1e-6 of each family. Times depend on "
+                           "Error at T against wall-clock time (" + timing_rule + "), for the 3 fastest solvers to 1e-6 of each family, "
+                           "one panel per family on the same axes. Times depend on "
                            "the machine and its load; the f-evaluation figures are the reproducible "
                            "measure, this one shows what the bookkeeping of each library costs on top.",
                            "wall_seconds_min"));
@@ -296,23 +348,21 @@ std::vector<Figure> figures(const Tables& tables) {
               : " Errors are against the " + truth_label() + " truth; black rings mark errors below "
                 "100x its error bar (" + table.row(0).text("reference_error_bar") + "), which only bound the error.";
     const auto landmarks = best(points, adaptive, 2);
-    auto with_landmarks = [&](std::vector<std::string> v) {
-      v.insert(v.end(), landmarks.begin(), landmarks.end());
-      return v;
-    };
-    all.push_back(figure(table, with_landmarks(hand), name + "-hand-written",
+    const auto symplectic = [](const Solver& s) { return s.properties().symplectic; };
+    const auto implicit = [](const Solver& s) { return s.properties().implicit; };
+    all.push_back(figure(table, grouped(hand, symplectic, "symplectic", "not symplectic", 6, landmarks), name + "-hand-written",
                          "Work-precision on " + scene + ": the course's hand-written solvers",
                          "Error at T against f-evaluations over a dt sweep, with the two cheapest "
                          "adaptive references to 1e-6 (dashed) for scale. Down and left is better: "
                          "a line's slope is -p for a solver of order p, and the gap to the "
                          "references is the price of a fixed step." + floor_note, "f_evals"));
-    all.push_back(figure(table, with_landmarks(library), name + "-library-fixed",
+    all.push_back(figure(table, grouped(library, symplectic, "symplectic", "not symplectic", 6, landmarks), name + "-library-fixed",
                          "Work-precision on " + scene + ": Boost.Odeint and GSL fixed-step solvers",
                          "The library fixed-step peers of the course's solvers over the same dt sweep, "
                          "with the two cheapest adaptive references (tolerance sweep)." +
                              doubling_sentence(library) + " Implicit solvers' Newton iterations are "
                              "counted as f-evaluations." + floor_note, "f_evals"));
-    all.push_back(figure(table, adaptive, name + "-adaptive",
+    all.push_back(figure(table, grouped(adaptive, implicit, "implicit (for stiff problems)", "explicit", 8), name + "-adaptive",
                          "Work-precision on " + scene + ": adaptive references, rtol = atol = " + tolerance_range(table),
                          "Each point is one tolerance. High-order explicit pairs (rkf78, rk8pd, "
                          "bulirsch-stoer) win at tight tolerances on smooth scenes; the stiff solvers "

@@ -8,6 +8,7 @@
 #include "experiments/metrics/check_card_tables.h"
 #include "experiments/metrics/stability_functions.h"
 #include "experiments/metrics/stability_theory.h"
+#include "reports/figure_gnuplot.h"
 #include "reports/gnuplot.h"
 #include "reports/markup.h"
 #include "reports/report.h"
@@ -150,11 +151,13 @@ CheckCardResult write_check_card(const std::string& dir, const SolverCheck& chec
       if (experiment.name != "stability-regions") continue;
       for (Figure f : experiment.figures(tables)) {
         f.name = region_figure_name(check.solver);
-        // One panel: narrower than the experiment's 1100 pixels (set for three columns), its
-        // screen-fraction margins and colour box moved in to keep the labels on the image.
+        // One panel: narrower than the experiment's 1100 pixels (set for three columns).
         f.width = 640;
-        for (const auto& [wide, narrow] : narrow_layout)
-          if (const size_t at = f.script.find(wide); at != std::string::npos) f.script.replace(at, wide.size(), narrow);
+        if (is_described(f))
+          f.columns = 1;
+        else  // TRANSITIONAL: a script's screen-fraction margins and colour box moved in
+          for (const auto& [wide, narrow] : narrow_layout)
+            if (const size_t at = f.script.find(wide); at != std::string::npos) f.script.replace(at, wide.size(), narrow);
         const DrawResult drawn = draw_figure(folder, f);
         result.figure_error = drawn.error;
         if (drawn.ok) result.region_png = folder + "/" + f.name + ".png";

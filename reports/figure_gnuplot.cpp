@@ -93,8 +93,11 @@ std::string title_of(const std::string& title) {
   return title.empty() ? "notitle" : "title " + gnuplot_string(title) + " noenhanced";
 }
 
-void axis_commands(std::string& s, const std::string& a, const Axis& axis) {
-  s += axis.label.empty() ? "unset " + a + "label\n" : "set " + a + "label " + gnuplot_string(axis.label) + " noenhanced\n";
+// `key_below`: gnuplot 5.4 places a key below a multiplot panel over its x label unless the
+// label reserves a second line (seen in the convergence figures).
+void axis_commands(std::string& s, const std::string& a, const Axis& axis, bool key_below = false) {
+  s += axis.label.empty() ? "unset " + a + "label\n"
+                          : "set " + a + "label " + gnuplot_string(axis.label + (key_below ? "\n" : "")) + " noenhanced\n";
   if (axis.scale == Scale::log)
     s += "set logscale " + a + " 10\nset format " + a + " '10^{%L}'\n";
   else
@@ -190,7 +193,7 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
   s += "set origin " + number(box.x) + "," + number(box.y) + "\n";
   s += std::string("set size ") + (p.equal_aspect ? "ratio -1 " : "noratio ") + number(box.w) + "," + number(box.h) + "\n";
   s += p.title.empty() ? "unset title\n" : "set title " + gnuplot_string(p.title) + " font ',12' noenhanced\n";
-  axis_commands(s, "x", p.x);
+  axis_commands(s, "x", p.x, !key_shared && p.key == KeyPlace::below);
   axis_commands(s, "y", p.y);
   if (key_shared || p.key == KeyPlace::none)
     s += "unset key\n";

@@ -160,18 +160,18 @@ std::optional<CsvTable> performance_table(const std::string& path) {
   return t;
 }
 
+// A bench row's stepper as the registry names it ("odeint-rk4" for rk4 of library odeint),
+// for its look; "" when it is not registered.
+static std::string registered_name(const std::string& solver, const std::string& library) {
+  const std::string name = library == "hand-written" ? solver : library + "-" + solver;
+  for (const auto& e : solver_registry())
+    if (e.name == name) return name;
+  return "";
+}
+
 std::vector<Figure> performance_figures(const CsvTable& bench) {
-  const int c_solver = bench.column("solver"), c_library = bench.column("library"),
-            c_problem = bench.column("problem"), c_n = bench.column("n");
-  if (c_solver < 0 || c_library < 0 || c_problem < 0 || c_n < 0) return {};
-  // gnuplot columns are 1-based.
-  const std::string col_solver = std::to_string(c_solver + 1),
-                    col_library = std::to_string(c_library + 1),
-                    col_problem = std::to_string(c_problem + 1), col_n = std::to_string(c_n + 1),
-                    col_ns = std::to_string(bench.column("ns_per_step") + 1),
-                    col_fps = std::to_string(bench.column("f_per_step") + 1),
-                    col_fns = std::to_string(bench.column("f_ns") + 1),
-                    col_bound = std::to_string(bench.column("bound_ns") + 1);
+  for (const char* column : {"solver", "library", "problem", "n", "pair", "ns_per_step", "f_per_step", "f_ns"})
+    if (bench.column(column) < 0) return {};
   // One figure per hand-written solver that a library stepper is paired with (the table's
   // pair column, from the benchmark's names), in registry order.
   // The scene the benchmarks time (benchmarks/ choose it; its first row names it).
@@ -200,26 +200,33 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
       return (a.second != "hand-written") < (b.second != "hand-written") ||
              ((a.second != "hand-written") == (b.second != "hand-written") && a < b);
     });
-    auto select = [&](const std::string& s, const std::string& lib, const std::string& y) {
-      return "data using (strcol(" + col_problem + ") eq " + gnuplot_quote(scene) + " && strcol(" + col_solver +
-             ") eq '" + s + "' && strcol(" + col_library + ") eq '" + lib + "' ? $" + col_n +
-             " : NaN):(" + y + ")";
-    };
-    std::string plot = "plot ";
+    Panel p;
+    p.x = {.label = scene + " size n", .scale = Scale::log};
+    p.y = {.label = "time per step (ns, CPU)", .scale = Scale::log};
     int k = 0;
     for (const auto& [s, lib] : curves) {
-      const std::string dash = lib == "hand-written" ? "" : (lib == "odeint" ? " dt 2" : " dt 4");
-      plot += std::string(k ? ", \\\n     " : "") + select(s, lib, "$" + col_ns) +
-              " with linespoints lw 2 pt " + std::to_string(5 + 2 * k) + " ps 1.3" + dash +
-              " title '" + s + " (" + lib + ")'";
+      const std::string name = registered_name(s, lib);
+      Look look = name.empty() ? slot_look(k) : solver_look(name);
+      look.width = 2, look.point_size = 1.3;
+      p.series.push_back({.title = s + " (" + lib + ")", .mark = Mark::line_and_points, .look = look,
+                          .where = {{"problem", scene}, {"solver", s}, {"library", lib}}, .x = "n", .y = "ns_per_step"});
       ++k;
     }
-    plot += ", \\\n     " + select(solver, "hand-written", "$" + col_fps + " * $" + col_fns) +
-            " with lines lw 1.5 lc rgb '#888888' title 'f-evaluations alone (" + solver + " count)'";
-    if (state_passes_per_step(solver) > 0)
-      plot += ", \\\n     " + select(solver, "hand-written", "$" + col_bound) +
-              " with lines lw 2 dt 3 lc rgb 'black' title 'bandwidth bound (" +
-              format_number(state_passes_per_step(solver)) + " state passes at triad speed)'";
+    // The f-evaluations of the hand-written step, timed alone: f_per_step f_ns at each n.
+    Series f_alone{.title = "f-evaluations alone (" + solver + " count)", .look = reference_look()};
+    f_alone.look.dash = 1;
+    for (const auto& r : bench.records())
+      if (r.text("problem") == scene && r.text("solver") == solver && r.text("library") == "hand-written")
+        f_alone.points.push_back({r.number("n"), r.number("f_per_step") * r.number("f_ns")});
+    p.series.push_back(f_alone);
+    if (state_passes_per_step(solver) > 0 && bench.column("bound_ns") >= 0) {
+      Look bound = highlight_look();
+      bound.width = 2, bound.dash = 3;
+      p.series.push_back({.title = "bandwidth bound (" + format_number(state_passes_per_step(solver)) +
+                                   " state passes at triad speed)",
+                          .look = bound, .where = {{"problem", scene}, {"solver", solver}, {"library", "hand-written"}},
+                          .x = "n", .y = "bound_ns"});
+    }
     std::vector<std::string> libraries;  // "odeint rk4", "GSL rk4": the compared steppers
     for (const auto& [s, lib] : curves)
       if (lib != "hand-written") libraries.push_back(library_label(lib) + " " + s);
@@ -238,9 +245,7 @@ std::vector<Figure> performance_figures(const CsvTable& bench) {
                           "at the triad bandwidth of this machine, a floor for large n."
                         : "the implicit pairs stop at n = 100 because the libraries' Jacobian "
                           "and LU are dense (" + solver + "'s is sparse).");
-    f.script = "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\n"
-               "set xlabel " + gnuplot_quote(scene + " size n") + "\nset ylabel 'time per step (ns, CPU)'\n"
-               "set key outside right top box opaque font ',10'\n" + plot;
+    f.panels = {p};
     figures.push_back(f);
   }
   return figures;

@@ -87,9 +87,12 @@ Tables kepler_table() {
 TEST(OrderNote, LegendsRoundOrdersAsTheSummaryDoesAndNameTheDeclaredOne) {
   const auto figures = find_experiment("convergence").figures(kepler_table());
   ASSERT_FALSE(figures.empty());
-  const std::string& script = figures.front().script;
-  EXPECT_NE(script.find("rk4 (p = 4.02)"), std::string::npos) << script;
-  EXPECT_NE(script.find("symplectic-euler (p = 2.00, declared 1)"), std::string::npos) << script;
+  std::vector<std::string> legend;
+  for (const auto& panel : figures.front().panels)
+    for (const auto& series : panel.series) legend.push_back(series.title);
+  EXPECT_NE(std::find(legend.begin(), legend.end(), "rk4 (p = 4.02)"), legend.end()) << ::testing::PrintToString(legend);
+  EXPECT_NE(std::find(legend.begin(), legend.end(), "symplectic-euler (p = 2.00, declared 1)"), legend.end())
+      << ::testing::PrintToString(legend);
 }
 
 TEST(OrderNote, TheSummaryShowsDeclaredBesideObservedWithTheReason) {

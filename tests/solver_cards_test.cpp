@@ -172,6 +172,39 @@ TEST(SolverCards, LinksEveryFigureThatShowsTheSolverAndNoOther) {
   EXPECT_EQ(bare.extents.real, "-");
 }
 
+// The same rule read from figure descriptions: a curve of rk4's rows or with rk4's look (a
+// spec of it too), a colour map of rk4's own grid; not a curve of the other rows (negated), of
+// odeint-rk4's rows, nor an unfiltered curve titled 'euler'.
+TEST(SolverCards, LinksEveryDescribedFigureThatShowsTheSolverAndNoOther) {
+  Tables tables = small_tables("4.0196", "BOUNDED");
+  tables["stability-regions-rk4"] = table("stability-regions-rk4", {"re", "im", "stable"}, {{"0", "0", "1"}});
+  auto figure = [](const std::string& name, const std::string& table, const Panel& panel) {
+    Figure f;
+    f.name = name;
+    f.title = name + " title";
+    f.table = table;
+    f.panels = {panel};
+    return CardFigure{"exp", f, true};
+  };
+  auto curve = [](const std::vector<RowFilter>& where, const Look& look) {
+    Panel p;
+    p.series = {{.title = "a curve", .look = look, .where = where, .x = "dt", .y = "error"}};
+    return p;
+  };
+  Panel regions;
+  regions.colour_map = ColourMap{.table = "stability-regions-rk4", .x = "re", .y = "im", .value = "stable"};
+  const std::vector<CardFigure> figures = {
+      figure("orders", "convergence-harmonic", curve({{"solver", "rk4"}}, slot_look(0))),
+      figure("spec", "convergence-harmonic", curve({}, solver_look("rk4:n=2"))),
+      figure("others", "convergence-harmonic", curve({{"solver", "rk4", true}}, slot_look(0))),
+      figure("library", "convergence-harmonic", curve({{"solver", "odeint-rk4"}}, solver_look("odeint-rk4"))),
+      figure("euler-only", "convergence-pendulum", curve({}, slot_look(1))),
+      figure("regions", "stability-regions-odeint-rk4", regions)};
+  std::vector<std::string> linked;
+  for (const auto& f : solver_card(find_solver("rk4"), tables, figures).figures) linked.push_back(f.figure.name);
+  EXPECT_EQ(linked, (std::vector<std::string>{"orders", "spec", "regions"}));
+}
+
 TEST(SolverCards, EveryRegisteredSolverHasACardAndALink) {
   static const SolverEntry& added = [] {
     SolverEntry e;
