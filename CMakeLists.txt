@@ -180,19 +180,24 @@ target_link_libraries(solverlab_counting_new PRIVATE solverlab_support solverlab
 add_executable(solverlab cli/main.cpp)
 target_link_libraries(solverlab PRIVATE solverlab_cli solverlab_counting_new solverlab_warnings)
 
-# One-definition-rule check: every object also carries GCC's LTO bytecode (fat objects, so
-# the tests still link normally), and the solverlab binary is linked with LTO, where GCC
-# compares every type's definitions across translation units; -Werror=odr makes a type
-# defined twice with different members (as EnergyTrace once was) a build error.
+# One-definition-rule check, a build of its own (preset odr; scripts/test.sh builds it once):
+# every object carries GCC's LTO bytecode and the solverlab binary is linked with LTO, where
+# GCC compares every type's definitions across translation units; -Werror=odr makes a type
+# defined twice with different members (as EnergyTrace once was) a build error. Off by
+# default and in the release preset: with it every link, a consumer's included, is a
+# whole-program LTO link (76 s instead of 0.26 s), and the installed archives carry the
+# bytecode (docs/architecture.md, "Build times"). The objects are slim (bytecode only, GCC's
+# default; CMake's INTERPROCEDURAL_OPTIMIZATION: -flto=auto -fno-fat-lto-objects, archived
+# with gcc-ar so that the archives index the bytecode), so every program of this build links
+# with LTO too (the tests and benchmarks, defined below, by CMAKE_INTERPROCEDURAL_OPTIMIZATION).
 option(SOLVERLAB_ODR_CHECK "Link solverlab with -flto -Werror=odr (GCC)" OFF)
 if(SOLVERLAB_ODR_CHECK AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  foreach(layer ${SOLVERLAB_LAYERS})
-    target_compile_options(${layer} PRIVATE -flto=auto -ffat-lto-objects)
-  endforeach()
-  target_compile_options(solverlab PRIVATE -flto=auto -ffat-lto-objects)
+  set_target_properties(${SOLVERLAB_LAYERS} solverlab_counting_new solverlab PROPERTIES
+    INTERPROCEDURAL_OPTIMIZATION ON)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
   # The LTO link compiles the program again and warns again, with the warning flags of the
   # link line, not those the objects were compiled with.
-  target_link_options(solverlab PRIVATE -flto=auto -Werror=odr -Wall -Wextra ${SOLVERLAB_GCC12_QUIET})
+  target_link_options(solverlab PRIVATE -Werror=odr -Wall -Wextra ${SOLVERLAB_GCC12_QUIET})
   if(SOLVERLAB_WERROR)
     target_link_options(solverlab PRIVATE -Werror)
   endif()

@@ -14,10 +14,13 @@
 #include <vector>
 
 #include "problems/suite_use.h"
-#include "support/band_matrix.h"
 #include "support/parameters.h"
 
 namespace solverlab {
+
+// Filled by reference only (add_acceleration_jacobian): the few files that fill or factor one
+// include support/band_matrix.h, not every file that includes this one.
+class BandMatrix;
 
 using State = Eigen::VectorXd;
 using ConstVector = Eigen::Ref<const Eigen::VectorXd>;

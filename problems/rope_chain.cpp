@@ -25,6 +25,7 @@
 #include <numbers>
 
 #include "problems/problem.h"
+#include "support/band_matrix.h"
 #include "support/errors.h"
 
 namespace solverlab {

@@ -2,7 +2,7 @@
 # Installs whatever of solverlab's Debian 12 packages a profile needs and is missing; does
 # nothing when all are present. Idempotent: run it as often as you like. Needs root (or
 # sudo) only when something is missing.
-#   scripts/setup.sh run    what scripts/main.sh needs: the build (compiler, CMake, Eigen,
+#   scripts/setup.sh run    what scripts/main.sh needs: the build (compiler, CMake, Ninja, Eigen,
 #                           Boost, GSL, SUNDIALS, GoogleTest, Google Benchmark) and gnuplot
 #                           for the figures (the default)
 #   scripts/setup.sh test   also what scripts/test.sh needs: clang and libclang-rt-14-dev
@@ -12,7 +12,7 @@
 #                           first one's objects)
 set -euo pipefail
 profile=${1:-run}
-run_packages=(build-essential cmake pkg-config libeigen3-dev libboost-dev libgsl-dev
+run_packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libboost-dev libgsl-dev
               libsundials-dev libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev gnuplot-nox)
 case "$profile" in
   run) packages=("${run_packages[@]}") ;;

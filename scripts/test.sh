@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # The README's test command and CI's (.ci/run runs exactly this). Installs what is missing,
 # then, timing each stage:
-#   1. release: build (solverlab linked with -flto -Werror=odr: a type defined twice with
-#      different members fails the build), every test (ctest; `browser` skips without Chromium)
+#   1. release: build (Ninja, no LTO), every test (ctest; `browser` skips without Chromium)
 #      then examples/consumer/ built against `cmake --install` into a scratch prefix: it
-#      registers its own integrator at run time and must pass `check heun` (every check);
+#      registers its own integrator at run time and must pass `check heun` (every check) and
+#      run it in `suite --quick --only convergence` (its order measured beside the others');
 #      then the README's example scene copied into a scratch clone's problems/ and
 #      registered there (scripts/example_scene_walk.sh): its build and unit tests pass
 #   1b. the fault stage (scripts/fault_stage.sh, under a minute): the release binary against a
 #      full disk (a 64 KiB tmpfs; skipped, said so, where mount is refused), /dev/full, a
 #      closed stdout, a pipe closed early and a FIFO: the documented exit codes, the system's
 #      reason on stderr, no incomplete file under its final name
+#   1c. the one-definition-rule check (preset odr): solverlab alone, every object with LTO
+#      bytecode and linked with -flto -Werror=odr (a type defined twice with different
+#      members fails the build)
 #   2. the quick start as a newcomer walks it: a fresh clone of this repository, the
 #      README's first command in its quick form `bash scripts/main.sh out/quick --quick`,
 #      with its default relative output; fails unless it exits 0, every figure script
@@ -23,8 +26,8 @@
 #      its committed corpus fuzz/corpus/<target>/ (new inputs go to a scratch folder)
 # The release and fuzz builds compile with -Werror (-DSOLVERLAB_WERROR=ON; off by default, and so in
 # scripts/main.sh's build, so that a newer compiler's new warning never stops a user).
-# Locally, SOLVERLAB_SKIP_WALK=1, SOLVERLAB_SKIP_SANITIZERS=1 and SOLVERLAB_SKIP_FUZZ=1 skip
-# stages 2, 3 and 4.
+# Locally, SOLVERLAB_SKIP_ODR=1, SOLVERLAB_SKIP_WALK=1, SOLVERLAB_SKIP_SANITIZERS=1 and
+# SOLVERLAB_SKIP_FUZZ=1 skip stages 1c, 2, 3 and 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -73,7 +76,21 @@ cmake --build "$scratch/consumer" -j"$jobs" >/dev/null
 grep -q "PASS     order on forced-oscillator .*expected 2 +- 0.15" "$scratch/consumer/check.txt" &&
   grep -q "this is midpoint's.* R(z) = 1 + z + z^2/2" "$scratch/consumer/check.txt" ||
   { cat "$scratch/consumer/check.txt"; echo "consumer: check heun does not say order 2 with midpoint's R(z)"; exit 1; }
+# The whole suite machinery sees a solver registered at run time: the convergence experiment
+# (its quick form, about 10 s) measures heun's order beside the built-in solvers'.
+"$scratch/consumer/consumer" suite --quick --only convergence --jobs "$jobs" --quiet \
+  --out "$scratch/consumer-suite" >"$scratch/consumer/suite.txt" 2>&1 ||
+  { cat "$scratch/consumer/suite.txt"; echo "consumer: suite --quick --only convergence failed"; exit 1; }
+grep -qw heun "$scratch/consumer-suite/convergence/convergence.csv" ||
+  { echo "consumer: heun is not in the convergence table"; exit 1; }
 stage_end
+
+if [ "${SOLVERLAB_SKIP_ODR:-0}" != 1 ]; then
+  stage_start "odr check build (-flto -Werror=odr)"
+  cmake --preset odr -DSOLVERLAB_WERROR=ON >/dev/null
+  cmake --build --preset odr -j"$jobs"
+  stage_end
+fi
 
 export ASAN_OPTIONS=detect_leaks=1:halt_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1

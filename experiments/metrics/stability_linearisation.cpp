@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "solvers/system.h"
+#include "support/band_matrix.h"
 
 namespace solverlab {
 namespace {
