@@ -4,6 +4,7 @@
 // command line with one more solver.
 //   ./consumer check heun            every check, PASS/FAIL; exit 1 if a declared property fails
 //   ./consumer                       the same as `./consumer check heun`
+//   ./consumer suite --quick --only convergence --out DIR   heun measured beside the built-in solvers
 //   ./consumer converge harmonic --solver heun ...   any other command
 #include <memory>
 
