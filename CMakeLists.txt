@@ -185,7 +185,7 @@ target_link_libraries(solverlab PRIVATE solverlab_cli solverlab_counting_new sol
 # GCC compares every type's definitions across translation units; -Werror=odr makes a type
 # defined twice with different members (as EnergyTrace once was) a build error. Off by
 # default and in the release preset: with it every link, a consumer's included, is a
-# whole-program LTO link (76 s instead of 0.26 s), and the installed archives carry the
+# whole-program LTO link (a consumer's: 76 s instead of under 1 s), and the installed archives carry the
 # bytecode (docs/architecture.md, "Build times"). The objects are slim (bytecode only, GCC's
 # default; CMake's INTERPROCEDURAL_OPTIMIZATION: -flto=auto -fno-fat-lto-objects, archived
 # with gcc-ar so that the archives index the bytecode), so every program of this build links

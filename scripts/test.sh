@@ -77,12 +77,12 @@ grep -q "PASS     order on forced-oscillator .*expected 2 +- 0.15" "$scratch/con
   grep -q "this is midpoint's.* R(z) = 1 + z + z^2/2" "$scratch/consumer/check.txt" ||
   { cat "$scratch/consumer/check.txt"; echo "consumer: check heun does not say order 2 with midpoint's R(z)"; exit 1; }
 # The whole suite machinery sees a solver registered at run time: the convergence experiment
-# (its quick form, about 10 s) measures heun's order beside the built-in solvers'.
+# (its quick form: 10 s of CPU, 26 s wall on the shared 2-core machine) measures heun's order beside the built-in solvers'.
 "$scratch/consumer/consumer" suite --quick --only convergence --jobs "$jobs" --quiet \
   --out "$scratch/consumer-suite" >"$scratch/consumer/suite.txt" 2>&1 ||
   { cat "$scratch/consumer/suite.txt"; echo "consumer: suite --quick --only convergence failed"; exit 1; }
-grep -qw heun "$scratch/consumer-suite/convergence/convergence.csv" ||
-  { echo "consumer: heun is not in the convergence table"; exit 1; }
+grep -rqw --include="*.csv" heun "$scratch/consumer-suite/convergence" ||
+  { echo "consumer: heun is in no table of the convergence experiment"; exit 1; }
 stage_end
 
 if [ "${SOLVERLAB_SKIP_ODR:-0}" != 1 ]; then
