@@ -13,10 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "support/band_matrix.h"
 #include "support/parameters.h"
 
 namespace solverlab {
+
+// Filled by reference only (add_acceleration_jacobian): the few files that fill or factor one
+// include support/band_matrix.h, not every file that includes this one.
+class BandMatrix;
 
 using State = Eigen::VectorXd;
 using ConstVector = Eigen::Ref<const Eigen::VectorXd>;
