@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "experiments/experiment.h"
@@ -123,13 +124,18 @@ TEST(SuiteFigures, EverySeriesOfTheDataIsDrawnAndInTheLegend) {
       const CsvTable table = read_csv(folder + "/" + csv);
       std::vector<std::string> legend;
       for (const auto& t : svg_texts(testing::read_file(folder + "/" + name + ".svg"))) legend.push_back(without_markup(t));
-      for (const auto& curve : plotted_curves(folder, name)) {
+      // A title may stand for several curves: a series drawn in pieces (one per panel), or
+      // listed again by a grid's shared key (a curve with no point): their points count together.
+      std::map<std::string, int> in_range;
+      const auto curves = plotted_curves(folder, name);
+      for (const auto& curve : curves) in_range[curve.title] += curve.in_range;
+      for (const auto& curve : curves) {
         EXPECT_NE(std::find(legend.begin(), legend.end(), without_markup(curve.title)), legend.end())
             << name << ": curve '" << curve.title << "' is not legend text of its SVG";
         if (drawable_rows_named_by(table, curve.title) == 0) continue;
         ++checked;
-        EXPECT_GT(curve.in_range, 0) << name << ": the data holds series '" << curve.title
-                                     << "' but its curve has no point (a filter that never matches?)";
+        EXPECT_GT(in_range[curve.title], 0) << name << ": the data holds series '" << curve.title
+                                            << "' but its curve has no point (a filter that never matches?)";
       }
     }
   }
