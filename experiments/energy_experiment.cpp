@@ -174,15 +174,22 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
   const std::vector<std::string> groups =
       group == "hand-written" ? std::vector<std::string>{"other", "symplectic"} : std::vector<std::string>{group};
   for (const auto& g : groups) {
+    std::vector<CsvRecord> runs;
+    for (const auto& r : last_rows(part))
+      if (r.text("group") == g) runs.push_back(r);
+    // At most 8 curves a panel: a larger group in equal parts.
+    const size_t parts = (runs.size() + 7) / 8;
+    for (size_t k = 0; k < parts; ++k) {
     Panel p;
     if (groups.size() > 1) p.title = g == "symplectic" ? "symplectic" : "not symplectic";
+    if (parts > 1) p.title += (p.title.empty() ? "" : " ") + std::string("(") + std::to_string(k + 1) + " of " + std::to_string(parts) + ")";
     p.x = {.label = "t (" + time_axis_unit(s.scene) + ")", .scale = Scale::log};
     // A floor: runs from rest (the rope) start many decades below where anything happens.
     p.y = {.label = momentum ? "|L - L0| / |L0|" : "|E - E0| / E_scale", .scale = Scale::log,
            .min = momentum ? 1e-17 : 1e-12};
     bool any_stopped = false;
-    for (const auto& r : last_rows(part)) {
-      if (r.text("group") != g) continue;
+    for (size_t i = k * runs.size() / parts; i < (k + 1) * runs.size() / parts; ++i) {
+      const CsvRecord& r = runs[i];
       p.series.push_back({.title = r.text("solver") + ": " + r.text(momentum ? "momentum_class" : "energy_class"),
                           .mark = Mark::line_and_points, .look = solver_look(r.text("solver")),
                           .where = {{"solver", r.text("solver")}}, .x = "t", .y = y, .marker_every = 30});
@@ -190,12 +197,15 @@ Figure figure_for(const std::string& name, const CsvTable& table, const std::str
     }
     if (p.series.empty()) continue;
     if (any_stopped)
-      p.series.push_back({.title = "run stopped early", .mark = Mark::points, .look = highlight_look(),
-                          .where = {{"failure", "", true}, {"group", g}}, .x = "t", .y = y});
+      for (size_t i = k * runs.size() / parts; i < (k + 1) * runs.size() / parts; ++i)
+        p.series.push_back({.title = "run stopped early", .mark = Mark::points, .look = highlight_look(),
+                            .where = {{"failure", "", true}, {"solver", runs[i].text("solver")}}, .x = "t", .y = y});
     f.panels.push_back(std::move(p));
+    }
   }
   f.columns = int(f.panels.size());
   if (f.panels.size() > 1) f.width = 1500;
+  if (f.panels.empty()) f.panels.push_back({});  // no run of the group: an empty panel, still described
   return f;
 }
 

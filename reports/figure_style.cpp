@@ -18,15 +18,18 @@ namespace {
 
 void check_panel(const Figure& f, const Panel& p, const std::string& where, std::vector<std::string>& problems) {
   std::map<std::string, std::string> title_of_look;  // visible look -> the first title drawn with it
-  std::map<std::string, bool> titles;
+  std::map<std::string, bool> titles;  // the curves: titled series drawn as lines
   auto see = [&](const std::string& title, const std::string& look) {
     if (title.empty()) return;  // a curve out of the legend (a run's end marker, a piece of a titled curve)
-    titles[title] = true;
     const auto [it, fresh] = title_of_look.emplace(look, title);
     if (!fresh && it->second != title)
       problems.push_back(f.name + where + ": '" + it->second + "' and '" + title + "' look the same (" + look + ")");
   };
-  for (const auto& s : p.series) see(s.title, visible_look(s.mark, s.look));
+  for (const auto& s : p.series) {
+    see(s.title, visible_look(s.mark, s.look));
+    // Marks alone (rings, a run's end) and reference lines annotate the curves: not counted.
+    if (!s.title.empty() && (s.mark == Mark::line || s.mark == Mark::line_and_points)) titles[s.title] = true;
+  }
   for (const auto& l : p.lines) {
     const Style st = style_of(l);
     see(l.title, st.colour + " marker - dash " + std::to_string(st.dash));

@@ -1,6 +1,7 @@
 // Whether a figure reads at a glance, checked on its description (no drawing needed): in
 // each panel no two curves of different titles look the same (colour, marker where points
-// are drawn, dash where a line is), at most 8 titled curves unless the panel says why
+// are drawn, dash where a line is), at most 8 titled curves drawn as lines (marks alone and
+// reference lines annotate them and are not counted) unless the panel says why
 // (Panel::crowded_because), and no legend over the data (KeyPlace has no place inside the
 // plot; the renderer puts every key outside, tests/figure_style_test.cpp checks the script).
 #pragma once
