@@ -227,8 +227,13 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
     elements.push_back(gnuplot_string((m.table.empty() ? f.table : m.table) + ".csv") + " using (" + column_of(m.x) +
                        "):(" + column_of(m.y) + "):(" + column_of(m.value) + ") with image notitle");
   }
-  for (size_t i = 0; i < p.series.size(); ++i)
-    elements.push_back(series_element(f, p.series[i], block_name(frame, index, i)));
+  std::vector<std::string> titled;  // a title repeated in a panel (one thing in pieces) is listed once
+  for (size_t i = 0; i < p.series.size(); ++i) {
+    Series s = p.series[i];
+    if (std::find(titled.begin(), titled.end(), s.title) != titled.end()) s.title = "";
+    else if (!s.title.empty()) titled.push_back(s.title);
+    elements.push_back(series_element(f, s, block_name(frame, index, i)));
+  }
   for (const auto& l : p.lines) {
     const Style st = style_of(l);
     const std::string look = " lw " + number(st.width) + " dt " + std::to_string(st.dash) + " lc rgb '" + st.colour + "'";
