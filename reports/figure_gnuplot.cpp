@@ -243,7 +243,10 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
     if (scale == Scale::log && !(l.at > 0)) continue;
     s += l.vertical ? "set arrow from " + number(l.at) + ", graph 0 to " + number(l.at) + ", graph 1 nohead" + look + " front\n"
                     : "set arrow from graph 0, first " + number(l.at) + " to graph 1, first " + number(l.at) + " nohead" + look + " front\n";
-    if (!l.title.empty()) elements.push_back("NaN with lines" + look + " " + title_of(l.title));
+    // Horizontal: the constant itself over the data's x range (points gnuplot counts as
+    // drawn, and the y range includes it); vertical: a curve with no point.
+    if (!l.title.empty())
+      elements.push_back((l.vertical ? std::string("NaN") : number(l.at)) + " with lines" + look + " " + title_of(l.title));
   }
   if (elements.empty()) elements.push_back("NaN notitle");
   s += "plot ";
