@@ -229,8 +229,13 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
     elements.push_back(gnuplot_string((m.table.empty() ? f.table : m.table) + ".csv") + " using (" + column_of(m.x) +
                        "):(" + column_of(m.y) + "):(" + column_of(m.value) + ") with image notitle");
   }
-  for (size_t i = 0; i < p.series.size(); ++i)
-    elements.push_back(series_element(f, p.series[i], block_name(frame, index, i)));
+  std::vector<std::string> titled;  // a title repeated in a panel (one thing in pieces) is listed once
+  for (size_t i = 0; i < p.series.size(); ++i) {
+    Series s = p.series[i];
+    if (std::find(titled.begin(), titled.end(), s.title) != titled.end()) s.title = "";
+    else if (!s.title.empty()) titled.push_back(s.title);
+    elements.push_back(series_element(f, s, block_name(frame, index, i)));
+  }
   for (const auto& l : p.lines) {
     const Style st = style_of(l);
     const std::string look = " lw " + number(st.width) + " dt " + std::to_string(st.dash) + " lc rgb '" + st.colour + "'";
@@ -240,7 +245,10 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
     if (scale == Scale::log && !(l.at > 0)) continue;
     s += l.vertical ? "set arrow from " + number(l.at) + ", graph 0 to " + number(l.at) + ", graph 1 nohead" + look + " front\n"
                     : "set arrow from graph 0, first " + number(l.at) + " to graph 1, first " + number(l.at) + " nohead" + look + " front\n";
-    if (!l.title.empty()) elements.push_back("NaN with lines" + look + " " + title_of(l.title));
+    // Horizontal: the constant itself over the data's x range (points gnuplot counts as
+    // drawn, and the y range includes it); vertical: a curve with no point.
+    if (!l.title.empty())
+      elements.push_back((l.vertical ? std::string("NaN") : number(l.at)) + " with lines" + look + " " + title_of(l.title));
   }
   if (elements.empty()) elements.push_back("NaN notitle");
   s += "plot ";
