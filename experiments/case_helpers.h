@@ -108,35 +108,9 @@ std::vector<Figure> figure_per_table(const std::vector<Item>& items, const Table
   return all;
 }
 
-// gnuplot's number of a column (counting from 1); throws MissingColumn when absent.
-std::string gnuplot_column(const CsvTable& table, const std::string& name);
 // The last row of each value of `series` (its run's end: failure, where it stopped), in
 // first-seen order.
 std::vector<CsvRecord> last_row_per(const CsvTable& table, const std::string& series);
 
-// A curve's look: colour, gnuplot point type and dash type (1 solid, 2 dashed, 3 dotted).
-struct LineStyle {
-  const char* colour;
-  int point, dash;
-};
-// The one palette of every figure: slot k gets one of seven colour-blind-safe colours and a
-// point type; no two of the first 42 slots share both; past seven slots the line is dashed.
-LineStyle palette_style(size_t slot);
-// The colour of palette slot k in words ("blue", "vermillion", ...), for captions.
-const char* palette_colour_name(size_t slot);
-// A solver's style, the same in every figure: the palette slot of its place in the registry;
-// references dashed, hand-written solvers solid (dotted from the eighth on).
-LineStyle solver_line(const std::string& spec);
-std::string gnuplot_style(const LineStyle& s);  // "lc rgb '#0072B2' pt 7 dt 1"
-std::string solver_style(const std::string& spec);
-
-// gnuplot: one curve per value of `column` in the table (styled by solver_style when the
-// column is "solver"), `using` applied to the rows of
-// that value, e.g. plot_per_value(t, "solver", "3:5", "linespoints", titles).
-// `looks`, when given, styles curve i instead (gnuplot_style of a palette slot, say).
-std::string plot_per_value(const CsvTable& table, const std::string& column, const std::string& x,
-                           const std::string& y, const std::string& style,
-                           const std::vector<std::string>& titles = {},
-                           const std::vector<std::string>& looks = {});
 
 }  // namespace solverlab

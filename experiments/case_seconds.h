@@ -14,7 +14,7 @@ namespace solverlab {
 std::optional<double> recorded_case_seconds(const std::string& case_id, bool quick);
 
 // What drawing one figure costs, roughly, in the seconds the cases are weighed in: 35 s of
-// gnuplot for the full suite's 110 figures, PNG and SVG, with --jobs 1 (this project's
+// drawing (reports/) for the full suite's 110 figures, PNG and SVG, with --jobs 1 (this project's
 // 2-core machine, 2026-12-22).
 inline constexpr double figure_seconds_estimate = 0.3;
 // Figures per data table, to reserve the figures' share of the suite's progress line before

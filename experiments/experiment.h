@@ -35,11 +35,8 @@ struct Figure {
   std::string title;
   std::string caption;  // two or three sentences: what it shows, what to notice (generated)
   std::string table;    // the table it plots (series with table "" read it)
-  // TRANSITIONAL (removed when every experiment describes its panels): gnuplot commands.
-  std::string script;
   int height = 720;  // of the image in pixels: taller for stacked panels
   int width = 1100;
-  bool animation = false;  // TRANSITIONAL: an animation is a figure with frames
   // An animation: one grid of panels per frame, drawn as NAME.gif only, `delay` hundredths
   // of a second apart.
   int delay = 10;
@@ -80,13 +77,6 @@ struct Experiment {
 const std::vector<Experiment>& experiment_registry();
 const Experiment& find_experiment(const std::string& name);  // throws UsageError
 
-// Helpers for figure scripts.
-std::string gnuplot_quote(const std::string& s);  // 'text' with quotes escaped; "a\nb" for lines
-// gnuplot: "field `column` (counted from 1) of this row is `value`", e.g. "strcol(2) eq 'rk4'".
-// A value the CSV writer quotes (a comma, quote or newline in it) can never match: gnuplot
-// 5.4.4's strcol() cuts a quoted field at its first comma ("a, b" reads as "a"; measured,
-// issue 13), so such a value is refused here (std::logic_error) rather than drawn as nothing.
-std::string gnuplot_column_is(int column, const std::string& value);
 // The distinct values of a column, in first-seen order (e.g. the solvers of a table).
 std::vector<std::string> distinct(const CsvTable& table, const std::string& column);
 

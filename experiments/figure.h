@@ -1,6 +1,6 @@
 // What a figure shows, as data: panels of series drawn from the experiment's tables (or from
 // points the experiment computed), their axes and scales, reference lines and labels. Nothing
-// here says how it is drawn: reports/figure_gnuplot.cpp turns it into a gnuplot script, and the
+// here says how it is drawn: reports/ turns it into a plotting program's script, and the
 // HTML report, the solver cards and the browser lab read the same description. The split is
 // google/benchmark's: running (experiments/) produces data, reporting (reports/) draws it.
 //
@@ -43,7 +43,7 @@ struct Look {
   double width = 1.5;  // line width
   double point_size = 1.0;
   // Overrides of the kind's dash (1 solid, 2 dashed, 3 dotted, 4 dash-dot) and point shape
-  // (gnuplot's numbering: 1 plus, 2 cross, 6 open circle, 7 dot, ...); 0: the kind's. For a
+  // (as reports/palette.h numbers them: 1 plus, 2 cross, 6 open circle, 7 dot, ...); 0: the kind's. For a
   // second curve of one thing (a solver's fitted line beside its data, its failed runs).
   int dash = 0, point = 0;
 };

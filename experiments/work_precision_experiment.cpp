@@ -235,7 +235,7 @@ Figure figure(const CsvTable& table, const std::vector<Group>& groups, const std
                          std::any_of(part.rows.begin(), part.rows.end(), [&](const CsvRow& r) {
                            return part.record(r).text("below_truth_floor") == "1";
                          });
-  Figure f{name, title, caption, table.name, ""};
+  Figure f{name, title, caption, table.name};
   for (const auto& g : groups) {
     Panel p;
     p.title = g.title;

@@ -25,9 +25,6 @@ namespace {
 std::string base_name(const std::string& spec) { return spec.substr(0, spec.find(':')); }
 // The figure and its data go where the report puts them, DIR/EXPERIMENT/.
 const std::string figure_folder = "stability-regions";
-// The experiment's multiplot margins (left, right) and colour box origin, for one panel.
-const std::vector<std::pair<std::string, std::string>> narrow_layout = {
-    {"margins 0.05, 0.86,", "margins 0.1, 0.76,"}, {"origin screen 0.9,", "origin screen 0.82,"}};
 
 std::string region_figure_name(const std::string& spec) { return check_card_stem(spec) + "-region"; }
 
@@ -153,11 +150,7 @@ CheckCardResult write_check_card(const std::string& dir, const SolverCheck& chec
         f.name = region_figure_name(check.solver);
         // One panel: narrower than the experiment's 1100 pixels (set for three columns).
         f.width = 640;
-        if (is_described(f))
-          f.columns = 1;
-        else  // TRANSITIONAL: a script's screen-fraction margins and colour box moved in
-          for (const auto& [wide, narrow] : narrow_layout)
-            if (const size_t at = f.script.find(wide); at != std::string::npos) f.script.replace(at, wide.size(), narrow);
+        f.columns = 1;
         const DrawResult drawn = draw_figure(folder, f);
         result.figure_error = drawn.error;
         if (drawn.ok) result.region_png = folder + "/" + f.name + ".png";

@@ -10,7 +10,7 @@
 namespace solverlab {
 
 bool is_described(const Figure& f) { return !f.panels.empty() || !f.frames.empty(); }
-bool is_animation(const Figure& f) { return !f.frames.empty() || f.animation; }
+bool is_animation(const Figure& f) { return !f.frames.empty(); }
 
 std::string gnuplot_string(const std::string& text) {
   if (text.find('\n') == std::string::npos) {

@@ -53,12 +53,7 @@ std::string gnuplot_script(const Figure& f) {
     << "data = '" << f.table << ".csv'\n"
     << "set grid lc rgb '#dddddd'\n"
     << "set colorsequence podo\n";
-  if (is_described(f))
-    s << gnuplot_body(f);
-  else  // TRANSITIONAL: a figure that still carries its gnuplot commands
-    s << "set title " << gnuplot_string(f.title) << " font ',14' noenhanced\n"  // plain text: '&' and '_' as written
-      << "set key outside right top box opaque\n"
-      << f.script << "\n";
+  s << gnuplot_body(f);
   s << "unset output\n";
   return s.str();
 }

@@ -58,23 +58,8 @@ std::vector<std::string> described_tables(const Figure& figure) {
 
 std::vector<std::string> tables_read(const Figure& figure, const Tables& tables) {
   std::vector<std::string> read;
-  if (is_described(figure)) {
-    for (const auto& name : described_tables(figure))
-      if (tables.count(name)) read.push_back(name);
-    return read;
-  }
-  for (const auto& [name, table] : tables) {
-    const std::string file = name + ".csv";
-    bool named = name == figure.table;
-    for (size_t at = figure.script.find(file); !named && at != std::string::npos;
-         at = figure.script.find(file, at + 1)) {
-      const char before = at == 0 ? '\'' : figure.script[at - 1];
-      const size_t after = at + file.size();
-      named = (before == '\'' || before == '"' || before == '/') &&
-              (after == figure.script.size() || figure.script[after] == '\'' || figure.script[after] == '"');
-    }
-    if (named) read.push_back(name);
-  }
+  for (const auto& name : described_tables(figure))
+    if (tables.count(name)) read.push_back(name);
   return read;
 }
 
@@ -89,20 +74,6 @@ std::string table_owner(const std::string& table) {
       owner = e.name;
   }
   return owner;
-}
-
-// Whether a gnuplot script names the solver as the start of a quoted string: 'S' or "S"
-// followed by the closing quote, a spec (':'), a space, '(', ',' or a line break ('\n').
-bool script_names_solver(const std::string& script, const std::string& solver) {
-  for (const char quote : {'\'', '"'}) {
-    const std::string opening = quote + solver;
-    for (size_t at = script.find(opening); at != std::string::npos; at = script.find(opening, at + 1)) {
-      const size_t after = at + opening.size();
-      if (after < script.size() && (std::string(1, quote) + ": (,\\").find(script[after]) != std::string::npos)
-        return true;
-    }
-  }
-  return false;
 }
 
 // Where the grid's stable points reach from z = 0 along one axis (`along` is "re" going
@@ -161,7 +132,7 @@ bool description_names_solver(const Figure& figure, const std::string& solver) {
 }
 
 bool figure_shows_solver(const Figure& figure, const std::string& solver, const Tables& tables) {
-  if (is_described(figure) ? description_names_solver(figure, solver) : script_names_solver(figure.script, solver))
+  if (description_names_solver(figure, solver))
     return true;
   for (const auto& name : tables_read(figure, tables))
     if (tables.at(name).column("solver") < 0 && table_owner(name) == solver) return true;

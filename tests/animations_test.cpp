@@ -203,7 +203,6 @@ TEST(Animations, TheSuitesKeplerPanelsPrintEulersGrowingErrorAndVerletsBoundedOn
   const auto figures = e.figures(Tables{{t.name, t}});
   ASSERT_EQ(figures.size(), 1u);
   EXPECT_GE(figures[0].frames.size(), 40u);
-  EXPECT_TRUE(figures[0].script.empty()) << "a gnuplot script";
   std::map<std::string, std::vector<double>> errors;
   for (const auto& p : printed(figures[0])) errors[p.label].push_back(p.energy_error);
   const auto& euler = errors["euler"];

@@ -96,7 +96,7 @@ TEST(ConvergeCli, SweepsAnAdaptiveSolverOverTolerances) {
     EXPECT_NE(r.out.find(row.text("rhs_evals")), std::string::npos) << tol << ": " << r.out;
   }
   const auto text = run_cli("converge spring-pendulum --solver odeint-dopri5 --tols 1e-4,1e-7 --t-end 2");
-  EXPECT_NE(text.out.find("tol=1e-04  mean dt="), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("tol=0.0001  mean dt="), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("error against tolerance: slope"), std::string::npos) << text.out;
 }
 

@@ -62,6 +62,7 @@ TEST(Palette, EveryTwoRegisteredSolversDifferInColourOrMarker) {
     SolverEntry e;
     e.name = "palette-test-solver";
     e.summary = "a solver registered by figure_style_test";
+    e.properties.order = 1;
     e.make = [](const Parameters& p) { return find_solver("euler").make(p); };
     return std::ref(register_solver(std::move(e)));
   }();
@@ -134,7 +135,6 @@ std::string key_inside(const std::string& script) {
 // The experiments' figures from the tables of the suite folder `dir`.
 void check_every_figure(const std::string& dir) {
   int described = 0;
-  std::vector<std::string> on_script;
   for (const auto& e : experiment_registry()) {
     const fs::path folder = fs::path(dir) / e.name;
     if (!fs::is_directory(folder)) continue;
@@ -147,7 +147,7 @@ void check_every_figure(const std::string& dir) {
       }
     for (const Figure& f : e.figures(tables)) {
       if (!is_described(f)) {
-        on_script.push_back(f.name);
+        ADD_FAILURE() << f.name << ": no panels or frames";
         continue;
       }
       ++described;
@@ -157,12 +157,6 @@ void check_every_figure(const std::string& dir) {
     }
   }
   EXPECT_GT(described, 20);
-  // Until every experiment describes its figures: said, not silently passed.
-  if (!on_script.empty()) {
-    std::string names;
-    for (const auto& n : on_script) names += " " + n;
-    std::cout << "figure style: " << on_script.size() << " figures still on a gnuplot script, not checked:" << names << "\n";
-  }
 }
 
 TEST(SuiteFigureStyle, EveryDescribedFigureOfTheQuickSuiteReadsAtAGlance) {

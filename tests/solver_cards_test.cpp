@@ -127,53 +127,6 @@ TEST(SolverCards, FormulaAndNotesAreTheSolversOwnHeader) {
   EXPECT_EQ(header_solver_names("a, b-c -- several\n"), (std::vector<std::string>{"a", "b-c"}));
 }
 
-TEST(SolverCards, LinksEveryFigureThatShowsTheSolverAndNoOther) {
-  Tables tables = small_tables("4.0196", "BOUNDED");
-  const CsvRow grid = {"re", "im", "stable"};
-  // The stability-regions grids: rk4 is stable along the real axis to -2.7, odeint-rk4's
-  // grid is not rk4's although its name ends in "-rk4".
-  tables["stability-regions-rk4"] = table("stability-regions-rk4", grid,
-      {{"-3", "0", "0"}, {"-2.7", "0", "1"}, {"0", "0", "1"}, {"0", "1", "1"}, {"0", "2", "1"}, {"0", "3", "0"}});
-  tables["stability-regions-odeint-rk4"] = table("stability-regions-odeint-rk4", grid, {{"0", "0", "1"}});
-  auto figure = [](const std::string& name, const std::string& table, const std::string& script) {
-    Figure f;
-    f.name = name;
-    f.title = name + " title";
-    f.table = table;
-    f.script = script;
-    return CardFigure{"exp", f, true};
-  };
-  // "orders" selects and titles rk4's rows; "library" plots odeint-rk4's rows of the same
-  // table, which holds rk4 too: not rk4's figure.
-  const std::vector<CardFigure> figures = {
-      figure("orders", "convergence-harmonic", "plot data using (strcol(2) eq 'rk4' ? $5 : NaN):6 title 'rk4 (p = 4.02)'"),
-      figure("library", "convergence-harmonic", "plot data using (strcol(2) eq 'odeint-rk4' ? $5 : NaN):6"),
-      figure("euler-only", "convergence-pendulum", "plot data using 5:6 title 'euler'"),
-      figure("regions", "stability-regions-odeint-rk4", "plot 'stability-regions-rk4.csv' using 1:2"),
-      figure("other-regions", "stability-regions-odeint-rk4", "plot data")};
-  const SolverCard card = solver_card(find_solver("rk4"), tables, figures);
-  std::vector<std::string> linked, regions;
-  for (const auto& f : card.figures) linked.push_back(f.figure.name);
-  for (const auto& f : card.regions) regions.push_back(f.figure.name);
-  EXPECT_EQ(linked, (std::vector<std::string>{"orders", "regions"}));
-  EXPECT_EQ(regions, (std::vector<std::string>{"regions"}));
-  EXPECT_EQ(card.extents.real, "2.7 (grid step 0.3)");  // the grid's points on the axis: 0, -2.7, -3
-  EXPECT_EQ(card.extents.imaginary, "2 (grid step 1)");
-  EXPECT_EQ(card.extents.theory_real, "2.79");       // 1 + z + ... + z^4/24 = -1 at z = -2.785
-  EXPECT_EQ(card.extents.theory_imaginary, "2.83");  // 2 sqrt 2
-  const std::string html = card_html(card, "");
-  EXPECT_NE(html.find("<a href=\"../exp.html#orders\">orders title</a>"), std::string::npos) << html;
-  EXPECT_NE(html.find("<img class=\"region\" src=\"../exp/regions.png\""), std::string::npos) << html;
-  EXPECT_EQ(html.find("euler-only"), std::string::npos);
-  const SolverCard odeint = solver_card(find_solver("odeint-rk4"), tables, figures);
-  ASSERT_EQ(odeint.figures.size(), 3u);  // library; regions and other-regions read its grid
-  EXPECT_EQ(odeint.regions.size(), 2u);
-  // No grid, no figure: the card says so.
-  const SolverCard bare = solver_card(find_solver("rk4"), {}, {});
-  EXPECT_NE(card_html(bare, "").find("Stability-region figure: none."), std::string::npos);
-  EXPECT_EQ(bare.extents.real, "-");
-}
-
 // The same rule read from figure descriptions: a curve of rk4's rows or with rk4's look (a
 // spec of it too), a colour map of rk4's own grid; not a curve of the other rows (negated), of
 // odeint-rk4's rows, nor an unfiltered curve titled 'euler'.

@@ -16,6 +16,7 @@
 #include "experiments/experiment.h"
 #include "support/interrupt.h"
 #include "experiments/suite.h"
+#include "reports/figure_gnuplot.h"
 #include "reports/report.h"
 #include "tests/suite_helpers.h"
 
@@ -57,7 +58,7 @@ TEST(SuiteQuick, DrawsEveryFigureAsARealPngAndAWellFormedSvg) {
       const std::string base = s.dir + "/" + e.name + "/" + f.name;
       EXPECT_TRUE(fs::exists(base + ".gp")) << base;
       EXPECT_FALSE(f.title.empty() || f.caption.empty()) << base;
-      if (f.animation) {  // a GIF only (its frames: animations_test.cpp)
+      if (is_animation(f)) {  // a GIF only (its frames: animations_test.cpp)
         ASSERT_TRUE(fs::exists(base + ".gif")) << base;
         EXPECT_EQ(testing::read_file(base + ".gif").substr(0, 6), "GIF89a") << base;
         EXPECT_FALSE(fs::exists(base + ".png") || fs::exists(base + ".svg")) << base;

@@ -346,7 +346,6 @@ TEST(TrajectoriesExperiment, FiguresDescribeTheirTablesRowsWithOneKeyAndTheirLab
   for (const auto& f : figures) {
     SCOPED_TRACE(f.name);
     const CsvTable& t = tables.at(f.table);
-    EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
     for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
     ASSERT_FALSE(f.panels.empty());
     expect_short_numbers(f.title);
@@ -386,7 +385,6 @@ TEST(BouncesExperiment, FiguresDescribeTheirTablesRowsAndLabSettings) {
   for (const auto& f : figures) {
     SCOPED_TRACE(f.name);
     const CsvTable& t = tables.at(f.table);
-    EXPECT_TRUE(f.script.empty()) << "a gnuplot script";
     for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
     ASSERT_FALSE(f.panels.empty());
     expect_short_numbers(f.title);

@@ -207,7 +207,7 @@ constexpr auto num = field_number;
 
 std::vector<ResultField> fields(const Score& s) {
   std::vector<ResultField> f = {{"problem", s.problem, true}};
-  // JSON: one object; CSV: a column per parameter, which gnuplot and spreadsheets can read.
+  // JSON: one object; CSV: a column per parameter, which plotting programs and spreadsheets can read.
   f.push_back({"params", s.params_json, false, false, false, ResultField::In::json});
   for (const auto& [name, value] : s.params)
     f.push_back({"param." + name, value, false, false, false, ResultField::In::csv});

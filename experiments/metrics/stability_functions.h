@@ -35,8 +35,8 @@ std::vector<Complex> unit_modulus_curve(const RationalFunction& r, int thetas, c
 // The map the stability-regions experiment draws (experiments/stability_regions_experiment.cpp)
 // and `solverlab check --out` draws on a solver's card: one step of the code (one_step_factor)
 // at every point of a grid of `spacing` over this box, tall enough for GSL's rk4, whose two
-// half steps reach Im z = +-4 sqrt 2. Rows in scan order (re fastest, then im: what gnuplot's
-// `with image` reads as a grid) under stability_map_header(): re, im, abs_R,
+// half steps reach Im z = +-4 sqrt 2. Rows in scan order (re fastest, then im: what an image
+// plot reads as a grid) under stability_map_header(): re, im, abs_R,
 // log10_abs_R_clipped (to [-2, 2]), stable (|R| <= 1 + 1e-12; a failed step is unstable),
 // analytic_stable (the same test on the declared R(z); NA when none is declared).
 inline constexpr Box stability_map_box{-6, 2, -6, 6};
