@@ -1,5 +1,5 @@
 // What a figure's curves show, said in words computed from the figure's own data, so a
-// caption never states by hand which curves coincide or how far each one goes (issue 13:
+// caption never states by hand which curves coincide or how far each one goes (
 // "every quantitative sentence of a caption is generated from the figure's data").
 #pragma once
 

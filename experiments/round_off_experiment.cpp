@@ -1,5 +1,5 @@
 // round-off — the total error at T against dt, carried on past the truncation error's fall
-// to steps so small that the rounding of each step adds up to more: the V (issue 16, the
+// to steps so small that the rounding of each step adds up to more: the V (the
 // extremes). Per solver the sweep runs from dt_max down to dt_min, `points_per_decade`
 // log-spaced steps a decade, each a whole number of steps of T, on a scene with an exact
 // solution (so that the truth adds no floor). The figure draws beside the errors the two

@@ -1,4 +1,4 @@
-// stiffness — what stiffness costs each solver (issue 16, item 5). On every scene that declares
+// stiffness — what stiffness costs each solver. On every scene that declares
 // a stiffness sweep (experiments/suite_use.h, StiffnessSweep; the undamped rope: K = 1e2 .. 1e6,
 // 10 masses, T = 0.5 s), at each value of the swept parameter, each solver's cheapest run
 // that meets the final error target (experiments/metrics/cheapest.h: the largest dt, a whole

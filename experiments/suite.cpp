@@ -19,7 +19,7 @@
 
 #include "support/output_file.h"
 #include "support/parallel.h"
-#include "support/build_info.h"  // solverlab_version() (moves to the support layer with issue 12)
+#include "support/build_info.h"  // solverlab_version()
 #include "support/errors.h"
 #include "support/format.h"
 #include "support/interrupt.h"

@@ -4,6 +4,10 @@
 #include <cmath>
 #include <map>
 
+#include "experiments/case_helpers.h"
+#include "experiments/scene_uses.h"
+#include "problems/registry.h"
+#include "solvers/registry.h"
 #include "support/format.h"
 
 namespace solverlab {
@@ -38,6 +42,39 @@ std::string list(const std::vector<std::string>& parts) {  // "a; b; c"
   return r;
 }
 
+// The orbit the headlines speak of: the first registered scene that declares a phase-error
+// study (experiments/suite_use.h), the one scene every headline experiment runs.
+std::string orbit_scene() {
+  for (const auto& p : problem_registry())
+    for (const auto& use : suite_uses(p.name))
+      if (use.phase_error) return p.name;
+  return "";
+}
+
+// The headline pair, from the declared properties: the course's lowest-order explicit method
+// that is not symplectic and its lowest-order symplectic one (showcase_solvers(1)).
+std::pair<std::string, std::string> energy_pair() {
+  std::string plain, symplectic;
+  for (const auto& s : showcase_solvers(1)) {
+    const bool is = find_solver(s).properties.symplectic;
+    if (is && symplectic.empty()) symplectic = s;
+    if (!is && plain.empty()) plain = s;
+  }
+  return {plain, symplectic};
+}
+
+// The solvers whose regions the headline reads: the headline methods and the first hand-written
+// implicit one (the contrast: stable on the whole axis).
+std::vector<std::string> region_solvers() {
+  std::vector<std::string> out = showcase_solvers(1);
+  for (const auto& e : solver_registry())
+    if (e.family == "hand-written" && e.properties.implicit) {
+      out.push_back(e.name);
+      break;
+    }
+  return out;
+}
+
 }  // namespace
 
 std::optional<double> log_log_slope(const std::vector<std::pair<double, double>>& points) {
@@ -53,7 +90,9 @@ std::optional<double> log_log_slope(const std::vector<std::pair<double, double>>
 }
 
 std::optional<Headline> energy_headline(const Tables& tables) {
-  const CsvTable* t = table(tables, "energy-kepler");
+  const std::string scene = orbit_scene();
+  const auto [plain, symplectic] = energy_pair();
+  const CsvTable* t = table(tables, "energy-" + scene);
   if (!t) return std::nullopt;
   struct Run {
     std::string cls;
@@ -69,19 +108,20 @@ std::optional<Headline> energy_headline(const Tables& tables) {
       run.t_end = number(r, "t_end").value_or(0);
     }
   }
-  const auto euler = runs.find("euler"), verlet = runs.find("velocity-verlet");
+  const auto euler = runs.find(plain), verlet = runs.find(symplectic);
   if (euler == runs.end() || verlet == runs.end() || euler->second.cls.empty() || verlet->second.cls.empty())
     return std::nullopt;
-  Headline h{"energy", {"energy-kepler-other", "energy-kepler-symplectic"}, "Energy on the orbit", ""};
-  h.sentence = "On kepler at dt = " + sig(euler->second.dt) + " over T = " + sig(euler->second.t_end) +
-               ", euler's energy error is " + euler->second.cls + " and reaches " + sig(euler->second.worst) +
-               " E_scale, velocity-verlet's is " + verlet->second.cls + " and stays at most " +
+  Headline h{"energy", {"energy-" + scene + "-other", "energy-" + scene + "-symplectic"}, "Energy on the orbit", ""};
+  h.sentence = "On " + scene + " at dt = " + sig(euler->second.dt) + " over T = " + sig(euler->second.t_end) +
+               ", " + plain + "'s energy error is " + euler->second.cls + " and reaches " + sig(euler->second.worst) +
+               " E_scale, " + symplectic + "'s is " + verlet->second.cls + " and stays at most " +
                sig(verlet->second.worst) + " E_scale.";
   return h;
 }
 
 std::optional<Headline> convergence_headline(const Tables& tables) {
-  const CsvTable* t = table(tables, "convergence-kepler");
+  const std::string scene = orbit_scene();
+  const CsvTable* t = table(tables, "convergence-" + scene);
   if (!t) return std::nullopt;
   std::vector<std::string> solvers;
   std::map<std::string, std::pair<double, double>> order;  // fitted, declared
@@ -102,14 +142,15 @@ std::optional<Headline> convergence_headline(const Tables& tables) {
     agree += !differs;
     parts.push_back(s + " " + format_order(fitted) + (differs ? " (declared " + format_order(declared) + ")" : ""));
   }
-  Headline h{"convergence", {"convergence-kepler-hand-written"}, "Orders of convergence", ""};
-  h.sentence = "On kepler, " + std::to_string(agree) + " of " + std::to_string(solvers.size()) +
+  Headline h{"convergence", {"convergence-" + scene + "-hand-written"}, "Orders of convergence", ""};
+  h.sentence = "On " + scene + ", " + std::to_string(agree) + " of " + std::to_string(solvers.size()) +
                " hand-written solvers show their declared order within 0.15; fitted orders: " + list(parts) + ".";
   return h;
 }
 
 std::optional<Headline> phase_headline(const Tables& tables) {
-  const CsvTable* t = table(tables, "phase-error-kepler");
+  const std::string scene = orbit_scene();
+  const CsvTable* t = table(tables, "phase-error-" + scene);
   if (!t) return std::nullopt;
   double last_orbit = 0;
   for (const auto& r : t->records()) last_orbit = std::max(last_orbit, number(r, "orbit").value_or(0));
@@ -126,8 +167,8 @@ std::optional<Headline> phase_headline(const Tables& tables) {
   for (const auto& s : solvers)
     if (const auto slope = log_log_slope(points[s])) parts.push_back(s + " $t^{" + format_fixed(*slope, 1) + "}$");
   if (parts.empty()) return std::nullopt;
-  Headline h{"trajectories", {"phase-error-kepler"}, "Phase error grows", ""};
-  h.sentence = "From orbit " + sig(last_orbit / 10) + " to " + sig(last_orbit) + " of kepler the phase error grows as " +
+  Headline h{"trajectories", {"phase-error-" + scene}, "Phase error grows", ""};
+  h.sentence = "From orbit " + sig(last_orbit / 10) + " to " + sig(last_orbit) + " of " + scene + " the phase error grows as " +
                join(parts) + " (least-squares slope of log |Δλ| against log t).";
   return h;
 }
@@ -135,7 +176,7 @@ std::optional<Headline> phase_headline(const Tables& tables) {
 std::optional<Headline> stability_headline(const Tables& tables) {
   std::vector<std::string> parts;
   double step = 0;
-  for (const std::string s : {"euler", "midpoint", "rk3", "rk4", "backwind-euler", "implicit-euler"}) {
+  for (const std::string& s : region_solvers()) {
     const CsvTable* t = table(tables, "stability-regions-" + s);
     if (!t) continue;
     // The real axis of the grid: the row closest to Im z = 0, walked left from Re z = 0
@@ -169,7 +210,8 @@ std::optional<Headline> stability_headline(const Tables& tables) {
 }
 
 std::optional<Headline> work_precision_headline(const Tables& tables) {
-  const CsvTable* t = table(tables, "work-precision-kepler");
+  const std::string scene = orbit_scene();
+  const CsvTable* t = table(tables, "work-precision-" + scene);
   if (!t) return std::nullopt;
   std::vector<std::string> solvers;
   std::vector<std::pair<std::string, std::pair<double, double>>> runs;  // solver, (error, f-evaluations)
@@ -199,8 +241,8 @@ std::optional<Headline> work_precision_headline(const Tables& tables) {
   std::vector<std::string> parts;
   for (size_t i = 0; i < ranked.size() && i < 3; ++i) parts.push_back(ranked[i].second + " " + sig(ranked[i].first));
   const size_t missing = solvers.size() - cheapest.size();
-  Headline h{"work-precision", {"work-precision-kepler-hand-written"}, "Work against precision", ""};
-  h.sentence = "To reach error " + sig(target) + " at T on kepler (the finest the sweep reaches with two solvers) "
+  Headline h{"work-precision", {"work-precision-" + scene + "-hand-written"}, "Work against precision", ""};
+  h.sentence = "To reach error " + sig(target) + " at T on " + scene + " (the finest the sweep reaches with two solvers) "
                "the cheapest hand-written runs take " + join(parts) + " f-evaluations; " + std::to_string(missing) +
                " of " + std::to_string(solvers.size()) + " hand-written solvers do not reach it.";
   return h;

@@ -1,4 +1,4 @@
-// The performance section of the report (issue 7): solverlab_bench's Google Benchmark CSV
+// The performance section of the report: solverlab_bench's Google Benchmark CSV
 // (scripts/bench.sh writes it) turned into a tidy table and log-log figures of time per
 // step against the rope-chain's size, with the memory-bandwidth bound of each method.
 #pragma once

@@ -561,7 +561,7 @@ static int build_report_in(const ReportOptions& o, const std::string& out) {
     for (auto& figure : e->figures(mine)) d.figures.push_back({std::move(figure), DrawResult{}});
     drawn.push_back(std::move(d));
   }
-  // --- performance hook (issue 7): when DIR/performance/benchmarks.csv (scripts/bench.sh's
+  // --- performance hook: when DIR/performance/benchmarks.csv (scripts/bench.sh's
   // Google Benchmark CSV) exists, a Performance section with its tidy table and figures.
   static const Experiment performance_section = [] {
     Experiment e;

@@ -1,4 +1,4 @@
-// One card per registered solver (issue 15 item 4): DIR/solvers/NAME.html and a section of
+// One card per registered solver: DIR/solvers/NAME.html and a section of
 // report.md. Every fact comes from data: the formula, order and cost from the solver's own
 // source header (solvers/source_headers.h, generated from the file at build time) and its
 // registry entry; the observed orders, energy classes and stability limits per scene from

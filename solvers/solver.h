@@ -107,7 +107,7 @@ class OptionDependent {
 // its formula, each with its citation (the solver's virtuals are behaviour only). Every
 // experiment and report groups, colours, captions and overlays by these, never by a
 // solver's name; tests/solver_properties_test.cpp holds each declaration to a measurement
-// of the code (tests/solver_costs_test.cpp the f-evaluations). A flag left false is not
+// of the code (tests/solver_facts_test.cpp the f-evaluations). A flag left false is not
 // claimed (a method that is A-stable but does not say so is drawn as one that is not).
 struct SolverProperties {
   // The order p of the global error, O(h^p), at the solver's options (Solver::order());

@@ -26,35 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Citations left for after the merges of the other branches that edit experiments/ and
-// reports/ (file, the cited text: an issue number, a missing path, a quotation not in its
-// document; the figure renderer's file arrives with its own branch): each is
-// fixed by rewriting that comment, then its line here is deleted. A line whose citation is gone fails (StaleExceptions), so the list only
-// shrinks; the goal is an empty list.
+// Citations excused from the checks (file, the cited text), while a change that moves files is
+// merged in steps; empty on main. A line whose citation is gone fails (StaleExceptions).
 const std::set<std::pair<std::string, std::string>> fixed_after_the_merges = {
-    {"experiments/animation.h", "issue 15"},
-    {"experiments/animations_experiment.cpp", "issue 15"},
-    {"experiments/claims/claim.h", "issue 6"},
-    {"experiments/claims/order_sweep.h", "issue 14"},
-    {"experiments/curve_facts.h", "issue 13"},
-    {"experiments/experiment.h", "issue 13"},
-    {"experiments/metrics/convergence.h", "issue 16"},
-    {"experiments/metrics/energy_trace.h", "issue 13"},
-    {"experiments/metrics/stability_functions.cpp", "issue 13"},
-    {"experiments/metrics/truth.h", "issue 4"},
-    {"experiments/panel_grid.h", "issue 15"},
-    {"experiments/round_off_experiment.cpp", "issue 16"},
-    {"experiments/stiffness_experiment.cpp", "issue 16"},
-    {"experiments/suite.cpp", "issue 12"},
-    {"experiments/trajectories_experiment.cpp", "issue 15"},
-    {"reports/performance.h", "issue 7"},
-    {"reports/report.cpp", "issue 7"},
-    {"reports/solver_cards.h", "issue 15"},
-    {"tests/trajectories_experiment_test.cpp", "issue 15"},
-    {"experiments/claims/velocity_scaling.h", "tests/claims_velocity_scaling_rules_test.cpp"},
-    {"experiments/figure.h", "reports/figure_gnuplot.cpp"},
-    {"experiments/metrics/truth.h", "Which reference for which job"},
-    {"experiments/trajectories_experiment.cpp", "problems/suite_use.h"},
 };
 
 // Files the README tells a reader to create (its walkthroughs): cited before they exist.

@@ -1,4 +1,4 @@
-// The trajectories experiment (issue 15) against exact solutions and theory:
+// The trajectories experiment against exact solutions and theory:
 //   harmonic x'' = -x (omega = 1) from (1, 0): the exact phase curve is the circle
 //     x^2 + v^2 = 1; euler multiplies x^2 + v^2 by exactly 1 + h^2 a step, implicit euler
 //     divides it by 1 + h^2 (their amplification factors 1 + i h and 1/(1 - i h));

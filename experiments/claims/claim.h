@@ -1,4 +1,4 @@
-// A claim of the course notes made a checked fact (issue 6). Each claim is one file in
+// A claim of the course notes made a checked fact. Each claim is one file in
 // experiments/claims/ defining `Claim my_claim();` and one line in claim_list.inc. It
 // states where it comes from (slide title, exact quote), a testable statement with its
 // thresholds, the project's expected verdict with the reasoning behind it, and a

@@ -1,4 +1,4 @@
-// The range every order claim speaks of (issue 14: decide over the range, >= 6 cases):
+// The range every order claim speaks of (decided over the range, at least 6 cases, so that one scene cannot carry it):
 // six smooth mechanical scenes -- the oscillator from two starting phases, the driven
 // oscillator (time-dependent: a stage taken at the wrong time loses the order), kepler at
 // two eccentricities over one orbit, and the nonlinear spring pendulum -- each swept over

@@ -7,7 +7,7 @@
 // down); limit_growth leaves the step alone until E exceeds E0 + allowance |E0| and then
 // scales down to that cap. Used by the claims smaller-steps-fix-blowups,
 // velocity-scaling-keeps-energy and velocity-scaling-limits-growth; unit-tested in
-// tests/claims_velocity_scaling_test.cpp and tests/claims_velocity_scaling_rules_test.cpp.
+// tests/claims_velocity_scaling_test.cpp.
 #pragma once
 
 #include <string>

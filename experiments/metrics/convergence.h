@@ -4,7 +4,7 @@
 // (experiments/metrics/order_window.h: below 1e-1, ending at the truth's or round-off's
 // floor, or where a small error stops falling at the declared rate).
 // The round-off floor, when reached, is the smallest error measured.
-// An adaptive solver is swept over tolerances instead (issue 16): each run's mean step
+// An adaptive solver is swept over tolerances instead: each run's mean step
 // T/steps takes the place of dt, so its fitted order is comparable with a fixed-step
 // method's and with its own declared order; the error's slope against the tolerance is
 // reported beside it (1 when the error is proportional to the tolerance).

@@ -35,7 +35,7 @@ struct ErrorTrend {
 //            the fitted drift moves e over the whole run by no more than its oscillation;
 //   gain     otherwise, when the least-squares slope of e against t is > 0;
 //   loss     otherwise (slope <= 0).
-// Why a fitted drift and not the two halves' maxima (issue 13): an early transient larger than
+// Why a fitted drift and not the two halves' maxima: an early transient larger than
 // the later values set the first half's maximum and hid AB2's linear growth on kepler (3e-3 to
 // 8e-2). A linear growth has no residual about its line, so it is never bounded; a bounded
 // oscillation a sin(w t) over many periods fits a slope of order a/(w T) and stays bounded.

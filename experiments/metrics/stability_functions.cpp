@@ -113,7 +113,7 @@ double stability_extent(const std::string& spec, Complex direction, double r_max
   };
   // The first point is held to a few ulps: |R| - 1 may start as a high power of s
   // (backwind-midpoint k = 1: |R(iy)|^2 = 1 + y^6/8 + ..., 6e-14 at y = 0.01), which
-  // 1e-12 would pass as an interval (0.0159, issue 13); further out 1e-12 absorbs the
+  // 1e-12 would pass as an interval (0.0159); further out 1e-12 absorbs the
   // solvers' own tolerances where |R| = 1 exactly (implicit midpoint on the imaginary axis).
   const int points = int(std::ceil(r_max / resolution));
   for (int j = 1; j <= points; ++j) {

@@ -1,5 +1,4 @@
-// What every error is measured against (issue 4, docs/library-traps.md "Which reference for
-// which job"):
+// What every error is measured against (docs/library-traps.md, "The truth."):
 //   exact:     the problem's exact solution, error bar 0;
 //   published: a state the scene publishes at t_end (Problem::published_states(): a test
 //              set's reference solution, a periodic orbit's return), error bar 0, its
