@@ -246,9 +246,9 @@ std::string panel_commands(const Figure& f, const Panel& p, const Box& box, bool
     s += l.vertical ? "set arrow from " + number(l.at) + ", graph 0 to " + number(l.at) + ", graph 1 nohead" + look + " front\n"
                     : "set arrow from graph 0, first " + number(l.at) + " to graph 1, first " + number(l.at) + " nohead" + look + " front\n";
     // Horizontal: the constant itself over the data's x range (points gnuplot counts as
-    // drawn, and the y range includes it); vertical: a curve with no point.
+    // drawn, and the y range includes it); vertical: a legend entry alone (gnuplot's keyentry).
     if (!l.title.empty())
-      elements.push_back((l.vertical ? std::string("NaN") : number(l.at)) + " with lines" + look + " " + title_of(l.title));
+      elements.push_back((l.vertical ? std::string("keyentry") : number(l.at)) + " with lines" + look + " " + title_of(l.title));
   }
   if (elements.empty()) elements.push_back("NaN notitle");
   s += "plot ";

@@ -114,7 +114,7 @@ if [ "${SOLVERLAB_SKIP_SANITIZERS:-0}" != 1 ]; then
   # The `suite` tests run the whole binary many times; under the sanitizers the suite runs
   # once, below, instead.
   stage_start "asan unit tests"
-  ctest --preset asan -j"$jobs" -LE "suite|browser"
+  ctest --preset asan -j"$jobs" -LE "suite|browser|twin"  # twin: the whole binary again, in the release stage
   stage_end
   stage_start "asan suite --quick"
   build/asan/solverlab suite --quick --jobs "$jobs" --out "$scratch/asan-suite" 2>"$scratch/asan.err" ||
