@@ -48,6 +48,13 @@ std::string parameter_json(const Parameter& p) {
   return o.str();
 }
 
+// A floor: a contact plane whose normal points up (the panel draws it as a line at its height).
+bool has_floor(const Problem& problem) {
+  for (const auto& plane : problem.contact_planes())
+    if (plane.normal.x == 0 && plane.normal.y > 0) return true;
+  return false;
+}
+
 std::string scene_json(const ProblemEntry& e) {
   const Parameters defaults = e.parameters();
   const auto problem = e.make(defaults);
@@ -59,7 +66,7 @@ std::string scene_json(const ProblemEntry& e) {
   o.text("name", e.name).text("summary", e.summary).raw("parameters", json_array(parameters))
       .raw("components", json_array(components)).integer("positions", problem->position_count())
       .boolean("has_energy", problem->has_energy()).boolean("has_exact", problem->has_exact())
-      .boolean("anchored", problem->anchored_at_origin()).boolean("floor", problem->has_floor())
+      .boolean("anchored", problem->anchor().has_value()).boolean("floor", has_floor(*problem))
       .text("force_type", std::string(force_type_name(force_type(*problem))))
       .text("time_unit", problem->time_unit()).text("notes", problem->notes())
       .number("period", period ? std::optional<double>(period->value) : std::nullopt);
@@ -83,9 +90,10 @@ std::string solver_json(const SolverEntry& e) {
   const SolverProperties& p = e.properties;
   JsonObject o;
   o.text("name", e.name).text("summary", e.summary).text("family", e.family)
-      .integer("order", solver->order()).integer("f_evals", solver->f_evals_per_step())
-      .boolean("mechanical", solver->needs_mechanical())
-      .boolean("position_only", solver->needs_position_only_forces())
+      .integer("order", solver->order())
+      .number("f_evals", solver->f_evals_per_step() ? std::optional<double>(*solver->f_evals_per_step()) : std::nullopt)
+      .boolean("mechanical", p.needs_mechanical)
+      .boolean("position_only", p.needs_position_only_forces)
       .boolean("adaptive", solver->is_adaptive()).text("properties", property_words(p))
       .boolean("implicit", p.implicit).boolean("symplectic", p.symplectic)
       .boolean("time_reversible", p.time_reversible).boolean("a_stable", p.a_stable)
