@@ -200,11 +200,11 @@ std::optional<Headline> stability_headline(const Tables& tables) {
       reach = p->first;
     }
     if (axis.empty()) continue;
-    parts.push_back(s + (whole ? " the whole axis shown (to " + sig(reach) + ")" : " " + sig(reach)));
+    parts.push_back(s + (whole ? " on the whole axis shown (to Re z = " + sig(reach) + ")" : " down to Re z = " + sig(reach)));
   }
   if (parts.empty()) return std::nullopt;
   Headline h{"stability-regions", {"stability-regions-1"}, "Stability regions", ""};
-  h.sentence = "One step on y' = z y is stable on the negative real axis down to Re z = " + list(parts) +
+  h.sentence = "One step on y' = z y is stable on the negative real axis: " + list(parts) +
                " (grid step " + sig(step) + ").";
   return h;
 }

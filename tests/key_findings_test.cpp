@@ -68,6 +68,24 @@ TEST(KeyFindings, EnergyHeadlineSaysEachClassAndTheLargestError) {
   EXPECT_TRUE(says(energy_headline(tables_with("LOSS")), "euler's energy error is LOSS"));
 }
 
+TEST(KeyFindings, StabilityHeadlineReadsTheRealAxisOfEachGrid) {
+  // Euler's region is the disc |1 + z| <= 1: on the real axis stable from -2 to 0, so a grid
+  // of step 0.5 from -3 to 0 is stable at -2, -1.5, ..., 0 and not at -2.5, -3. The flip: a
+  // grid stable at every point reaches the edge, "the whole axis shown".
+  auto grid = [](bool whole) {
+    std::vector<CsvRow> rows;
+    for (double re = -3; re <= 0; re += 0.5)
+      rows.push_back({format_number(re), "0", whole || std::abs(1 + re) <= 1 ? "1" : "0"});
+    rows.push_back({"-1", "0.5", "1"});  // off the axis: not read
+    return Tables{{"stability-regions-euler", table("stability-regions-euler", {"re", "im", "stable"}, rows)}};
+  };
+  const auto h = stability_headline(grid(false));
+  EXPECT_TRUE(says(h, "euler down to Re z = -2")) << (h ? h->sentence : "none");
+  EXPECT_TRUE(says(h, "(grid step 0.5)")) << (h ? h->sentence : "none");
+  const auto flipped = stability_headline(grid(true));
+  EXPECT_TRUE(says(flipped, "euler on the whole axis shown (to Re z = -3)")) << (flipped ? flipped->sentence : "none");
+}
+
 TEST(KeyFindings, StiffnessHeadlineFindsTheCrossover) {
   auto tables_with = [](const std::string& implicit_cost_at_1e4) {
     const CsvRow header = {"value", "solver", "implicit", "met", "minimal", "rhs_evals"};
