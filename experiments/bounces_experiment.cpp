@@ -128,6 +128,13 @@ std::vector<Case> cases(const SuiteConfig&) {
 // the impact-time figure, two curves each: the three headline ones (showcase 1).
 std::vector<std::string> figure_solvers() { return showcase_solvers(3); }
 std::vector<std::string> time_error_solvers() { return showcase_solvers(1); }
+// The chosen solvers that ran: a figure drawn from tables that a shard, an older run or a
+// solver registered since (the choice reads the registry) did not fill draws only what is there.
+std::vector<std::string> present_in(std::vector<std::string> solvers, const CsvTable& table) {
+  const auto ran = distinct(table, "solver");
+  std::erase_if(solvers, [&](const std::string& s) { return std::find(ran.begin(), ran.end(), s) == ran.end(); });
+  return solvers;
+}
 constexpr int kDrawnImpacts = 21;  // the impact figures' x range: k = 1..21
 
 // The curves of the bounce table for `solvers` at one contact mode and dt, named by solver.
@@ -291,7 +298,7 @@ std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
   for (const std::string contact : {"course", "event"}) {
     Panel p = impacts_panel("E_k / (g h)");
     p.series.push_back(law_series(bounces, "exact E_k", "k", "energy_ratio_exact"));
-    for (const auto& s : figure_solvers())
+    for (const auto& s : present_in(figure_solvers(), bounces))
       p.series.push_back({.title = s, .mark = Mark::line_and_points, .look = solver_look(s),
                           .where = run_of(s, contact, coarse), .x = "k", .y = "energy_ratio"});
     Figure f = titled(stem(b) + "-energy-" + contact, "Vertical energy after each impact, contact=" + contact + ", dt = " + format_significant(coarse, 3),
@@ -300,22 +307,29 @@ std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
                                         ? "The course's repair after the step reflects the overshoot."
                                         : "The crossing is located inside the step, so E_k is set by the "
                                           "solver's error in flight alone.") +
-                        impact_sentence(bounces, figure_solvers(), contact, coarse, horizon) +
-                        coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, figure_solvers(), contact,
+                        impact_sentence(bounces, present_in(figure_solvers(), bounces), contact, coarse, horizon) +
+                        coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, present_in(figure_solvers(), bounces), contact,
                                                                                    coarse, "energy_ratio"))),
 table);
+    if (p.series.size() > 9)  // the law and more than 8 solvers: registered solvers past the course's
+      p.crowded_because = "every headline method of the course and its kind, compared impact by impact";
     f.panels = {std::move(p)};
-    f.lab = lab(contact, figure_solvers(), coarse, b.use.horizon.in_time(*ball));
+    f.lab = lab(contact, present_in(figure_solvers(), bounces), coarse, b.use.horizon.in_time(*ball));
     all.push_back(std::move(f));
   }
   {
     Panel p = impacts_panel("|t_k - t_k exact| (s)");
-    for (const auto& s : time_error_solvers())
+    const auto solvers = present_in(time_error_solvers(), bounces);
+    // The same solver's event-contact run: dash-dotted, open points, a different open shape for
+    // each solver (two solvers whose colours repeat still differ in their event curves).
+    constexpr int open_points[] = {6, 8, 10, 12, 14, 4};
+    for (size_t i = 0; i < solvers.size(); ++i)
       for (const std::string contact : {"course", "event"}) {
-        Look look = solver_look(s);  // the same solver's event-contact run: dash-dotted, open points
-        if (contact == "event") look.dash = 4, look.point = 6;
-        p.series.push_back(time_error_series(bounces, s, contact, fine, s + ", " + contact, look));
+        Look look = solver_look(solvers[i]);
+        if (contact == "event") look.dash = 4, look.point = open_points[i % std::size(open_points)];
+        p.series.push_back(time_error_series(bounces, solvers[i], contact, fine, solvers[i] + ", " + contact, look));
       }
+    if (p.series.size() > 8) p.crowded_because = "each headline method twice: contact=course and contact=event";
     Figure f = titled(stem(b) + "-time-error", "Impact-time error |t_k - t_k exact|, dt = " + format_significant(fine, 3),
 "Each solver's own line: contact=course (the impact is recorded at the end of the "
                         "step that crossed the floor, up to dt late); the same colour dash-dotted with open points: "
@@ -324,7 +338,7 @@ table);
                         coincidence_sentence(time_error_curves(bounces, fine)),
 table);
     f.panels = {std::move(p)};
-    f.lab = lab("course", time_error_solvers(), fine, b.use.horizon.in_time(*ball));
+    f.lab = lab("course", present_in(time_error_solvers(), bounces), fine, b.use.horizon.in_time(*ball));
     all.push_back(std::move(f));
   }
   {
@@ -359,6 +373,8 @@ table);
     p.series.push_back(law_series(t, "exact", "t", "y_exact"));
     for (const auto& s : distinct(t, "solver"))
       p.series.push_back({.title = s, .look = solver_look(s), .where = {{"solver", s}}, .x = "t", .y = "y"});
+    if (p.series.size() > 9)  // the exact parabolas and more than 8 solvers
+      p.crowded_because = "every headline method and its kind over the same flights, against one exact law";
     Figure f = titled(t.name, "Height y(t) over the first impacts, dt = " + format_significant(coarse, 3) + ", contact=course",
 "Each solver's height against the exact parabolas (thick grey)." + rebound_sentence(t) +
                         coincidence_sentence(curves_of(t, "solver", "t", "y")),

@@ -1,5 +1,7 @@
 #include "reports/palette.h"
 
+#include <array>
+
 #include "solvers/registry.h"
 
 namespace solverlab {
@@ -37,9 +39,13 @@ Style style_of(const Look& look) {
       for (size_t i = 0; i < registry.size(); ++i)
         if (registry[i].name == name) place = i;
       s = palette_slot(place);
-      // The dash says the family: the library references dashed, the course's own solid.
+      // The dash says the family: the library references dashed, the course's own solid; a
+      // later round of the colours (a registry longer than the palette) dotted, dash-dotted or
+      // dash-dot-dotted, so that a curve drawn without points still differs from the one whose colour
+      // it repeats.
       const bool library = place < registry.size() && registry[place].family != "hand-written";
-      s.dash = library ? 2 : 1;
+      const size_t round = (place / palette_colours().size()) % 3;
+      s.dash = library ? std::array{2, 4, 5}[round] : std::array{1, 3, 5}[round];
       break;
     }
     case LookKind::slot: s = palette_slot(size_t(look.slot < 0 ? 0 : look.slot)); break;

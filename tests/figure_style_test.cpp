@@ -60,9 +60,10 @@ TEST(Palette, TwelveColoursOrMoreTellApart) {
 TEST(Palette, EveryTwoRegisteredSolversDifferInColourOrMarker) {
   static const SolverEntry& added = [] {  // a solver registered at run time gets a look of its own
     SolverEntry e;
-    e.name = "palette-test-solver";
+    e.name = "registered-palette-test";
     e.summary = "a solver registered by figure_style_test";
     e.properties.order = 1;
+    e.properties.f_evals_per_step = 1;
     e.make = [](const Parameters& p) { return find_solver("euler").make(p); };
     return std::ref(register_solver(std::move(e)));
   }();
