@@ -53,7 +53,9 @@ std::string lab_page() {
 // (the page marks #final-states data-done). On a loaded machine the first budget may end
 // before the module is compiled; a longer one is tried then.
 std::string page_dom(const std::string& page, const std::string& query) {
-  const std::string profile = fs::absolute("out/chromium_lab").string();
+  // A profile of this process's own: ctest runs the browser tests in parallel, in one folder,
+  // and two Chromiums sharing (and clearing) one profile lose each other's pages.
+  const std::string profile = fs::absolute("out/chromium_lab_" + std::to_string(::getpid())).string();
   std::string text;
   for (const char* budget : {"10000", "60000"}) {
     fs::remove_all(profile);
@@ -68,6 +70,7 @@ std::string page_dom(const std::string& page, const std::string& query) {
     text = testing::read_file(dom);
     if (text.find("data-done=\"1\"") != std::string::npos) break;
   }
+  fs::remove_all(profile);
   return text;
 }
 
