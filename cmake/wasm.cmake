@@ -72,7 +72,9 @@ solverlab_layer(experiments SOURCES experiments/simulation.cpp experiments/metri
   experiments/metrics/stability_theory.cpp BELOW solverlab_solvers)
 
 # The module: lab/lab_api.cpp's C functions, the wasm embedded in the JavaScript
-# (SINGLE_FILE: the page opens from file://, where a separate .wasm cannot be fetched).
+# (SINGLE_FILE: the page opens from file://, where a separate .wasm cannot be fetched;
+# WASM_ASYNC_COMPILATION=0: the module is ready when createSolverlab returns, so a headless
+# browser's virtual time, which does not wait for a background compile, sees the runs).
 add_executable(solverlab_lab_module lab/lab_api.cpp)
 target_include_directories(solverlab_lab_module PRIVATE ${CMAKE_BINARY_DIR}/layers/lab)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/layers/lab)
@@ -82,7 +84,7 @@ endif()
 target_link_libraries(solverlab_lab_module PRIVATE solverlab_experiments solverlab_warnings)
 set_target_properties(solverlab_lab_module PROPERTIES OUTPUT_NAME lab_module SUFFIX .js)
 target_link_options(solverlab_lab_module PRIVATE -sSINGLE_FILE=1 -sMODULARIZE=1
-  -sEXPORT_NAME=createSolverlab -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
+  -sEXPORT_NAME=createSolverlab -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web -sWASM_ASYNC_COMPILATION=0
   "-sEXPORTED_FUNCTIONS=_lab_catalog,_lab_run,_lab_frames,_lab_step_seconds,_malloc,_free"
   "-sEXPORTED_RUNTIME_METHODS=cwrap,UTF8ToString")
 

@@ -49,9 +49,11 @@ std::string lab_page() {
   const std::string page = lab_page();                                                             \
   ASSERT_FALSE(page.empty()) << "solverlab lab failed"
 
-// The DOM after the page has run: virtual time lets the wasm compile and the runs finish
-// (the page marks #final-states data-done). On a loaded machine the first budget may end
-// before the module is compiled; a longer one is tried then.
+// The DOM after the page has run: virtual time lets the runs finish (the page marks
+// #final-states data-done). The module compiles synchronously (cmake/wasm.cmake): an
+// asynchronous compile runs in real time, which virtual time does not wait for, and the
+// budget could end with no module (seen under ctest -j2, one page in ten). A longer budget
+// is tried if the first ends before the runs do.
 std::string page_dom(const std::string& page, const std::string& query) {
   // A profile of this process's own: ctest runs the browser tests in parallel, in one folder,
   // and two Chromiums sharing (and clearing) one profile lose each other's pages.
