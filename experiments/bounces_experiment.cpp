@@ -295,10 +295,11 @@ std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
     settings.push_back("contact=" + contact);
     return lab_link(b.scene.problem, settings, solvers, dt, t_end);
   };
+  const std::vector<std::string> shown = present_in(figure_solvers(), bounces);
   for (const std::string contact : {"course", "event"}) {
     Panel p = impacts_panel("E_k / (g h)");
     p.series.push_back(law_series(bounces, "exact E_k", "k", "energy_ratio_exact"));
-    for (const auto& s : present_in(figure_solvers(), bounces))
+    for (const auto& s : shown)
       p.series.push_back({.title = s, .mark = Mark::line_and_points, .look = solver_look(s),
                           .where = run_of(s, contact, coarse), .x = "k", .y = "energy_ratio"});
     Figure f = titled(stem(b) + "-energy-" + contact, "Vertical energy after each impact, contact=" + contact + ", dt = " + format_significant(coarse, 3),
@@ -307,14 +308,14 @@ std::vector<Figure> figures_of(const BounceScene& b, const Tables& tables) {
                                         ? "The course's repair after the step reflects the overshoot."
                                         : "The crossing is located inside the step, so E_k is set by the "
                                           "solver's error in flight alone.") +
-                        impact_sentence(bounces, present_in(figure_solvers(), bounces), contact, coarse, horizon) +
-                        coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, present_in(figure_solvers(), bounces), contact,
+                        impact_sentence(bounces, shown, contact, coarse, horizon) +
+                        coincidence_sentence(with_exact_law(bounces, bounce_curves(bounces, shown, contact,
                                                                                    coarse, "energy_ratio"))),
 table);
     if (p.series.size() > 9)  // the law and more than 8 solvers: registered solvers past the course's
       p.crowded_because = "every headline method of the course and its kind, compared impact by impact";
     f.panels = {std::move(p)};
-    f.lab = lab(contact, present_in(figure_solvers(), bounces), coarse, b.use.horizon.in_time(*ball));
+    f.lab = lab(contact, shown, coarse, b.use.horizon.in_time(*ball));
     all.push_back(std::move(f));
   }
   {

@@ -9,6 +9,8 @@
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/format.h"
+#include "support/line_fit.h"
+#include "support/names.h"
 
 namespace solverlab {
 
@@ -30,13 +32,7 @@ std::string sig(double x) {
   return format_significant(x, 3);
 }
 
-std::string join(const std::vector<std::string>& parts) {
-  std::string r;
-  for (size_t i = 0; i < parts.size(); ++i) r += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
-  return r;
-}
-
-std::string list(const std::vector<std::string>& parts) {  // "a; b; c"
+std::string list(const std::vector<std::string>& parts) {  // "a, b, c" (join_words: "a, b and c")
   std::string r;
   for (size_t i = 0; i < parts.size(); ++i) r += (i == 0 ? "" : ", ") + parts[i];
   return r;
@@ -78,15 +74,11 @@ std::vector<std::string> region_solvers() {
 }  // namespace
 
 std::optional<double> log_log_slope(const std::vector<std::pair<double, double>>& points) {
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [x, y] : points) {
-    if (!(x > 0 && y > 0)) continue;
-    const double lx = std::log(x), ly = std::log(y);
-    n += 1, sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
-  }
-  const double d = n * sxx - sx * sx;
-  if (n < 2 || d <= 0) return std::nullopt;
-  return (n * sxy - sx * sy) / d;
+  LineFit fit;
+  for (const auto& [x, y] : points)
+    if (x > 0 && y > 0) fit.add(std::log(x), std::log(y));
+  if (fit.count() < 2) return std::nullopt;
+  return fit.slope();
 }
 
 std::optional<Headline> energy_headline(const Tables& tables) {
@@ -169,7 +161,7 @@ std::optional<Headline> phase_headline(const Tables& tables) {
   if (parts.empty()) return std::nullopt;
   Headline h{"trajectories", {"phase-error-" + scene}, "Phase error grows", ""};
   h.sentence = "From orbit " + sig(last_orbit / 10) + " to " + sig(last_orbit) + " of " + scene + " the phase error grows as " +
-               join(parts) + " (least-squares slope of log |Δλ| against log t).";
+               join_words(parts) + " (least-squares slope of log |Δλ| against log t).";
   return h;
 }
 
@@ -243,7 +235,7 @@ std::optional<Headline> work_precision_headline(const Tables& tables) {
   const size_t missing = solvers.size() - cheapest.size();
   Headline h{"work-precision", {"work-precision-" + scene + "-hand-written"}, "Work against precision", ""};
   h.sentence = "To reach error " + sig(target) + " at T on " + scene + " (the finest the sweep reaches with two solvers) "
-               "the cheapest hand-written runs take " + join(parts) + " f-evaluations; " + std::to_string(missing) +
+               "the cheapest hand-written runs take " + join_words(parts) + " f-evaluations; " + std::to_string(missing) +
                " of " + std::to_string(solvers.size()) + " hand-written solvers do not reach it.";
   return h;
 }

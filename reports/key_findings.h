@@ -32,7 +32,7 @@ std::optional<Headline> errata_headline(const Tables& tables);        // the not
 std::vector<Headline> key_findings(const Tables& tables);
 
 // The least-squares slope of log y against log x (points with x, y > 0); nullopt for fewer
-// than two such points.
+// than two such points (two at one x: slope 0, as LineFit says).
 std::optional<double> log_log_slope(const std::vector<std::pair<double, double>>& points);
 
 // "How to read this": every term the tables use, and what it means.
