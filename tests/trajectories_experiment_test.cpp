@@ -336,6 +336,16 @@ void expect_drawable(const CsvTable& t, const Panel& p) {
   }
 }
 
+// What every figure must be: in style (figure_style.h), a title whose numbers are short,
+// and every panel's series drawable from the figure's own table.
+void expect_drawable_figure(const Tables& tables, const Figure& f) {
+  const CsvTable& t = tables.at(f.table);
+  for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
+  EXPECT_FALSE(f.panels.empty());
+  expect_short_numbers(f.title);
+  for (const auto& p : f.panels) expect_drawable(t, p);
+}
+
 // What a figure describes is there to draw: every series that reads a table names its columns
 // and selects rows of it; a grid of panels has one key, below, never over the data; the lab
 // link says the scene, solvers, dt and T of the table it was drawn from.
@@ -345,15 +355,10 @@ TEST(TrajectoriesExperiment, FiguresDescribeTheirTablesRowsWithOneKeyAndTheirLab
   ASSERT_GE(figures.size(), 6u);
   for (const auto& f : figures) {
     SCOPED_TRACE(f.name);
+    expect_drawable_figure(tables, f);
     const CsvTable& t = tables.at(f.table);
-    for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
-    ASSERT_FALSE(f.panels.empty());
-    expect_short_numbers(f.title);
-    for (const auto& p : f.panels) {
-      expect_drawable(t, p);
-      if (f.panels.size() > 1) {
-        EXPECT_EQ(p.key, KeyPlace::below) << p.title;
-      }
+    if (f.panels.size() > 1) {
+      for (const auto& p : f.panels) EXPECT_EQ(p.key, KeyPlace::below) << p.title;
     }
     if (f.panels.size() > 1) {
       EXPECT_TRUE(f.shared_key);
@@ -384,11 +389,7 @@ TEST(BouncesExperiment, FiguresDescribeTheirTablesRowsAndLabSettings) {
   ASSERT_EQ(figures.size(), 5u);
   for (const auto& f : figures) {
     SCOPED_TRACE(f.name);
-    const CsvTable& t = tables.at(f.table);
-    for (const auto& problem : style_problems(f)) ADD_FAILURE() << problem;
-    ASSERT_FALSE(f.panels.empty());
-    expect_short_numbers(f.title);
-    for (const auto& p : f.panels) expect_drawable(t, p);
+    expect_drawable_figure(tables, f);
     if (f.name.ends_with("-references")) continue;  // adaptive: no dt
     ASSERT_TRUE(f.lab.has_value());
     EXPECT_EQ(f.lab->scene, "bouncing-ball");
