@@ -20,7 +20,7 @@
 #include <optional>
 #include <regex>
 
-#include "experiments/metrics/solver_check.h"
+#include "experiments/metrics/step_cost.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "solvers/source_headers.h"

@@ -2,12 +2,12 @@
 // first step (docs/architecture.md: every temporary lives in a workspace sized once), on every
 // registered problem it fits. Counted with the counting global operator new this binary links
 // (support/allocation_counter.h), by the measurement `solverlab check` reports
-// (experiments/metrics/solver_check.h: step_loop_allocations).
+// (experiments/metrics/step_cost.h: step_loop_allocations).
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "experiments/metrics/solver_check.h"
+#include "experiments/metrics/step_cost.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
 #include "support/allocation_counter.h"

@@ -8,10 +8,12 @@
 
 #include "experiments/bouncing_ball_helpers.h"
 #include "experiments/metrics/energy_trace.h"
+#include "experiments/metrics/method_likeness.h"
 #include "experiments/metrics/momentum_drift.h"
 #include "experiments/metrics/order_check.h"
 #include "experiments/metrics/stability_functions.h"
 #include "experiments/metrics/stability_theory.h"
+#include "experiments/metrics/step_cost.h"
 #include "experiments/metrics/step_map.h"
 #include "problems/registry.h"
 #include "solvers/registry.h"
@@ -46,7 +48,7 @@ const CheckItem* SolverCheck::find(const std::string& name) const {
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double rounding = 1e-12;      // "to rounding": the tests' tolerance for an identity
+constexpr double rounding = identity_rounding;
 constexpr double absent = 1e-9;         // a property measured absent misses by more than this
 constexpr double invariant_kept = 1e-10;
 
@@ -87,92 +89,6 @@ std::string errors_text(const std::vector<double>& errors) {
   std::string text;
   for (double e : errors) text += (text.empty() ? "" : " ") + sig(e, 2);
   return text;
-}
-
-// ---- text of R(z) ----------------------------------------------------------------------
-
-std::string term(double c, int k, bool first) {
-  const double a = std::abs(c);
-  std::string sign = c < 0 ? (first ? "-" : " - ") : (first ? "" : " + ");
-  const std::string power = k == 0 ? "" : k == 1 ? "z" : "z^" + std::to_string(k);
-  if (k == 0) return sign + sig(a, 6);
-  if (std::abs(a - 1) <= 1e-12) return sign + power;
-  const double inverse = 1 / a;
-  if (std::abs(inverse - std::round(inverse)) <= 1e-9 * inverse && inverse < 1e7)
-    return sign + power + "/" + std::to_string(long(std::round(inverse)));
-  return sign + sig(a, 6) + " " + power;
-}
-
-std::string polynomial_text(const Polynomial& p) {
-  std::string text;
-  for (size_t k = 0; k < p.c.size(); ++k)
-    if (std::abs(p.c[k]) > 1e-14) text += term(p.c[k], int(k), text.empty());
-  return text.empty() ? "0" : text;
-}
-
-// ---- what the code is like -------------------------------------------------------------
-
-// Points where R is compared: the tests' 8 (to |z| = 5) and 16 on |z| = 1/2.
-std::vector<Complex> comparison_points() {
-  std::vector<Complex> zs = {{-0.5, 0}, {0.3, 0.8}, {-1.2, 0.4}, {0, 2}, {-2.5, 0}, {-0.1, -1.7}, {-4, 3}, {0.5, -0.2}};
-  for (int j = 0; j < 16; ++j) zs.push_back(std::polar(0.5, 2 * std::numbers::pi * (j + 0.5) / 16));
-  return zs;
-}
-
-double relative_miss(Complex measured, Complex expected) {
-  return std::abs(measured - expected) / std::max(1.0, std::abs(expected));
-}
-
-// The registered one-step methods whose declared R(z) equals the measured steps to rounding.
-std::vector<std::string> same_stability_function(const std::string& self, const std::vector<Complex>& zs,
-                                                 const std::vector<std::optional<Complex>>& measured,
-                                                 std::string& formula) {
-  std::vector<std::string> names;
-  for (const auto& e : solver_registry()) {
-    if (e.name == self || !e.properties.stability_function) continue;
-    const RationalFunction r = e.properties.stability_function(e.options());
-    bool same = true;
-    for (size_t i = 0; i < zs.size() && same; ++i) same = measured[i] && relative_miss(*measured[i], r(zs[i])) <= rounding;
-    if (!same) continue;
-    if (names.empty()) formula = stability_function_text(r);
-    names.push_back(e.name);
-  }
-  return names;
-}
-
-// The registered one-step fixed-step methods whose step matrix on harmonic equals this one's.
-std::vector<std::string> same_step_matrix(const std::string& self, const Eigen::Matrix2d& m3, const Eigen::Matrix2d& m7) {
-  std::vector<std::string> names;
-  for (const auto& e : solver_registry()) {
-    if (e.name == self || e.properties.steps != 1) continue;
-    if (make_solver(e.name)->is_adaptive()) continue;
-    const auto o3 = step_matrix(e.name, 0.3), o7 = step_matrix(e.name, 0.7);
-    if (o3 && o7 && (*o3 - m3).cwiseAbs().maxCoeff() <= rounding && (*o7 - m7).cwiseAbs().maxCoeff() <= rounding)
-      names.push_back(e.name);
-  }
-  return names;
-}
-
-std::string names_text(const std::vector<std::string>& names) {
-  std::string text;
-  for (size_t i = 0; i < names.size(); ++i)
-    text += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i] + "'s";
-  return text;
-}
-
-// The local order of the step matrix against the exact rotation exp(hA), A = [0 1; -1 0]:
-// |M(h) - exp(hA)| ~ C h^(p+1) for a method of order p on linear problems.
-std::optional<double> linear_order_from_step_matrix(const std::string& spec) {
-  const auto miss = [&](double h) -> std::optional<double> {
-    const auto m = step_matrix(spec, h);
-    if (!m) return std::nullopt;
-    Eigen::Matrix2d exact;
-    exact << std::cos(h), std::sin(h), -std::sin(h), std::cos(h);
-    return (*m - exact).cwiseAbs().maxCoeff();
-  };
-  const auto a = miss(0.1), b = miss(0.05);
-  if (!a || !b || !(*b > 0)) return std::nullopt;
-  return std::log2(*a / *b) - 1;
 }
 
 // ---- the checks ------------------------------------------------------------------------
@@ -272,7 +188,7 @@ void check_stability_function(const Solver& solver, const std::string& spec, boo
   std::string formula;
   const auto same = same_stability_function(out.solver.substr(0, out.solver.find(':')), zs, measured, formula);
   if (!same.empty())
-    out.behaves_like.push_back("on linear problems this is " + names_text(same) + " R(z) = " + formula +
+    out.behaves_like.push_back("on linear problems this is " + possessive_names(same) + " R(z) = " + formula +
                                " (one step on dahlquist equals it to 1e-12 at " + std::to_string(zs.size()) + " points)");
 
   // A-stability from the code: |one step| on the left half-plane.
@@ -345,7 +261,7 @@ void check_step_map(const Solver& solver, const std::string& spec, SolverCheck& 
   const auto m3 = step_matrix(spec, 0.3), m7 = step_matrix(spec, 0.7);
   const auto same = same_step_matrix(out.solver.substr(0, out.solver.find(':')), *m3, *m7);
   if (!same.empty())
-    out.behaves_like.push_back("on linear problems this is " + names_text(same) +
+    out.behaves_like.push_back("on linear problems this is " + possessive_names(same) +
                                " step: its step matrix on harmonic equals it to 1e-12 at h = 0.3 and 0.7");
 }
 
@@ -545,71 +461,6 @@ void explain_orders(const Solver& solver, const std::string& spec, SolverCheck& 
 }
 
 }  // namespace
-
-std::optional<std::vector<double>> measured_taylor_coefficients(const std::string& spec, int degree) {
-  constexpr int points = 32;
-  constexpr double radius = 0.5;
-  std::vector<Complex> values;
-  for (int j = 0; j < points; ++j) {
-    const auto r = one_step_factor(spec, std::polar(radius, 2 * std::numbers::pi * j / points));
-    if (!r) return std::nullopt;
-    values.push_back(*r);
-  }
-  std::vector<double> c;
-  for (int k = 0; k <= degree; ++k) {
-    Complex sum = 0;
-    for (int j = 0; j < points; ++j) sum += values[j] * std::polar(1.0, -2 * std::numbers::pi * j * k / points);
-    const double ck = sum.real() / points / std::pow(radius, k);
-    c.push_back(std::abs(ck) < 1e-14 / std::pow(radius, k) ? 0.0 : ck);  // below rounding
-  }
-  return c;
-}
-
-std::string stability_function_text(const RationalFunction& r) {
-  const std::string p = polynomial_text(r.p);
-  if (r.q.c.size() <= 1 && (r.q.c.empty() || r.q.c[0] == 1)) return p;
-  const auto wrapped = [](const Polynomial& x, const std::string& t) {
-    return std::count_if(x.c.begin(), x.c.end(), [](double c) { return std::abs(c) > 1e-14; }) > 1 ? "(" + t + ")" : t;
-  };
-  return wrapped(r.p, p) + "/" + wrapped(r.q, polynomial_text(r.q));
-}
-
-int start_up_steps(const SolverProperties& p) { return std::max(1, p.steps); }
-
-std::vector<long> f_evals_of_each_step(Solver& solver, const Problem& problem, double h, int steps) {
-  System sys(problem);
-  State s1 = problem.initial_state(), s2 = s1;
-  solver.reset(sys, 0, s1, h);
-  std::vector<long> counts;
-  for (int n = 0; n < steps; ++n) {
-    const long before = sys.f_evals();
-    if (!solver.step(sys, n * h, s1, h, s2).ok) break;
-    counts.push_back(sys.f_evals() - before);
-    s1.swap(s2);
-  }
-  return counts;
-}
-
-bool allocates_by_design(const std::string& spec, const Problem& problem) {
-  return make_solver(spec)->properties().iterates_to_convergence && problem.jacobian_is_sparse() &&
-         problem.acceleration_jacobian_bandwidth() < 0;
-}
-
-std::optional<long> step_loop_allocations(Solver& solver, const Problem& problem, double h, int steps) {
-  if (!AllocationCounter::counting_installed()) return std::nullopt;
-  System sys(problem);
-  State s1 = problem.initial_state(), s2 = s1;
-  double t = 0;
-  solver.reset(sys, t, s1, h);
-  solver.step(sys, t, s1, h, s2);
-  AllocationCounter counter;
-  for (int i = 0; i < steps; ++i) {
-    s1.swap(s2);
-    t += h;
-    solver.step(sys, t, s1, h, s2);
-  }
-  return counter.count();
-}
 
 SolverCheck check_solver(const std::string& spec, bool quick) {
   auto solver = make_solver(spec);  // UsageError for an unknown solver or option
