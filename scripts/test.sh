@@ -114,7 +114,12 @@ if [ "${SOLVERLAB_SKIP_SANITIZERS:-0}" != 1 ]; then
   # The `suite` tests run the whole binary many times; under the sanitizers the suite runs
   # once, below, instead.
   stage_start "asan unit tests"
-  ctest --preset asan -j"$jobs" -LE "suite|browser|twin"  # twin: the whole binary again, in the release stage
+  # Left out here, run in the release stage: twin (the whole binary again) and the four
+  # tests that run every claim (150 s each under the sanitizers, 10 of the stage's 12
+  # minutes of CPU), whose code `suite --quick` below runs once under them (its claims).
+  every_claim='ClaimsCli.EveryClaimHoldsAsExpected|ClaimRegistry.EveryClaimDecidesFromAtLeastSixCases'
+  every_claim+='|ClaimCounterexample.SolverListsAreWhatTheDecisionsRun|NoteClaimFlips.SeriesNamesNeedNoQuoting'
+  ctest --preset asan -j"$jobs" -LE "suite|browser|twin" -E "$every_claim"
   stage_end
   stage_start "asan suite --quick"
   build/asan/solverlab suite --quick --jobs "$jobs" --out "$scratch/asan-suite" 2>"$scratch/asan.err" ||
