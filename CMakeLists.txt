@@ -24,7 +24,20 @@ endif()
 
 include(GNUInstallDirs)
 
-# The layers, one static library each, linked only downward (docs/architecture.md):
+# One copy of the code in an install: with SOLVERLAB_SHARED_LAYERS (the release preset) each
+# layer is a shared library, which the installed binary and a consumer both load, instead of
+# a static archive whose code the binary holds again (22.7 MB installed, against under 10).
+# -fno-semantic-interposition lets GCC inline within a library as within a static one
+# (with -fPIC alone every exported function stays interposable, so not inlined).
+option(SOLVERLAB_SHARED_LAYERS "Build each layer as a shared library" OFF)
+if(SOLVERLAB_SHARED_LAYERS)
+  set(SOLVERLAB_LAYER_TYPE SHARED)
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+else()
+  set(SOLVERLAB_LAYER_TYPE STATIC)
+endif()
+
+# The layers, one library each, linked only downward (docs/architecture.md):
 #   support <- problems <- solvers <- experiments <- reports <- cli
 # A layer compiles against its own folder and the layers below it, and nothing else: its
 # include path is a folder of links made here (build/layers/<layer>/<folder> -> the source
@@ -47,7 +60,13 @@ function(solverlab_layer layer)
   foreach(pattern ${L_EXCLUDE})  # regular expressions of files left out (the wasm build's)
     list(FILTER sources EXCLUDE REGEX "${pattern}")
   endforeach()
-  add_library(solverlab_${layer} STATIC ${sources})
+  add_library(solverlab_${layer} ${SOLVERLAB_LAYER_TYPE} ${sources})
+  if(SOLVERLAB_SHARED_LAYERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(solverlab_${layer} PRIVATE -fno-semantic-interposition)
+  endif()
+  # One define for every layer (not solverlab_<layer>_EXPORTS): the layers share one
+  # precompiled header, which GCC refuses where the defines differ.
+  set_target_properties(solverlab_${layer} PROPERTIES DEFINE_SYMBOL solverlab_EXPORTS)
   # Installed, every layer's headers sit in one folder, include/solverlab/<folder>/, so
   # `#include "solvers/solver.h"` reads the same in a program built against the package.
   target_include_directories(solverlab_${layer} PUBLIC $<BUILD_INTERFACE:${root}>
@@ -223,15 +242,15 @@ if(SOLVERLAB_ODR_CHECK AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   endif()
 endif()
 
-# `cmake --install build/release --prefix P`: the solverlab program, every layer's static
-# library and headers (include/solverlab/<folder>/), and the package solverlab, whose
+# `cmake --install build/release --prefix P`: the solverlab program, every layer's
+# library (shared in the release preset) and headers (include/solverlab/<folder>/), and the package solverlab, whose
 # solverlab::core is what tests and benchmarks link here: find_package(solverlab) in
 # another project (examples/consumer/, which CI builds against a scratch prefix).
 set(SOLVERLAB_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/solverlab)
 install(TARGETS solverlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${SOLVERLAB_LAB_PAGE} DESTINATION ${CMAKE_INSTALL_DATADIR}/solverlab OPTIONAL)
 install(TARGETS ${SOLVERLAB_LAYERS} solverlab_core EXPORT solverlabTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 foreach(layer ${SOLVERLAB_LAYERS})
   string(REPLACE "solverlab_" "" folder ${layer})
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/${folder}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/solverlab/${folder}
