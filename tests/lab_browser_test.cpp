@@ -20,6 +20,7 @@
 #include "solvers/registry.h"
 #include "support/csv.h"
 #include "support/format.h"
+#include "support/names.h"
 
 namespace fs = std::filesystem;
 
@@ -157,6 +158,30 @@ TEST(BrowserLab, AParameterFromTheQueryReachesTheRun) {
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(run.state[j], *parse_number(last[1 + j]), 1e-12 * 2) << j;
   const std::vector<double> other = run_last_row("kepler", "rk4", 0.01, 2, 4);
   EXPECT_GT(std::abs(other[1] - run.state[0]), 1e-3) << "the default e gives the same state: e was not applied";
+}
+
+// The y tick labels of a plot, as the page's axis formatter wrote them (data-y-ticks).
+std::vector<std::string> y_ticks(const std::string& dom, const std::string& plot) {
+  std::smatch m;
+  if (!std::regex_search(dom, m, std::regex("id=\"" + plot + "\"[^>]*data-y-ticks=\"([^\"]*)\""))) return {};
+  std::vector<std::string> ticks;
+  std::stringstream words(m[1].str());
+  for (std::string w; words >> w;) ticks.push_back(w);
+  return ticks;
+}
+
+// A blow-up (euler and velocity-verlet above their limits on the 30-mass rope: errors past
+// 1e20) must still leave both log axes labelled; uPlot 1.6 makes no ticks above 1e16, and
+// with the range capped at 1e20 the energy axis had none.
+TEST(BrowserLab, PlotsKeepTheirTickLabelsThroughABlowUp) {
+  SKIP_WITHOUT_LAB(page);
+  const std::string dom = page_dom(page, lab_query(LabLink{"rope-chain", {{"masses", "30"}}, {"euler", "rk4", "velocity-verlet"}, 0.004, 3}));
+  ASSERT_NE(dom.find("data-done=\"1\""), std::string::npos);
+  for (const char* plot : {"energy-plot", "error-plot"}) {
+    const auto ticks = y_ticks(dom, plot);
+    EXPECT_GE(ticks.size(), 3u) << plot << ": y tick labels '" << join_words(ticks) << "'";
+    for (const auto& t : ticks) EXPECT_LE(*parse_number(t), 1e16) << plot << ": a tick above uPlot's range";
+  }
 }
 
 class BrowserLabScene : public ::testing::TestWithParam<std::string> {};

@@ -277,6 +277,7 @@
   // ---- plots ----
   let energyPlot = null, errorPlot = null;
   const TINY = 1e-14;  // a log axis has no 0, and uPlot 1.6's log ticks stop at 1e-16: smaller errors are drawn at 1e-14
+  const HUGE = 1e15;   // and at 1e16: larger ones run off the top
   function seriesOf(fn) {
     const first = longest();
     const xs = [];
@@ -293,14 +294,24 @@
   function makePlot(old, target, d, ylabel) {
     if (old) old.destroy();
     target.innerHTML = '';
+    delete target.dataset.yTicks;
     return new uPlot({ width: 420, height: 260, series: d.series, legend: { live: false },
       scales: { x: { time: false }, y: { distr: 3, range: (u, lo, hi) => {
-        // Whole decades from TINY (the ticks need it) to at most 1e20 (a blow-up runs off the top), at least one tall.
+        // Whole decades from TINY to at most HUGE (a blow-up runs off the top), at least one tall:
+        // uPlot 1.6's log ticks exist from 1e-16 to 1e16 only (up to 1e20 the axis had none).
         const a = Math.max(TINY, Math.pow(10, Math.floor(Math.log10(lo || TINY))));
-        return [a, Math.min(1e20, Math.max(a * 10, Math.pow(10, Math.ceil(Math.log10(hi || TINY)))))];
+        return [a, Math.min(HUGE, Math.max(a * 10, Math.pow(10, Math.ceil(Math.log10(hi || TINY)))))];
       } } },
       axes: [{ label: 't (' + state.scene.time_unit + ')' },
-        { label: ylabel, size: 60, values: (u, ticks) => ticks.map((v) => v === null ? '' : v.toExponential(0)) }] }, d.data, target);
+        { label: ylabel, size: 60, values: (u, ticks) => {
+          // At most 6 labels, on decades that are multiples of 1, 2, 5 or 10 (uPlot labels
+          // every decade of a tall range, 9 px apart on the energy axis of a blow-up).
+          const decades = ticks.filter((v) => v !== null).length;
+          const every = [1, 2, 5, 10, 20].find((k) => decades / k <= 6) || 20;
+          const labels = ticks.map((v) => v === null || Math.round(Math.log10(v)) % every !== 0 ? '' : v.toExponential(0));
+          target.dataset.yTicks = labels.filter((l) => l).join(' ');  // read by the browser test
+          return labels;
+        } }] }, d.data, target);
   }
   function maxDiff(a, b, dim) {
     let m = 0;
