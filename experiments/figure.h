@@ -36,6 +36,10 @@ enum class Mark { line, points, line_and_points, boxes };
 // motion is grey; a highlight (rings on points, a failure's end) is black.
 enum class LookKind { solver, slot, reference, highlight };
 
+// The mark of a failed run: a cross (gnuplot's point type 2), which no solver's own points
+// use (reports/palette.cpp).
+inline constexpr int failure_point = 2;
+
 struct Look {
   LookKind kind = LookKind::slot;
   std::string solver = "";  // kind == solver: its spec, e.g. "rk4"

@@ -256,7 +256,7 @@ Figure figure(const CsvTable& table, const std::vector<Group>& groups, const std
       if (!failed_points.empty())
       {
         Look cross = solver_look(solver);
-        cross.point = 2, cross.point_size = 1.5;
+        cross.point = failure_point, cross.point_size = 1.5;
         p.series.push_back({.title = none ? solver + ": every run failed" : "", .mark = Mark::points,
                             .look = cross, .points = failed_points});
       }

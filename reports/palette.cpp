@@ -17,15 +17,16 @@ const std::vector<std::string>& palette_colours() {
 }
 
 namespace {
-// Point shapes as the second cue, filled and open in turn.
-const int kPoints[] = {7, 5, 9, 13, 11, 15, 6, 4, 8, 12, 10, 14, 1, 2};
+// Point shapes as the second cue, filled and open in turn; not the cross (2), which marks a
+// failed run (failure_point, experiments/figure.h).
+const int kPoints[] = {7, 5, 9, 13, 11, 15, 6, 4, 8, 12, 10, 14, 1};
 constexpr size_t kPointTypes = std::size(kPoints);
 }  // namespace
 
 Style palette_slot(size_t slot) {
   const size_t n = palette_colours().size(), round = slot / n;
-  // Slots k and k + r*n share a colour; their point shapes differ by r (mod 14), so the
-  // first n * 14 slots never share both.
+  // Slots k and k + r*n share a colour; their point shapes differ by r (mod 13), so the
+  // first n * 13 slots never share both.
   return {palette_colours()[slot % n], kPoints[(slot % n + round) % kPointTypes], 1 + int(round % 4)};
 }
 

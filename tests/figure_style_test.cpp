@@ -57,6 +57,13 @@ TEST(Palette, TwelveColoursOrMoreTellApart) {
     for (size_t j = 0; j < i; ++j) EXPECT_GE(delta_e(colours[i], colours[j]), 20) << colours[i] << " " << colours[j];
 }
 
+// A failed run is drawn as a cross (failure_point) in its solver's colour: no solver's own
+// points may be that cross, or a failure reads as a run (gsl-rk8pd's points were crosses).
+TEST(Palette, NoSolversPointsAreTheFailureCross) {
+  for (const auto& e : solver_registry())
+    EXPECT_NE(style_of(solver_look(e.name)).point, failure_point) << e.name;
+}
+
 TEST(Palette, EveryTwoRegisteredSolversDifferInColourOrMarker) {
   static const SolverEntry& added = [] {  // a solver registered at run time gets a look of its own
     SolverEntry e;
