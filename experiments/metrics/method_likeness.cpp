@@ -37,7 +37,6 @@ std::string polynomial_text(const Polynomial& p) {
   return text.empty() ? "0" : text;
 }
 
-// Points where R is compared: the tests' 8 (to |z| = 5) and 16 on |z| = 1/2.
 std::vector<Complex> comparison_points() {
   std::vector<Complex> zs = {{-0.5, 0}, {0.3, 0.8}, {-1.2, 0.4}, {0, 2}, {-2.5, 0}, {-0.1, -1.7}, {-4, 3}, {0.5, -0.2}};
   for (int j = 0; j < 16; ++j) zs.push_back(std::polar(0.5, 2 * std::numbers::pi * (j + 0.5) / 16));
@@ -48,7 +47,6 @@ double relative_miss(Complex measured, Complex expected) {
   return std::abs(measured - expected) / std::max(1.0, std::abs(expected));
 }
 
-// The registered one-step methods whose declared R(z) equals the measured steps to rounding.
 std::vector<std::string> same_stability_function(const std::string& self, const std::vector<Complex>& zs,
                                                  const std::vector<std::optional<Complex>>& measured,
                                                  std::string& formula) {
@@ -65,7 +63,6 @@ std::vector<std::string> same_stability_function(const std::string& self, const 
   return names;
 }
 
-// The registered one-step fixed-step methods whose step matrix on harmonic equals this one's.
 std::vector<std::string> same_step_matrix(const std::string& self, const Eigen::Matrix2d& m3, const Eigen::Matrix2d& m7) {
   std::vector<std::string> names;
   for (const auto& e : solver_registry()) {
@@ -83,8 +80,6 @@ std::string possessive_names(std::vector<std::string> names) {
   return join_words(names);
 }
 
-// The local order of the step matrix against the exact rotation exp(hA), A = [0 1; -1 0]:
-// |M(h) - exp(hA)| ~ C h^(p+1) for a method of order p on linear problems.
 std::optional<double> linear_order_from_step_matrix(const std::string& spec) {
   const auto miss = [&](double h) -> std::optional<double> {
     const auto m = step_matrix(spec, h);
